@@ -1,0 +1,1 @@
+"""Exact machinery: polynomial rings, safe parsing, certificates."""

@@ -1,0 +1,132 @@
+"""Certificates: what exactly was shown, in a form anyone can re-check.
+
+* ``identity``: ``target`` is a polynomial (or a polynomial identity
+  ``lhs - rhs``) that expands to the zero polynomial over Q.
+* ``ideal``: ``target**power == sum(cofactor_i * generator_i)`` as polynomials
+  (``power == 1``: ideal membership; ``power > 1``: radical membership).
+* ``nonzero``: the decisive polynomial does *not* vanish: ``residue`` is its
+  (nonzero) normal form, optionally with an exact rational ``point`` where it
+  is nonzero.  This certifies that a statement *fails*.
+
+Every polynomial is stored as a string in SymPy's syntax, so ``recheck``
+re-parses it with symtop's restricted parser and redoes the arithmetic in a
+fresh ring, independent of the code that produced it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+import sympy as sp
+
+from .parse import parse_formula
+from .rings import poly_str, ring_of, to_poly
+
+_SHOW = 400  # characters of a long polynomial shown in human output
+
+
+@dataclass(frozen=True)
+class Certificate:
+    kind: str  # "identity" | "ideal" | "nonzero" | "none"
+    summary: str  # one sentence: what was shown, where (ring, level)
+    variables: tuple[str, ...] = ()
+    target: str = "0"
+    generators: tuple[str, ...] = ()
+    cofactors: tuple[str, ...] = ()
+    power: int = 1
+    residue: str = "0"
+    point: tuple[tuple[str, str], ...] = ()
+    extra: tuple[tuple[str, str], ...] = field(default_factory=tuple)
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["point"] = dict(self.point)
+        d["extra"] = dict(self.extra)
+        return d
+
+    def short(self) -> str:
+        text = self.summary
+        if self.kind == "nonzero" and self.residue != "0":
+            r = self.residue
+            text += f" Residue: {r[:_SHOW]}{'…' if len(r) > _SHOW else ''}"
+        return text
+
+    def recheck(self) -> bool:
+        """Redo the certified computation from the stored strings.
+
+        Returns True when the certificate holds as stated (for ``nonzero``:
+        when the residue really is nonzero, and nonzero at ``point`` if given).
+        """
+        R = ring_of(self.variables) if self.variables else None
+
+        def P(text):
+            e = parse_formula(text, self.variables or None)
+            if isinstance(e, sp.Equality):
+                e = e.lhs - e.rhs
+            return to_poly(e, R) if R is not None else sp.expand(e)
+
+        if self.kind == "identity":
+            return P(self.target) == 0
+        if self.kind == "ideal":
+            if len(self.generators) != len(self.cofactors):
+                return False
+            lhs = P(self.target) ** self.power
+            rhs = sum((P(c) * P(g) for c, g in zip(self.cofactors, self.generators)), 0 * lhs)
+            return lhs == rhs
+        if self.kind == "nonzero":
+            r = P(self.residue)
+            if r == 0:
+                return False
+            if self.point:
+                pt = {sp.Symbol(k): parse_formula(v) for k, v in self.point}
+                return sp.sympify(r.as_expr() if R is not None else r).subs(pt) != 0
+            return True
+        return False
+
+
+def identity(p, summary: str) -> Certificate:
+    """Certificate that ``p`` (a ring element) is the zero polynomial, or that it is not."""
+    names = tuple(str(s) for s in p.ring.symbols)
+    if p == 0:
+        return Certificate("identity", summary, names, target="0")
+    return Certificate("nonzero", summary, names, residue=poly_str(p))
+
+
+def identity_of(expr_text_target: str, p, summary: str) -> Certificate:
+    """Like :func:`identity` but records the unexpanded expression that expands to ``p``."""
+    names = tuple(str(s) for s in p.ring.symbols)
+    if p == 0:
+        return Certificate("identity", summary, names, target=expr_text_target)
+    return Certificate("nonzero", summary, names, residue=poly_str(p))
+
+
+def membership(target, generators, cofactors, summary: str, power: int = 1) -> Certificate:
+    """Certificate ``target**power == Σ cofactor_i·generator_i`` (checked here before it is issued)."""
+    R = target.ring
+    lhs = target**power
+    rhs = R.zero
+    for c, g in zip(cofactors, generators):
+        rhs += c * g
+    if lhs != rhs:
+        raise ArithmeticError("cofactors do not certify membership; refusing to issue a certificate")
+    return Certificate(
+        "ideal",
+        summary,
+        tuple(str(s) for s in R.symbols),
+        target=poly_str(target),
+        generators=tuple(poly_str(g) for g in generators),
+        cofactors=tuple(poly_str(c) for c in cofactors),
+        power=power,
+    )
+
+
+def nonzero(residue, summary: str, point: dict | None = None) -> Certificate:
+    R = residue.ring
+    pt = tuple((str(k), sp.sstr(v)) for k, v in (point or {}).items())
+    return Certificate(
+        "nonzero", summary, tuple(str(s) for s in R.symbols), residue=poly_str(residue), point=pt
+    )
+
+
+def undecided(summary: str) -> Certificate:
+    return Certificate("none", summary)

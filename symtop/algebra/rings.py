@@ -1,0 +1,81 @@
+"""Sparse polynomial rings over Q in which all heavy algebra is done.
+
+The phase variables are always the first six generators, in the order
+``M1, M2, M3, g1, g2, g3`` (``g`` stands for the Poisson vector γ).  Parameters
+(``x``, ``h``, ``c``, ``k2``, inertia, …) follow.  Expression trees
+(``sympy.Expr``) are used only at the edges: transcription and display.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+from sympy.polys.domains import QQ
+from sympy.polys.rings import PolyElement, PolyRing
+
+PHASE = ("M1", "M2", "M3", "g1", "g2", "g3")
+M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
+M = (M1, M2, M3)
+gamma = (g1, g2, g3)
+
+
+@lru_cache(maxsize=None)
+def _ring(names: tuple[str, ...]) -> PolyRing:
+    return PolyRing(names, QQ, "lex")
+
+
+def phase_ring(*params: str) -> PolyRing:
+    """Q[M1, M2, M3, g1, g2, g3, *params] (cached: the same names give the same ring)."""
+    dup = set(params) & set(PHASE)
+    if dup:
+        raise ValueError(f"parameter names clash with phase variables: {sorted(dup)}")
+    return _ring(PHASE + tuple(params))
+
+
+def ring_of(names) -> PolyRing:
+    """Q[names] for arbitrary generator names (cached)."""
+    return _ring(tuple(str(n) for n in names))
+
+
+def free_names(*exprs: sp.Expr) -> list[str]:
+    """Sorted names of the free symbols of the expressions, phase variables excluded."""
+    names: set[str] = set()
+    for e in exprs:
+        names |= {s.name for s in sp.sympify(e).free_symbols}
+    return sorted(names - set(PHASE))
+
+
+def ring_for(*exprs: sp.Expr, params: tuple[str, ...] = ()) -> PolyRing:
+    """The phase ring extended by every parameter the expressions use."""
+    extra = tuple(sorted(set(free_names(*exprs)) | set(params)))
+    return phase_ring(*extra)
+
+
+def to_poly(expr, R: PolyRing) -> PolyElement:
+    """Convert a polynomial ``sympy.Expr`` (already built, never a string) into ``R``.
+
+    Raises ``ValueError`` with the offending symbol or sub-expression when the
+    expression is not a polynomial over Q in the generators of ``R``.
+    """
+    if isinstance(expr, PolyElement):
+        if expr.ring == R:
+            return expr
+        expr = expr.as_expr()
+    expr = sp.sympify(expr)
+    unknown = {s.name for s in expr.free_symbols} - {str(g) for g in R.symbols}
+    if unknown:
+        raise ValueError(f"unknown symbol(s) {sorted(unknown)}; ring has {[str(s) for s in R.symbols]}")
+    try:
+        return R.from_expr(expr)
+    except Exception as exc:  # sympy raises several types for non-polynomials
+        raise ValueError(f"not a polynomial over Q in {[str(s) for s in R.symbols]}: {expr}") from exc
+
+
+def to_expr(p: PolyElement) -> sp.Expr:
+    return p.as_expr()
+
+
+def poly_str(p) -> str:
+    """A string that ``sympy.parse_expr`` (and symtop's safe parser) reads back."""
+    return sp.sstr(p.as_expr() if isinstance(p, PolyElement) else p, order="none")

@@ -1,0 +1,233 @@
+"""Claims as data, results as values.
+
+A :class:`Claim` is a statement of the paper: its label, the formula *as
+printed* (transcribed into SymPy, with the conventions chosen stated), the
+hypotheses, the method, and the status the registry expects.  ``decide`` is
+the exact computation; it receives a :class:`Formula` so the very same
+procedure decides the printed formula, the corrected one, and the perturbed
+ones the tests feed it.
+
+:func:`run` turns a claim into an immutable :class:`Result`.  Its status is
+computed, never copied:
+
+* ``verified``      the printed formula holds exactly (certificate);
+* ``misprint``      the printed formula fails exactly, the corrected one holds;
+* ``fails``         the printed formula fails and no correction is proven;
+* ``witness-only``  no exact decision is made (``decide`` returns
+                    ``holds=None``); a numeric witness agrees;
+* ``error``         the computation raised.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+import traceback
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field, replace
+
+import sympy as sp
+
+from .algebra.certificates import Certificate
+
+STATUSES = ("verified", "misprint", "fails", "witness-only", "error")
+
+
+class Formula(Mapping):
+    """An ordered, immutable mapping ``name -> sympy object`` (a transcribed formula).
+
+    ``Formula(F3=expr)`` or ``Formula([("lhs", a), ("rhs", b)])``.  Values are
+    SymPy expressions (or plain numbers); the whole is what a claim is *about*.
+    """
+
+    def __init__(self, items=(), **kw):
+        pairs = list(items.items() if isinstance(items, Mapping) else items) + list(kw.items())
+        self._items = tuple((str(k), sp.sympify(v) if not isinstance(v, str) else v) for k, v in pairs)
+        self._d = dict(self._items)
+
+    def __getitem__(self, k):
+        return self._d[k]
+
+    def __iter__(self) -> Iterator[str]:
+        return (k for k, _ in self._items)
+
+    def __len__(self):
+        return len(self._items)
+
+    def __repr__(self):
+        return "Formula(" + ", ".join(f"{k}={sp.sstr(v)}" for k, v in self._items) + ")"
+
+    def replace(self, **kw) -> Formula:
+        return Formula([(k, kw.get(k, v)) for k, v in self._items] +
+                       [(k, v) for k, v in kw.items() if k not in self._d])
+
+    def sympy_str(self) -> str:
+        """A string ``sympy.parse_expr`` reads: a single expression, or a Tuple of Eq."""
+        if len(self._items) == 1:
+            return sp.sstr(self._items[0][1])
+        parts = [f"Eq(Symbol('{k}'), {sp.sstr(v)})" if not isinstance(v, str) else repr(v)
+                 for k, v in self._items]
+        return "Tuple(" + ", ".join(parts) + ")"
+
+    def latex(self) -> str:
+        if len(self._items) == 1:
+            return _latex(self._items[0][1])
+        return r",\quad ".join(
+            f"{_name_latex(k)} = {_latex(v)}" for k, v in self._items if not isinstance(v, str))
+
+
+def _name_latex(k: str) -> str:
+    return sp.latex(sp.Symbol(k))
+
+
+def _latex(v) -> str:
+    if isinstance(v, str):
+        return r"\text{" + v + "}"
+    return sp.latex(v)
+
+
+@dataclass(frozen=True)
+class Check:
+    """The outcome of an exact decision: holds (True/False/None = undecided) and the certificate."""
+
+    holds: bool | None
+    certificate: Certificate
+
+
+@dataclass(frozen=True)
+class Witness:
+    """An independent numeric test (mpmath).  It never makes a claim verified."""
+
+    method: str
+    digits: int
+    max_residual: str
+    tolerance: str
+    agrees: bool
+    detail: str = ""
+
+    def to_dict(self) -> dict:
+        return dict(method=self.method, digits=self.digits, max_residual=self.max_residual,
+                    tolerance=self.tolerance, agrees=self.agrees, detail=self.detail)
+
+
+def default_perturb(f: Formula) -> Formula:
+    """Change one coefficient of the first expression: the term with the largest
+    string form is doubled (a coefficient 1 becomes 2, a sign is kept)."""
+    for k in f:
+        v = f[k]
+        if isinstance(v, str) or not isinstance(v, sp.Expr):
+            continue
+        e = sp.expand(v)
+        if e.is_Add:
+            terms = sorted(e.args, key=sp.default_sort_key)
+            t = terms[len(terms) // 2]
+            return f.replace(**{k: e + t})
+        if e != 0:
+            return f.replace(**{k: e + sp.Rational(1, 3) * e.as_coeff_Mul()[1] ** 2})
+    raise ValueError("no expression to perturb")
+
+
+@dataclass(frozen=True)
+class Claim:
+    id: str
+    label: str | None  # the paper's LaTeX label, e.g. "g2p4f7"; None for an unlabeled display
+    section: str  # "1", "2.1", "2.2", … (the paper's section/subsection)
+    title: str
+    printed_latex: str  # the formula exactly as in the seed's LaTeX
+    printed: Formula  # its transcription
+    decide: Callable[[Formula], Check]
+    statement: str = ""  # what is claimed, in words
+    conventions: tuple[str, ...] = ()  # e.g. ("x = 1", "|γ| = 1", "c = (M, γ)")
+    hypotheses: tuple[str, ...] = ()
+    method: str = "identity"
+    expected: str = "verified"
+    corrected: Formula | None = None
+    correction_note: str = ""  # the smallest change to the printed text
+    witness: Callable[[Formula], Witness] | None = None
+    perturb: Callable[[Formula], Formula] = default_perturb
+    tags: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        if self.expected not in STATUSES:
+            raise ValueError(f"{self.id}: unknown expected status {self.expected!r}")
+
+
+@dataclass(frozen=True)
+class Result:
+    id: str
+    label: str | None
+    status: str
+    expected: str
+    printed: str
+    corrected: str | None
+    check: Check | None
+    corrected_check: Check | None
+    witness: Witness | None
+    seconds: float
+    error: str | None = None
+    correction_note: str = ""
+
+    @property
+    def ok(self) -> bool:
+        return self.status == self.expected
+
+    @property
+    def certificate(self) -> Certificate | None:
+        if self.status == "misprint" and self.corrected_check is not None:
+            return self.corrected_check.certificate
+        return self.check.certificate if self.check else None
+
+    def to_dict(self) -> dict:
+        d = dict(id=self.id, label=self.label, status=self.status, expected=self.expected,
+                 printed=self.printed, corrected=self.corrected,
+                 certificate=self.check.certificate.to_dict() if self.check else None,
+                 corrected_certificate=(self.corrected_check.certificate.to_dict()
+                                        if self.corrected_check else None),
+                 witness=self.witness.to_dict() if self.witness else None,
+                 seconds=round(self.seconds, 4), correction_note=self.correction_note)
+        if self.error:
+            d["error"] = self.error
+        return d
+
+
+def status_of(check: Check, corrected: Check | None, witness: Witness | None) -> str:
+    if check.holds is True:
+        return "verified"
+    if check.holds is False:
+        return "misprint" if corrected is not None and corrected.holds is True else "fails"
+    return "witness-only" if witness is not None and witness.agrees else "fails"
+
+
+def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result:
+    """Decide a claim exactly; then (optionally) witness it numerically."""
+    random.seed(seed)
+    t0 = time.perf_counter()
+    printed = claim.printed.sympy_str()
+    corrected = claim.corrected.sympy_str() if claim.corrected is not None else None
+    try:
+        check = claim.decide(claim.printed)
+        ccheck = None
+        if check.holds is False and claim.corrected is not None:
+            ccheck = claim.decide(claim.corrected)
+        wit = None
+        if claim.witness is not None and with_witness:
+            target = claim.corrected if (check.holds is False and ccheck and ccheck.holds) else claim.printed
+            wit = claim.witness(target)
+        status = status_of(check, ccheck, wit)
+        return Result(claim.id, claim.label, status, claim.expected, printed, corrected, check, ccheck,
+                      wit, time.perf_counter() - t0, correction_note=claim.correction_note)
+    except Exception as exc:  # an error is a result, reported, never hidden
+        err = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"
+        return Result(claim.id, claim.label, "error", claim.expected, printed, corrected, None, None,
+                      None, time.perf_counter() - t0, error=err, correction_note=claim.correction_note)
+
+
+def perturbed(claim: Claim) -> tuple[Formula, Check]:
+    """Decide a perturbation of the formula the claim proves (the corrected one for a misprint)."""
+    base = claim.corrected if claim.corrected is not None else claim.printed
+    f = claim.perturb(base)
+    return f, claim.decide(f)
+
+
+__all__ = ["Claim", "Check", "Formula", "Result", "Witness", "run", "perturbed", "status_of",
+           "default_perturb", "STATUSES", "field", "replace"]

@@ -1,0 +1,77 @@
+"""The registry: every claim of the paper, gathered from ``symtop/paper/*.py``.
+
+Each module of :mod:`symtop.paper` defines ``CLAIMS`` (a list of
+:class:`~symtop.claims.Claim`) in the order of the paper.  Modules are read in
+the order of their names (``s1_…``, ``s2_…``, …), so the registry follows the
+paper.  Ids are unique; a duplicate is an error at import time.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+import pkgutil
+from functools import lru_cache
+
+from .claims import Claim
+
+
+class UnknownClaim(KeyError):
+    def __init__(self, cid: str, close: list[str]):
+        self.cid, self.close = cid, close
+        hint = f"; did you mean: {', '.join(close)}?" if close else ""
+        super().__init__(f"unknown claim id {cid!r}{hint}")
+
+    def __str__(self):
+        return self.args[0]
+
+
+@lru_cache(maxsize=1)
+def all_claims() -> tuple[Claim, ...]:
+    from . import paper
+
+    out: list[Claim] = []
+    seen: dict[str, str] = {}
+    for info in sorted(pkgutil.iter_modules(paper.__path__), key=lambda m: m.name):
+        if info.name.startswith("_"):
+            continue
+        mod = importlib.import_module(f"{paper.__name__}.{info.name}")
+        for c in getattr(mod, "CLAIMS", ()):
+            if c.id in seen:
+                raise ValueError(f"duplicate claim id {c.id!r} in {info.name} and {seen[c.id]}")
+            seen[c.id] = info.name
+            out.append(c)
+    return tuple(out)
+
+
+def claim_ids() -> list[str]:
+    return [c.id for c in all_claims()]
+
+
+def get(cid: str) -> Claim:
+    for c in all_claims():
+        if c.id == cid:
+            return c
+    ids = claim_ids()
+    close = difflib.get_close_matches(cid, ids, n=5, cutoff=0.5)
+    close += [i for i in ids if i.startswith(cid) and i not in close][:5]
+    raise UnknownClaim(cid, close)
+
+
+def select(ids: list[str] | None) -> list[Claim]:
+    """Claims by id (a label such as ``g2p4f7`` selects all its claims); all when empty."""
+    if not ids:
+        return list(all_claims())
+    out: list[Claim] = []
+    for cid in ids:
+        group = [c for c in all_claims() if c.label == cid and c.id != cid]
+        try:
+            one = [get(cid)]
+        except UnknownClaim:
+            if not group:
+                raise
+            one = []
+        for c in one + group:
+            if c not in out:
+                out.append(c)
+    return out
