@@ -29,6 +29,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from .algebra.certificates import Certificate
+from .algebra.rings import expr_str
 
 STATUSES = ("verified", "misprint", "fails", "witness-only", "error")
 
@@ -55,7 +56,7 @@ class Formula(Mapping):
         return len(self._items)
 
     def __repr__(self):
-        return "Formula(" + ", ".join(f"{k}={sp.sstr(v)}" for k, v in self._items) + ")"
+        return "Formula(" + ", ".join(f"{k}={expr_str(v)}" for k, v in self._items) + ")"
 
     def replace(self, **kw) -> Formula:
         return Formula([(k, kw.get(k, v)) for k, v in self._items] +
@@ -64,8 +65,8 @@ class Formula(Mapping):
     def sympy_str(self) -> str:
         """A string ``sympy.parse_expr`` reads: a single expression, or a Tuple of Eq."""
         if len(self._items) == 1:
-            return sp.sstr(self._items[0][1])
-        parts = [f"Eq(Symbol('{k}'), {sp.sstr(v)})" if not isinstance(v, str) else repr(v)
+            return expr_str(self._items[0][1])
+        parts = [f"Eq(Symbol('{k}'), {expr_str(v)})" if not isinstance(v, str) else repr(v)
                  for k, v in self._items]
         return "Tuple(" + ", ".join(parts) + ")"
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .algebra import certificates as cert
-from .algebra.rings import ring_for, to_poly
+from .algebra.rings import expr_str, ring_for, to_poly
 from .brackets import LiePoisson
 from .claims import Check
 
@@ -17,7 +17,7 @@ def identity(expr, summary: str, params: tuple[str, ...] = ()) -> Check:
     """``expr`` (a SymPy polynomial) is the zero polynomial over Q."""
     R = ring_for(expr, params=params)
     p = to_poly(sp.expand(expr), R)
-    c = cert.identity_of(sp.sstr(expr), p, summary)
+    c = cert.identity_of(expr_str(expr), p, summary)
     return Check(p == 0, c)
 
 

@@ -20,7 +20,7 @@ from dataclasses import asdict, dataclass, field
 import sympy as sp
 
 from .parse import parse_formula
-from .rings import poly_str, ring_of, to_poly
+from .rings import expr_str, poly_str, ring_of, to_poly
 
 _SHOW = 400  # characters of a long polynomial shown in human output
 
@@ -66,7 +66,7 @@ class Certificate:
             return to_poly(e, R) if R is not None else sp.expand(e)
 
         if self.kind == "identity":
-            return P(self.target) == 0
+            return _vanishes(parse_formula(self.target, self.variables or None), self.variables)
         if self.kind == "ideal":
             if len(self.generators) != len(self.cofactors):
                 return False
@@ -82,6 +82,18 @@ class Certificate:
                 return sp.sympify(r.as_expr() if R is not None else r).subs(pt) != 0
             return True
         return False
+
+
+def _vanishes(e, names) -> bool:
+    """Each component of ``e`` (an expression, an Eq, or a Tuple of them) is the zero rational function."""
+    from sympy.polys.domains import QQ
+    from sympy.polys.fields import FracField
+
+    parts = list(e) if isinstance(e, sp.Tuple) else [e]
+    parts = [p.lhs - p.rhs if isinstance(p, sp.Equality) else p for p in parts]
+    names = tuple(names) or tuple(sorted({s.name for p in parts for s in p.free_symbols})) or ("_t",)
+    K = FracField(names, QQ)
+    return all(K.from_expr(p).numer == 0 for p in parts)
 
 
 def identity(p, summary: str) -> Certificate:
@@ -122,7 +134,7 @@ def membership(target, generators, cofactors, summary: str, power: int = 1) -> C
 
 def nonzero(residue, summary: str, point: dict | None = None) -> Certificate:
     R = residue.ring
-    pt = tuple((str(k), sp.sstr(v)) for k, v in (point or {}).items())
+    pt = tuple((str(k), expr_str(v)) for k, v in (point or {}).items())
     return Certificate(
         "nonzero", summary, tuple(str(s) for s in R.symbols), residue=poly_str(residue), point=pt
     )

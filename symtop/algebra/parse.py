@@ -36,6 +36,7 @@ FUNCTIONS: Mapping[str, object] = {
     "log": sp.log,
     "Abs": sp.Abs,
     "Eq": sp.Eq,
+    "Tuple": sp.Tuple,
 }
 CONSTANTS: Mapping[str, sp.Expr] = {"I": sp.I, "pi": sp.pi, "E": sp.E}
 ALIASES = {
@@ -137,6 +138,11 @@ class _Walker:
         if not isinstance(node.func, ast.Name):
             raise FormulaError("only plain function names may be called")
         name = node.func.id
+        if name == "Symbol":  # Symbol('gamma'): how symtop prints names SymPy also uses
+            if (len(node.args) != 1 or node.keywords or not isinstance(node.args[0], ast.Constant)
+                    or not isinstance(node.args[0].value, str)):
+                raise FormulaError("Symbol takes one string argument")
+            return self.v_Name(ast.Name(id=node.args[0].value))
         if name not in self.funcs:
             raise FormulaError(
                 f"function {name!r} is not allowed; allowed: {', '.join(sorted(self.funcs))}"

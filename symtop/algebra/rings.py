@@ -8,11 +8,13 @@ The phase variables are always the first six generators, in the order
 
 from __future__ import annotations
 
+import keyword
 from functools import lru_cache
 
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyElement, PolyRing
+from sympy.printing.str import StrPrinter
 
 PHASE = ("M1", "M2", "M3", "g1", "g2", "g3")
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
@@ -76,6 +78,23 @@ def to_expr(p: PolyElement) -> sp.Expr:
     return p.as_expr()
 
 
+def _safe_name(name: str) -> bool:
+    return name.isidentifier() and not keyword.iskeyword(name) and name not in vars(sp)
+
+
+class _SafeStr(StrPrinter):
+    """``sstr`` that prints a symbol whose name is also a SymPy name (gamma, beta, E, I, …)
+    as ``Symbol('gamma')``, so ``sympy.parse_expr`` reads the string back as written."""
+
+    def _print_Symbol(self, expr):
+        return expr.name if _safe_name(expr.name) else f"Symbol('{expr.name}')"
+
+
+def expr_str(e) -> str:
+    """A string that ``sympy.parse_expr`` and symtop's restricted parser both read back."""
+    return _SafeStr({"order": "none"}).doprint(e)
+
+
 def poly_str(p) -> str:
     """A string that ``sympy.parse_expr`` (and symtop's safe parser) reads back."""
-    return sp.sstr(p.as_expr() if isinstance(p, PolyElement) else p, order="none")
+    return expr_str(p.as_expr() if isinstance(p, PolyElement) else p)

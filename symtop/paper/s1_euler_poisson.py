@@ -17,7 +17,7 @@ from sympy.polys.fields import FracField
 
 from .. import numeric
 from ..algebra import certificates as cert
-from ..algebra.rings import PHASE, phase_ring, ring_for, to_poly
+from ..algebra.rings import PHASE, expr_str, phase_ring, ring_for, to_poly
 from ..brackets import LiePoisson, tensor_jacobiator
 from ..claims import Check, Claim, Formula, Witness
 from ..tops import general_top
@@ -42,14 +42,14 @@ def _field_check(diffs, summary) -> Check:
     if not bad:
         return Check(True, cert.Certificate(
             "identity", summary, tuple(names),
-            target="Tuple(" + ", ".join(sp.sstr(d) for d in diffs) + ")"))
+            target="Tuple(" + ", ".join(expr_str(d) for d in diffs) + ")"))
     return Check(False, cert.nonzero(bad[0], summary))
 
 
 # --- Def1 ⇔ Def2 + Def3 + Def4 ---------------------------------------------------------
 
 DEF1 = Formula(
-    [("I*dw_" + str(i + 1), e) for i, e in enumerate(mu * rv.cross(gv) - wv.cross(Iv.multiply_elementwise(wv)))]
+    [("Iwdot" + str(i + 1), e) for i, e in enumerate(mu * rv.cross(gv) - wv.cross(Iv.multiply_elementwise(wv)))]
     + [("dg" + str(i + 1), e) for i, e in enumerate(gv.cross(wv))]
 )
 

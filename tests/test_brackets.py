@@ -1,0 +1,107 @@
+"""The Lie–Poisson engine: properties on random polynomials (hypothesis), structure, flows."""
+
+import itertools
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from symtop.algebra.rings import phase_ring
+from symtop.brackets import LiePoisson, tensor_jacobiator
+
+R = phase_ring("kappa")
+X = R.gens[:6]
+KAPPA = R.gens[6]
+
+
+@st.composite
+def polys(draw, max_terms=4, max_deg=3):
+    p = R.zero
+    for _ in range(draw(st.integers(1, max_terms))):
+        c = draw(st.integers(-5, 5))
+        mono = R.one
+        for _ in range(draw(st.integers(0, max_deg))):
+            mono *= X[draw(st.integers(0, 5))]
+        p += c * mono
+    return p
+
+
+ENGINES = [LiePoisson(R), LiePoisson(R, KAPPA), LiePoisson(R, R(-3))]
+settings.register_profile("symtop", max_examples=40, deadline=None)
+settings.load_profile("symtop")
+
+
+@pytest.mark.parametrize("LP", ENGINES, ids=["e3", "kappa", "so31"])
+@given(f=polys(), g=polys(), h=polys(), a=st.integers(-4, 4))
+def test_bilinear_antisymmetric_leibniz(LP, f, g, h, a):
+    b = LP.bracket
+    assert b(a * f + g, h) == a * b(f, h) + b(g, h)
+    assert b(f, g) == -b(g, f)
+    assert b(f, g * h) == b(f, g) * h + g * b(f, h)
+
+
+@pytest.mark.parametrize("LP", ENGINES, ids=["e3", "kappa", "so31"])
+@given(f=polys(3, 2), g=polys(3, 2), h=polys(3, 2))
+def test_jacobi_on_random_polynomials(LP, f, g, h):
+    assert LP.jacobiator(f, g, h) == 0
+
+
+def test_structure_constants_match_def3():
+    LP = LiePoisson(R, KAPPA)
+    M1, M2, M3, g1, g2, g3 = X
+    b = LP.bracket
+    assert b(M1, M2) == -M3 and b(M2, M3) == -M1 and b(M3, M1) == -M2
+    assert b(M1, g2) == -g3 and b(M2, g1) == g3 and b(M1, g1) == 0
+    assert b(g1, g2) == -KAPPA * M3 and LiePoisson(R).bracket(g1, g2) == 0
+
+
+def test_broken_bracket_fails_jacobi():
+    """A wrong structure constant is caught by the Jacobiator (the check can fail)."""
+    M1, M2, M3, g1, g2, g3 = X
+    Pi = {(0, 1): -M3, (1, 2): -M1, (0, 2): M2, (0, 4): -g3, (0, 5): g2, (1, 3): g3,
+          (1, 5): -g1, (2, 3): -g2, (2, 4): g1}
+    assert tensor_jacobiator(Pi, X) == {}
+    bad = {**Pi, (0, 1): -2 * M3}
+    assert tensor_jacobiator(bad, X) != {}
+
+
+def test_casimirs_central_for_symbolic_kappa():
+    LP = LiePoisson(R, KAPPA)
+    for C, x in itertools.product(LP.casimirs(), X):
+        assert LP.bracket(C, x) == 0
+    # the undeformed Casimir is not central on the bundle
+    M1, M2, M3, g1, g2, g3 = X
+    assert LP.bracket(g1**2 + g2**2 + g3**2, M1) == 0
+    assert LP.bracket(g1**2 + g2**2 + g3**2, g1) != 0
+
+
+def test_vector_field_is_bracket_with_H():
+    from symtop.tops import kovalevskaya
+
+    top = kovalevskaya()
+    vf = top.vector_field()
+    for x, v in zip(top.phase, vf):
+        assert top.poisson.bracket(x, top.H) == v
+    F3 = top.integrals["F3"]
+    assert top.poisson.derivative_along(F3, vf) == top.dot(F3) == 0
+
+
+def test_flint_backend_agrees():
+    flint = pytest.importorskip("flint")
+    from symtop.tops import kovalevskaya
+
+    top = kovalevskaya()
+    ctx = flint.fmpq_mpoly_ctx.get(tuple(map(str, top.ring.symbols)), "lex")
+
+    def conv(p):
+        return ctx.from_dict({m: flint.fmpq(int(c.numerator), int(c.denominator))
+                              for m, c in p.terms()})
+
+    class FlintRing:
+        def gens(self):
+            return ctx.gens()
+
+    LP = LiePoisson(FlintRing())
+    H, F3 = conv(top.H), conv(top.integrals["F3"])
+    assert LP.bracket(H, F3).is_zero()
+    assert not LP.bracket(H, F3 + conv(top.phase[0])).is_zero()

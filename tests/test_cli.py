@@ -1,0 +1,88 @@
+"""The command line: the JSON contract, exit codes, bad input changes nothing."""
+
+import dataclasses
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy
+
+from symtop import cli, registry
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "symtop.cli", *args], capture_output=True, text=True)
+
+
+def test_verify_json_contract(capsys):
+    assert cli.main(["verify", "Def8", "sec3.HF", "Def5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data) == {"claims", "summary"}
+    for c in data["claims"]:
+        assert {"id", "label", "status", "expected", "printed", "corrected", "certificate",
+                "seconds"} <= set(c)
+        sympy.parse_expr(c["printed"])  # the contract: formulas SymPy reads
+        if c["corrected"] is not None:
+            sympy.parse_expr(c["corrected"])
+    st = {c["id"]: c["status"] for c in data["claims"]}
+    # a label selects every claim carrying it: Def5 and Def5.kappa
+    assert st == {"Def8": "verified", "sec3.HF": "misprint", "Def5": "verified",
+                  "Def5.kappa": "verified"}
+    hf = next(c for c in data["claims"] if c["id"] == "sec3.HF")
+    assert hf["certificate"]["kind"] == "nonzero"
+    assert hf["corrected_certificate"]["kind"] == "ideal"
+    assert data["summary"]["total"] == 4 and data["summary"]["as_expected"] == 4
+
+
+def test_unexpected_status_exits_1(monkeypatch, capsys):
+    c = dataclasses.replace(registry.get("Def8"), expected="fails")
+    monkeypatch.setattr(registry, "select", lambda ids: [c])
+    assert cli.main(["verify", "--no-witness"]) == 1
+    assert "UNEXPECTED Def8" in capsys.readouterr().out
+
+
+def test_unknown_id_names_close_matches():
+    p = run_cli("show", "Def9")
+    assert p.returncode == 2
+    assert "unknown claim id 'Def9'" in p.stderr and "Def8" in p.stderr
+
+
+def test_usage_error_exit_2():
+    assert run_cli("frobnicate").returncode == 2
+    assert run_cli("verify", "--nonsense").returncode == 2
+
+
+@pytest.mark.parametrize("text", ["__import__('os').system('id')", "M1.real", "q(M1)"])
+def test_bracket_rejects_code(text):
+    p = run_cli("bracket", text, "M3")
+    assert p.returncode == 2 and "error" in p.stderr
+    assert "uid=" not in p.stdout
+
+
+def test_bracket_computes(capsys):
+    assert cli.main(["bracket", "M1*g2", "M3"]) == 0
+    out = capsys.readouterr().out.strip()
+    assert sympy.expand(sympy.parse_expr(out) - sympy.parse_expr("M2*g2 - M1*g1")) == 0
+    assert cli.main(["bracket", "g1", "g2", "--kappa", "kappa"]) == 0
+    assert capsys.readouterr().out.strip() == "-M3*kappa"
+
+
+def test_latex_written_only_on_success(tmp_path, capsys):
+    out = tmp_path / "ids.tex"
+    assert cli.main(["verify", "Def5", "--no-witness", "--latex", str(out)]) == 0
+    assert "\\begin{equation*}" in out.read_text()
+    missing = tmp_path / "nodir" / "x.tex"
+    assert cli.main(["verify", "Def5", "--no-witness", "--latex", str(missing)]) == 2
+    assert not missing.exists()
+    bad = tmp_path / "bad.tex"
+    assert cli.main(["verify", "NoSuchClaim", "--latex", str(bad)]) == 2
+    assert not bad.exists()
+
+
+def test_list_and_show(capsys):
+    assert cli.main(["list"]) == 0
+    assert "Def8" in capsys.readouterr().out
+    assert cli.main(["show", "sec3.HF"]) == 0
+    out = capsys.readouterr().out
+    assert "corrected" in out and "gamma_1" in out or "g1" in out
