@@ -15,7 +15,7 @@ import sympy as sp
 
 from .claims import Witness
 
-DIGITS = 40
+DIGITS = 36
 
 
 def cross(a, b):
@@ -52,11 +52,94 @@ def euler_poisson_rhs(a: Sequence, r: Sequence, mu=1) -> Callable:
     return f
 
 
+class _Series:
+    """A lazily computed Taylor series: coefficients on demand, memoized (for polynomial ODEs)."""
+
+    __slots__ = ("fn", "c")
+
+    def __init__(self, fn):
+        self.fn, self.c = fn, []
+
+    def __getitem__(self, n):
+        while len(self.c) <= n:
+            self.c.append(self.fn(len(self.c)))
+        return self.c[n]
+
+    @staticmethod
+    def lift(v):
+        return v if isinstance(v, _Series) else _Series(lambda n, v=v: v if n == 0 else 0)
+
+    def __add__(self, o):
+        o = _Series.lift(o)
+        return _Series(lambda n: self[n] + o[n])
+
+    __radd__ = __add__
+
+    def __neg__(self):
+        return _Series(lambda n: -self[n])
+
+    def __sub__(self, o):
+        return self + (-_Series.lift(o))
+
+    def __rsub__(self, o):
+        return _Series.lift(o) + (-self)
+
+    def __mul__(self, o):
+        if not isinstance(o, _Series):
+            return _Series(lambda n: self[n] * o)
+        return _Series(lambda n: mp.fsum(self[k] * o[n - k] for k in range(n + 1)))
+
+    __rmul__ = __mul__
+
+
+def _taylor_step(rhs, y, h, order):
+    """One Taylor step of the given order for an ODE whose rhs uses only + − ×."""
+    cells = [None] * len(y)
+    ys = [_Series(lambda n, i=i: y[i] if n == 0 else cells[i][n - 1] / n) for i in range(len(y))]
+    f = rhs(0, ys)
+    for i, fi in enumerate(f):
+        cells[i] = _Series.lift(fi)
+    coeffs = [[ys[i][n] for n in range(order + 1)] for i in range(len(y))]
+    return [mp.polyval(c[::-1], h) for c in coeffs], max(abs(c[-1]) + abs(c[-2]) for c in coeffs)
+
+
+def _taylor(rhs, y0, t_end, dps, order=None):
+    order = order or max(20, dps)
+    eps = mp.mpf(10) ** (-dps - 2)
+    y, t = list(y0), mp.mpf(0)
+    t_end = mp.mpf(t_end)
+    h = t_end / 8 if t_end else mp.mpf(0)
+    while t < t_end:
+        h = min(h, t_end - t)
+        y_new, tail = _taylor_step(rhs, y, h, order)
+        # the last two coefficients bound the truncation error at this step size
+        if tail * h**order > eps and h > t_end * mp.mpf(10) ** -6:
+            h /= 2
+            continue
+        y, t = y_new, t + h
+        h *= 1.5
+    return y
+
+
 def trajectory(rhs: Callable, y0: Sequence, times: Sequence, dps: int = DIGITS) -> list[list]:
-    """States at the given times (Taylor-series integration, mpmath.odefun)."""
-    with mp.workdps(dps):
-        sol = mp.odefun(rhs, 0, [mp.mpf(v) for v in y0])
-        return [list(sol(mp.mpf(t))) for t in times]
+    """States at the given (increasing) times.
+
+    Taylor-series integration: for a polynomial right-hand side (only + − × of the
+    state) the Taylor coefficients are computed exactly by series arithmetic; other
+    right-hand sides fall back to ``mpmath.odefun`` (also a Taylor method).
+    """
+    with mp.workdps(dps + 5):
+        y = [mpf(v, dps + 5) for v in y0]
+        try:
+            out, t_prev = [], mp.mpf(0)
+            for t in times:
+                y = _taylor(rhs, y, mpf(t, dps + 5) - t_prev, dps + 3)
+                t_prev = mpf(t, dps + 5)
+                out.append(list(y))
+            return out
+        except TypeError:
+            sol = mp.odefun(rhs, 0, y)
+            return [list(sol(mpf(t, dps + 5))) for t in times]
 
 
 def random_state(rng: random.Random, unit_gamma: bool = True, dps: int = DIGITS) -> list:

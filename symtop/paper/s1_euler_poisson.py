@@ -279,6 +279,35 @@ def witness_casimir_trajectory(f: Formula) -> Witness:
                                      t_end=mp.mpf(1) / 2, steps=1, what="F1 + 3 F2")
 
 
+def witness_any_H(f: Formula) -> Witness:
+    """{F, H} from Def3 with numerical gradients of F and of a random cubic H, at random states."""
+    rng = random.Random(13)
+    eps = {(0, 1, 2): 1, (1, 2, 0): 1, (2, 0, 1): 1, (1, 0, 2): -1, (2, 1, 0): -1, (0, 2, 1): -1}
+    fs = [numeric.mp_function(f[k], list(PHASE)) for k in f]
+    with mp.workdps(numeric.DIGITS):
+        coeffs = [[mp.mpf(rng.randint(-5, 5)) / 3 for _ in range(6)] for _ in range(6)]
+
+        def H(*y):
+            return sum(coeffs[i][j] * y[i] * y[j] ** 2 for i in range(6) for j in range(6))
+
+        def grad(fn, y):
+            return [mp.diff(lambda s, i=i: fn(*(y[:i] + [s] + y[i + 1:])), y[i]) for i in range(6)]
+
+        worst = mp.mpf(0)
+        for _ in range(3):
+            y = numeric.random_state(rng, unit_gamma=False)
+            dH = grad(H, y)
+            for F in fs:
+                dF = grad(F, y)
+                b = 0
+                for (i, j, k), s in eps.items():
+                    b += -s * y[k] * dF[i] * dH[j] - s * y[3 + k] * (dF[i] * dH[3 + j] - dF[3 + j] * dH[i])
+                worst = max(worst, abs(b))
+        tol = mp.mpf(10) ** (-(numeric.DIGITS - 10))
+        return Witness("random points", numeric.DIGITS, mp.nstr(worst, 5), mp.nstr(tol, 3),
+                       bool(worst <= tol), "{F, H} for a random cubic H, numerical gradients, 3 states")
+
+
 _CONV = ("A = I^-1 = diag(a1, a2, a3) symbolic", "r, mu symbolic", "omega = A M")
 
 CLAIMS = [
@@ -338,7 +367,7 @@ CLAIMS = [
         title="F1, F2 are integrals for any Hamiltonian",
         printed_latex=r"\text{Functions $F_1$ and $F_2$ are integrals of equations (Def6) for any "
                       r"Hamiltonian function $H$.}",
-        printed=DEF5, decide=decide_integrals_any_H, witness=witness_casimir_trajectory,
+        printed=DEF5, decide=decide_integrals_any_H, witness=witness_any_H,
         statement="dF/dt = {F, H} = 0 for F = F1, F2 and an arbitrary H (symbolic partials).",
         method="identity, linear in the partials of H"),
 ]
