@@ -36,6 +36,12 @@ EULER = Formula(H=(a1 * M1**2 + a2 * M2**2 + a3 * M3**2) / 2, F=M1**2 + M2**2 + 
 LAGRANGE = Formula(H=(a1 * (M1**2 + M2**2) + a3 * M3**2) / 2 - mu * r3 * g3, F=M3)
 DEF8 = Formula(H=(M1**2 + M2**2 + 2 * M3**2) / 2 - x * g1,
                F=((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2)
+# Not printed in the paper: found by symtop with an ansatz F3 + κ·G, G of weight ≤ 4
+# (M of weight 1, γ of weight 2, coefficients in Q[x]), solved exactly; this is the particular
+# solution with the free coefficients (H, Casimirs) set to 0.
+DEF8_BUNDLE = Formula(H=(M1**2 + M2**2 + 2 * M3**2) / 2 - x * g1,
+                      F=((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2
+                      + kappa * x**2 * (M1**2 + M3**2))
 GC_PRINTED = Formula(H=(M1**2 + M2**2 + 4 * M3**2) / 2 - x * gamma,
                      F=M3 * (M1**2 + M2**2) + x * M1 * g3)
 GC_CORRECTED = GC_PRINTED.replace(H=(M1**2 + M2**2 + 4 * M3**2) / 2 - x * g1)
@@ -51,6 +57,11 @@ def _perturb_F(f: Formula) -> Formula:
 
 def decide_commute(f: Formula):
     return commutes(f["H"], f["F"], "{F, H} computed by the e(3) bracket engine is the zero polynomial.")
+
+
+def decide_commute_bundle(f: Formula):
+    return commutes(f["H"], f["F"], "{F, H} on the κ-bundle ({γi, γj} = −κ εijk Mk, κ symbolic) is the "
+                    "zero polynomial.", kappa=True)
 
 
 def decide_gc(f: Formula):
@@ -87,6 +98,17 @@ CLAIMS = [
                                         what="F3 (x = 4/3)"),
         statement="{H, F3} = 0 for symbolic x (r = (x, 0, 0), μ = 1).",
         conventions=("x symbolic", "mu = 1", "r = (x, 0, 0)"), method="identity"),
+    Claim(
+        id="sec2.1.bundle-integral", label=None, section="2.1",
+        title="Kovalevskaya's integral on the bundle e(3), so(4), so(3,1)",
+        printed_latex=r"\text{In paper [BorMam Rhd] we present the generalized Kovalevskaya variables for the "
+                      r"similar integrable case on the bundle of brackets containing algebras $e(3),\,so(4),\,so(3,\,1)$.}",
+        printed=DEF8_BUNDLE, decide=decide_commute_bundle, perturb=_perturb_F,
+        statement="The Kovalevskaya top stays integrable on the bracket bundle: F3 + κx²(M1² + M3²) commutes "
+                  "with H for symbolic κ and x. The formula is derived by symtop (ansatz F3 + κG solved "
+                  "exactly), not printed in the paper; κ = 0 gives Def8.",
+        conventions=("x, kappa symbolic", "mu = 1", "derived formula, not a transcription"),
+        method="identity on the κ-bundle", tags=("derived",)),
     Claim(
         id="sec3.HF", label=None, section="3", title="Goryachev–Chaplygin H and F",
         printed_latex=r"H=\frac12(M_1^2+M_2^2+4M_3^2)-x\gamma,\quad F=M_3(M_1^2+M_2^2)+xM_1\gamma_3",
