@@ -1,0 +1,472 @@
+"""The verification report: the paper back as checked mathematics.
+
+:func:`build` turns claims and their results into one plain, JSON-ready value
+(a dict): the sections of the paper (numbers and titles read from the seed),
+for each claim the printed formula, its transcription, the status, the
+corrected formula, what the certificate shows, the numeric witness and the
+time; the misprint table (generated from the results, never by hand: a row
+exists exactly when a claim's computed status is ``misprint``); and the
+coverage table of :mod:`symtop.coverage`.
+
+:func:`to_markdown`, :func:`to_latex` and :func:`to_json` render the same
+value.  Nothing here prints.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import platform
+import re
+import time
+from collections.abc import Sequence
+
+import mpmath
+import sympy as sp
+
+from . import latex as L
+from .algebra.certificates import Certificate
+from .claims import Claim, Formula, Result
+from .coverage import Coverage, headings, seed_text
+
+TITLE = ("A. V. Borisov, I. S. Mamaev, Euler--Poisson equations and integrable cases "
+         "(Regul. Chaotic Dyn. 6(3), 2001): the checked paper")
+TITLE_MD = TITLE.replace("--", "–")
+STATUS_MARK = {True: "as expected", False: "UNEXPECTED"}
+_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|\d+|\*\*|\S")
+
+
+# --- pieces ----------------------------------------------------------------------------------
+
+def smallest_change(printed: str, corrected: str, context: int = 2) -> list[str]:
+    """The token-level differences between two SymPy strings: ``'…ctx [old → new] ctx…'``."""
+    a, b = _TOKEN.findall(printed), _TOKEN.findall(corrected)
+    out = []
+    sm = difflib.SequenceMatcher(None, a, b, autojunk=False)
+    for op, i1, i2, j1, j2 in sm.get_opcodes():
+        if op == "equal":
+            continue
+        pre = "".join(a[max(0, i1 - context):i1])
+        post = "".join(a[i2:i2 + context])
+        old, new = "".join(a[i1:i2]) or "∅", "".join(b[j1:j2]) or "∅"
+        out.append(f"{pre}[{old} → {new}]{post}")
+    return out
+
+
+def formula_changes(printed: Formula, corrected: Formula) -> list[dict]:
+    """Per key of the transcription: what changed from the printed to the corrected formula."""
+    rows = []
+    keys = list(printed) + [k for k in corrected if k not in printed]
+    for k in keys:
+        p = sp.sstr(printed[k]) if k in printed else None
+        c = sp.sstr(corrected[k]) if k in corrected else None
+        if p == c:
+            continue
+        rows.append(dict(key=k, printed=p, corrected=c,
+                         diff=smallest_change(p or "", c or "") if p and c else
+                         [f"[{p or '∅'} → {c or '∅'}]"]))
+    return rows
+
+
+def describe_certificate(c: Certificate | None, recheck: bool = True) -> dict | None:
+    """What a certificate shows, in words, plus an independent re-check of it."""
+    if c is None:
+        return None
+    ring = f"Q[{', '.join(c.variables)}]" if c.variables else "Q"
+    if c.kind == "identity":
+        shows = f"the decisive polynomial expands to 0 in {ring}"
+    elif c.kind == "ideal":
+        n = len(c.generators)
+        mem = "ideal membership" if c.power == 1 else f"radical membership (power {c.power})"
+        shows = (f"{mem}: target{'^' + str(c.power) if c.power != 1 else ''} = "
+                 f"Σ cofactor_i · generator_i over {n} generator{'s' * (n != 1)} in {ring}")
+    elif c.kind == "nonzero":
+        shows = f"the decisive polynomial is not zero in {ring}"
+        if c.point:
+            shows += " (nonzero at " + ", ".join(f"{k} = {v}" for k, v in c.point) + ")"
+    else:
+        shows = "no exact decision"
+    d = dict(kind=c.kind, summary=c.summary, shows=shows, power=c.power,
+             generators=len(c.generators), residue=c.residue if c.kind == "nonzero" else None,
+             extra=dict(c.extra), rechecked=None, recheck_seconds=None)
+    if recheck and c.kind in ("identity", "ideal", "nonzero"):
+        t0 = time.perf_counter()
+        try:
+            d["rechecked"] = bool(c.recheck())
+        except Exception as exc:  # reported, never hidden
+            d["rechecked"] = False
+            d["recheck_error"] = f"{type(exc).__name__}: {exc}"
+        d["recheck_seconds"] = round(time.perf_counter() - t0, 4)
+    return d
+
+
+def _safe_latex(f: Formula | None) -> str | None:
+    if f is None:
+        return None
+    try:
+        return L.formula(f)
+    except Exception as exc:  # a printing failure must not lose the report
+        return r"\text{[not printable: " + L.text(type(exc).__name__) + "]}"
+
+
+def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -> dict:
+    """Everything the report says about one claim (JSON-ready)."""
+    cert = r.check.certificate if r.check else None
+    ccert = r.corrected_check.certificate if r.corrected_check else None
+    w = r.witness.to_dict() if r.witness else None
+    return dict(
+        id=c.id, label=c.label, section=c.section, title=c.title, statement=c.statement,
+        conventions=list(c.conventions), hypotheses=list(c.hypotheses), method=c.method,
+        printed_latex=c.printed_latex, printed=r.printed, printed_tex=_safe_latex(c.printed),
+        corrected=r.corrected, corrected_tex=_safe_latex(c.corrected),
+        correction_note=c.correction_note,
+        changes=formula_changes(c.printed, c.corrected) if c.corrected is not None else [],
+        status=r.status, expected=r.expected, ok=r.ok,
+        certificate=describe_certificate(cert, recheck),
+        corrected_certificate=describe_certificate(ccert, recheck),
+        witness=w, seconds=round(r.seconds, 3) if times else None, error=r.error)
+
+
+def misprint_rows(entries: Sequence[dict]) -> list[dict]:
+    """The misprint table: one row per claim whose *computed* status is ``misprint``."""
+    rows = []
+    for e in entries:
+        if e["status"] != "misprint":
+            continue
+        rows.append(dict(label=e["label"], claim=e["id"], section=e["section"],
+                         printed_latex=e["printed_latex"], printed=e["printed"],
+                         corrected=e["corrected"], printed_tex=e["printed_tex"],
+                         corrected_tex=e["corrected_tex"], changes=e["changes"],
+                         note=e["correction_note"],
+                         proof=(e["corrected_certificate"] or {}).get("shows"),
+                         refutation=(e["certificate"] or {}).get("shows")))
+    return rows
+
+
+def _sec_key(s: str) -> tuple:
+    return tuple(int(p) if p.isdigit() else 99 for p in s.split("."))
+
+
+def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage | None = None,
+          recheck: bool = True, times: bool = True) -> dict:
+    """The report as one JSON-ready value (see the module docstring)."""
+    by_id = {r.id: r for r in results}
+    entries = [claim_entry(c, by_id[c.id], recheck, times) for c in claims if c.id in by_id]
+    try:
+        heads = [(h.number, " ".join(h.title.replace("\\f", "--").split())) for h in headings(seed_text())]
+    except FileNotFoundError:
+        heads = []
+    known = {n for n, _ in heads}
+    sections = [dict(number=n, title=t, claims=[e for e in entries if e["section"] == n])
+                for n, t in heads]
+    other = sorted({e["section"] for e in entries if e["section"] not in known}, key=_sec_key)
+    for n in other:
+        sections.append(dict(number=n, title=f"Section {n}",
+                             claims=[e for e in entries if e["section"] == n]))
+    statuses = sorted({e["status"] for e in entries})
+    summary = dict(total=len(entries), as_expected=sum(e["ok"] for e in entries),
+                   by_status={s: sum(e["status"] == s for e in entries) for s in statuses},
+                   unexpected=[e["id"] for e in entries if not e["ok"]],
+                   seconds=round(sum(by_id[e["id"]].seconds for e in entries), 3) if times else None)
+    summary["all_as_expected"] = summary["as_expected"] == summary["total"]
+    try:
+        from importlib.metadata import version
+        symtop_version = version("symtop")
+    except Exception:  # not installed: running from a clone
+        symtop_version = "unknown"
+    return dict(
+        title=TITLE_MD, generator=dict(symtop=symtop_version, sympy=sp.__version__,
+                                       mpmath=mpmath.__version__, python=platform.python_version()),
+        summary=summary, sections=sections, misprints=misprint_rows(entries),
+        coverage=coverage.to_dict() if coverage is not None else None)
+
+
+def to_json(report: dict) -> str:
+    return json.dumps(report, indent=1, ensure_ascii=False) + "\n"
+
+
+# --- Markdown ---------------------------------------------------------------------------------
+
+def _md_inline(s: str) -> str:
+    return s.replace("|", "\\|").replace("\n", " ")
+
+
+def _md_code(s: str) -> str:
+    s = s.replace("\n", " ")
+    ticks = "``" if "`" in s else "`"
+    return f"{ticks}{s}{ticks}" if ticks == "`" else f"`` {s} ``"
+
+
+def _md_tex(tex: str | None) -> str:
+    """A transcription (``gather*``) for Markdown/MathJax: ``$$ … $$``."""
+    if not tex:
+        return ""
+    inner = tex.replace("\\begin{gather*}\n", "").replace("\n\\end{gather*}", "")
+    inner = inner.replace(" \\\\\n", r",\quad ")
+    return "$$" + inner + "$$"
+
+
+def _md_cert(title: str, d: dict | None) -> list[str]:
+    if not d:
+        return []
+    re_ = {True: " Re-checked independently: yes.", False: " Re-check: **FAILED**.", None: ""}
+    lines = [f"- **{title}** ({d['kind']}): {_md_inline(d['summary'])} — *{_md_inline(d['shows'])}*."
+             + re_[d["rechecked"]]]
+    if d.get("residue") and d["residue"] != "0":
+        r = d["residue"]
+        lines.append(f"  Residue: {_md_code(r[:300] + ('…' if len(r) > 300 else ''))}")
+    return lines
+
+
+def _md_witness(w: dict | None) -> str:
+    if not w:
+        return "- **Witness:** none."
+    ok = "agrees" if w["agrees"] else "**DISAGREES**"
+    return (f"- **Witness** ({_md_inline(w['method'])}, {w['digits']} digits): max residual "
+            f"{w['max_residual']} ≤ tolerance {w['tolerance']}: {ok}"
+            + (f". {_md_inline(w['detail'])}" if w.get("detail") else "") + ".")
+
+
+def _md_claim(e: dict) -> list[str]:
+    mark = "✓" if e["ok"] else "✗ UNEXPECTED"
+    lab = f"({e['label']})" if e["label"] else "unlabelled"
+    t = f" · {e['seconds']:.3f} s" if e["seconds"] is not None else ""
+    out = [f"#### `{e['id']}` — {_md_inline(e['title'])}", "",
+           f"- **{lab}** · status **{e['status']}** (expected {e['expected']}) {mark}{t}"]
+    if e["statement"]:
+        out.append(f"- **Statement.** {_md_inline(e['statement'])}")
+    out.append(f"- **Printed** (seed): {_md_code(e['printed_latex'])}")
+    out.append(f"- **Transcription:** {_md_tex(e['printed_tex'])}")
+    if e["corrected"] is not None:
+        out.append(f"- **Corrected:** {_md_tex(e['corrected_tex'])}")
+        if e["correction_note"]:
+            out.append(f"- **Change** (printed text): {_md_inline(e['correction_note'])}")
+        for ch in e["changes"]:
+            out.append(f"- **Change** (computed, `{ch['key']}`): "
+                       + "; ".join(_md_code(d) for d in ch["diff"]))
+    for k in ("conventions", "hypotheses"):
+        if e[k]:
+            out.append(f"- **{k.capitalize()}:** " + "; ".join(_md_inline(v) for v in e[k]))
+    out.append(f"- **Method:** {_md_inline(e['method'])}")
+    if e["status"] == "misprint":
+        out += _md_cert("Printed formula refuted", e["certificate"])
+        out += _md_cert("Corrected formula proved", e["corrected_certificate"])
+    else:
+        out += _md_cert("Certificate", e["certificate"])
+    out.append(_md_witness(e["witness"]))
+    if e["error"]:
+        out.append(f"- **Error:** {_md_code(e['error'].splitlines()[0])}")
+    return out + [""]
+
+
+def to_markdown(report: dict) -> str:
+    s = report["summary"]
+    g = report["generator"]
+    out = [f"# {report['title']}", "",
+           f"Generated by symtop {g['symtop']} (SymPy {g['sympy']}, mpmath {g['mpmath']}, "
+           f"Python {g['python']}).", "", "## Summary", "",
+           f"{s['as_expected']}/{s['total']} claims have their expected status"
+           + (f"; total time {s['seconds']:.2f} s." if s["seconds"] is not None else "."), "",
+           "| status | claims |", "|---|---|"]
+    out += [f"| {k} | {v} |" for k, v in s["by_status"].items()]
+    if s["unexpected"]:
+        out += ["", "**Unexpected status:** " + ", ".join(f"`{i}`" for i in s["unexpected"])]
+    out += ["", "## Misprints", ""]
+    if report["misprints"]:
+        out += ["| label | printed | corrected | smallest change | proved by |", "|---|---|---|---|---|"]
+        for m in report["misprints"]:
+            ch = "; ".join(d for c in m["changes"] for d in c["diff"])
+            note = f"{m['note']} (computed: {ch})" if m["note"] else ch
+            out.append(f"| {m['label'] or '—'} | {_md_code(m['printed'])} | {_md_code(m['corrected'])} "
+                       f"| {_md_inline(note)} | `{m['claim']}` |")
+    else:
+        out.append("No claim has the status misprint.")
+    out.append("")
+    shown = _shown_sections(report["sections"])
+    for sec in report["sections"]:
+        if sec["number"] not in shown:
+            continue
+        hashes = "##" if "." not in sec["number"] else "###"
+        out += [f"{hashes} {sec['number']} {sec['title'].replace('--', '–')}", ""]
+        for e in sec["claims"]:
+            out += _md_claim(e)
+    cov = report.get("coverage")
+    if cov:
+        out += ["## Coverage of the seed", "",
+                "| formula | kind | section | line | claims / reason |", "|---|---|---|---|---|"]
+        for e in cov["entries"]:
+            if e["kind"] in ("figure", "section"):
+                continue
+            what = (", ".join(f"`{c}`" for c in e["claims"]) if e["claims"] else
+                    (e["reason"] + (" (via " + ", ".join(f"`{v}`" for v in e["via"]) + ")"
+                                    if e["via"] else "")) if e["reason"] else "**no claim yet**")
+            out.append(f"| {_md_code(e['key'])} | {e['kind']} | {e['section']} | {e['line'] or ''} "
+                       f"| {_md_inline(what)} |")
+        figs = [e["key"] for e in cov["entries"] if e["kind"] == "figure"]
+        secs = [e["key"] for e in cov["entries"] if e["kind"] == "section"]
+        out += ["", f"Not checkable: figure captions ({', '.join(figs)}); section labels "
+                    f"({', '.join(secs)})."]
+        if cov["missing"]:
+            out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
+        for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
+            if cov.get(k):
+                out += ["", f"**{title}:**", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
+    return "\n".join(out).rstrip() + "\n"
+
+
+# --- LaTeX ------------------------------------------------------------------------------------
+
+def _tex_time(sec: float | None) -> str:
+    return "" if sec is None else f"\\quad\\textbf{{Time:}} {sec:.3f}\\,s"
+
+
+def _tex_cert(title: str, d: dict | None) -> list[str]:
+    if not d:
+        return []
+    re_ = {True: " Re-checked independently: yes.", False: r" Re-check: \textbf{failed}.", None: ""}
+    out = [f"\\item[{title}] ({L.text(d['kind'])}) {L.text(d['summary'])} \\emph{{{L.text(d['shows'])}}}."
+           + re_[d["rechecked"]]]
+    if d.get("residue") and d["residue"] != "0":
+        out.append(r"Residue: " + L.tt(d["residue"], limit=400))
+    return out
+
+
+def _tex_claim(e: dict) -> list[str]:
+    mark = "as expected" if e["ok"] else r"\textbf{UNEXPECTED}"
+    lab = f"label \\texttt{{{L.text(e['label'])}}}" if e["label"] else "unlabelled"
+    out = [f"\\subsubsection*{{\\texttt{{{L.text(e['id'])}}} --- {L.text(e['title'])}}}",
+           f"\\noindent {lab}\\quad\\textbf{{Status:}} {L.text(e['status'])} (expected "
+           f"{L.text(e['expected'])}, {mark}){_tex_time(e['seconds'])}", ""]
+    if e["statement"]:
+        out += [r"\noindent\textbf{Statement.} " + L.text(e["statement"]), ""]
+    out += [r"\noindent\textbf{Printed} (the seed's \LaTeX):", L.printed(e["printed_latex"]),
+            r"\noindent\textbf{Transcription} (SymPy):", e["printed_tex"] or ""]
+    if e["corrected"] is not None:
+        out += [r"\noindent\textbf{Corrected:}", e["corrected_tex"] or ""]
+        if e["correction_note"]:
+            out += [r"\noindent\textbf{Change} (printed text): " + L.text(e["correction_note"]), ""]
+        for ch in e["changes"]:
+            out += [r"\noindent\textbf{Change} (computed, " + L.tt(ch["key"]) + "): "
+                    + "; ".join(L.tt(d, limit=300) for d in ch["diff"]), ""]
+    out.append(r"\begin{description}")
+    for k in ("conventions", "hypotheses"):
+        if e[k]:
+            out.append(f"\\item[{k.capitalize()}] " + "; ".join(L.text(v) for v in e[k]))
+    out.append(r"\item[Method] " + L.text(e["method"]))
+    if e["status"] == "misprint":
+        out += _tex_cert("Printed formula refuted", e["certificate"])
+        out += _tex_cert("Corrected formula proved", e["corrected_certificate"])
+    else:
+        out += _tex_cert("Certificate", e["certificate"])
+    w = e["witness"]
+    if w:
+        ok = "agrees" if w["agrees"] else r"\textbf{disagrees}"
+        out.append(f"\\item[Witness] {L.text(w['method'])}, {w['digits']} digits: max residual "
+                   f"{L.text(w['max_residual'])} (tolerance {L.text(w['tolerance'])}), {ok}."
+                   + (" " + L.text(w["detail"]) + "." if w.get("detail") else ""))
+    else:
+        out.append(r"\item[Witness] none.")
+    if e["error"]:
+        out.append(r"\item[Error] " + L.tt(e["error"].splitlines()[0], limit=300))
+    out.append(r"\end{description}")
+    return out + [""]
+
+
+def _tex_misprints(rows: list[dict]) -> list[str]:
+    out = [r"\section*{Misprints}", r"\addcontentsline{toc}{section}{Misprints}"]
+    if not rows:
+        return out + ["No claim has the status misprint.", ""]
+    out += ["Generated from the results: a row exists exactly when the printed formula is refuted "
+            "exactly and the corrected one is proved.  The change is given as the claim states it "
+            "(in the seed's \\LaTeX) and as computed from the two transcriptions.", "",
+            r"{\small\begin{longtable}{>{\raggedright}p{0.08\linewidth}>{\raggedright}p{0.22\linewidth}"
+            r">{\raggedright}p{0.22\linewidth}>{\raggedright}p{0.28\linewidth}"
+            r">{\raggedright\arraybackslash}p{0.1\linewidth}}",
+            r"label & printed & corrected & smallest change & claim \\ \hline\endhead"]
+    for m in rows:
+        ch = "; ".join(L.tt(d, limit=200) for c in m["changes"] for d in c["diff"])
+        note = (L.tt(m["note"]) + ("; computed: " if ch else "")) if m["note"] else ""
+        out.append(f"{L.text(m['label'] or '--')} & {L.tt(m['printed_latex'], limit=300)} & "
+                   f"{L.tt(m['corrected'] or '', limit=300)} & {note}{ch} & "
+                   f"\\texttt{{{L.text(m['claim'])}}} \\\\")
+    out += [r"\end{longtable}}", ""]
+    return out
+
+
+def _tex_coverage(cov: dict) -> list[str]:
+    out = [r"\section*{Coverage of the seed}", r"\addcontentsline{toc}{section}{Coverage of the seed}",
+           "Every labelled equation and every unlabelled display of the seed, and the claims that "
+           "check it (derived from the registry and the seed).", "",
+           r"\begin{longtable}{>{\raggedright}p{0.2\linewidth}p{0.1\linewidth}p{0.08\linewidth}"
+           r">{\raggedright\arraybackslash}p{0.52\linewidth}}",
+           r"formula & kind & section & claims / reason \\ \hline\endhead"]
+    for e in cov["entries"]:
+        if e["kind"] in ("figure", "section"):
+            continue
+        what = (", ".join(r"\texttt{" + L.text(c) + "}" for c in e["claims"]) if e["claims"] else
+                L.text(e["reason"]) + (" (via " + ", ".join(r"\texttt{" + L.text(v) + "}"
+                                                            for v in e["via"]) + ")" if e["via"] else "")
+                if e["reason"] else r"\textbf{no claim yet}")
+        out.append(f"\\texttt{{{L.text(e['key'])}}} & {e['kind']} & {L.text(e['section'])} & {what} \\\\")
+    out += [r"\end{longtable}", ""]
+    figs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "figure"]
+    secs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "section"]
+    out += [f"Not checkable: figure captions ({', '.join(figs)}); section labels ({', '.join(secs)}).",
+            ""]
+    for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
+        if cov.get(k):
+            out += [r"\paragraph{" + title + r".}", r"\begin{itemize}"]
+            out += [r"\item " + L.text(p) for p in cov[k]]
+            out += [r"\end{itemize}", ""]
+    return out
+
+
+def to_latex(report: dict, seed: str | None = None) -> str:
+    """A standalone amsmath document, section by section like the paper."""
+    entries = [e for sec in report["sections"] for e in sec["claims"]]
+    formulas = [e["printed_latex"] for e in entries]
+    s = report["summary"]
+    g = report["generator"]
+    out = [L.preamble(L.text(report["title"]), formulas, seed=seed), r"\begin{document}", r"\maketitle",
+           f"\\noindent Generated by symtop {L.text(g['symtop'])} (SymPy {L.text(g['sympy'])}, "
+           f"mpmath {L.text(g['mpmath'])}, Python {L.text(g['python'])}).", "",
+           r"\section*{Summary}", r"\addcontentsline{toc}{section}{Summary}",
+           f"{s['as_expected']} of {s['total']} claims have their expected status"
+           + (f"; total time {s['seconds']:.2f}\\,s." if s["seconds"] is not None else "."), "",
+           r"\begin{tabular}{lr}", r"status & claims \\ \hline"]
+    out += [f"{L.text(k)} & {v} \\\\" for k, v in s["by_status"].items()]
+    out += [r"\end{tabular}", ""]
+    if s["unexpected"]:
+        out += [r"\noindent\textbf{Unexpected status:} "
+                + ", ".join(r"\texttt{" + L.text(i) + "}" for i in s["unexpected"]), ""]
+    out += [r"\tableofcontents", ""]
+    out += _tex_misprints(report["misprints"])
+    shown = _shown_sections(report["sections"])
+    for sec in report["sections"]:
+        if sec["number"] not in shown:
+            continue
+        cmd = "section" if "." not in sec["number"] else "subsection"
+        out += [f"\\{cmd}*{{{L.text(sec['number'])}\\quad {_title_tex(sec['title'])}}}",
+                f"\\addcontentsline{{toc}}{{{cmd}}}{{{L.text(sec['number'])} {_title_tex(sec['title'])}}}",
+                ""]
+        for e in sec["claims"]:
+            out += _tex_claim(e)
+    if report.get("coverage"):
+        out += _tex_coverage(report["coverage"])
+    out.append(r"\end{document}")
+    return "\n".join(out) + "\n"
+
+
+def _shown_sections(sections: list[dict]) -> set[str]:
+    """Sections with claims, and the parents of subsections with claims."""
+    out = {s["number"] for s in sections if s["claims"]}
+    return out | {n.split(".")[0] for n in out}
+
+
+def _title_tex(t: str) -> str:
+    # titles come from the seed: keep its dashes, escape everything else
+    return "--".join(L.text(p) for p in t.split("--"))
+
+
+__all__ = ["build", "claim_entry", "describe_certificate", "formula_changes", "misprint_rows",
+           "smallest_change", "to_json", "to_latex", "to_markdown"]
