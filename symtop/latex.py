@@ -186,7 +186,9 @@ def preamble(title: str, formulas: Iterable[str] = (), seed: str | None = None) 
         lines.append(" ".join(lets[i:i + 4]))
     lines.append("% macros of the journal class used by the seed")
     lines.append(CLASS_MACROS.strip())
-    used = macros_used(formulas)
+    defined = set(re.findall(r"\\def\\([A-Za-z]+)", CLASS_MACROS))
+    defined |= {ln.split("=")[0][5:] for ln in lets}
+    used = [n for n in macros_used(formulas) if n not in defined]
     if used:
         lines.append("% any other macro of a printed formula: shown by name if undefined")
         lines += [f"\\providecommand{{\\{n}}}{{\\ensuremath{{\\mathrm{{{n}}}}}}}" for n in used]

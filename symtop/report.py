@@ -39,17 +39,28 @@ _TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|\d+|\*\*|\S")
 # --- pieces ----------------------------------------------------------------------------------
 
 def smallest_change(printed: str, corrected: str, context: int = 2) -> list[str]:
-    """The token-level differences between two SymPy strings: ``'…ctx [old → new] ctx…'``."""
-    a, b = _TOKEN.findall(printed), _TOKEN.findall(corrected)
+    """The token-level differences of two SymPy strings, each with a little context:
+    ``'x*[gamma → g1]'`` (replaced), ``'a**2 - [+ 2*]a*b'`` (inserted), ``'[− 2*]a'`` (deleted)."""
+    ta = [(m.group(), m.start(), m.end()) for m in _TOKEN.finditer(printed)]
+    tb = [(m.group(), m.start(), m.end()) for m in _TOKEN.finditer(corrected)]
     out = []
-    sm = difflib.SequenceMatcher(None, a, b, autojunk=False)
+    sm = difflib.SequenceMatcher(None, [t[0] for t in ta], [t[0] for t in tb], autojunk=False)
     for op, i1, i2, j1, j2 in sm.get_opcodes():
         if op == "equal":
             continue
-        pre = "".join(a[max(0, i1 - context):i1])
-        post = "".join(a[i2:i2 + context])
-        old, new = "".join(a[i1:i2]) or "∅", "".join(b[j1:j2]) or "∅"
-        out.append(f"{pre}[{old} → {new}]{post}")
+        at = ta[i1][1] if i1 < len(ta) else len(printed)
+        end = ta[i2 - 1][2] if i2 > i1 else at
+        lo = at
+        for _ in range(context):  # a few words of context on each side
+            lo = max(0, printed.rfind(" ", 0, max(0, lo - 1)))
+        hi = end
+        for _ in range(context):
+            k = printed.find(" ", hi + 1)
+            hi = len(printed) if k < 0 else k
+        old = printed[ta[i1][1]:ta[i2 - 1][2]] if i2 > i1 else ""
+        new = corrected[tb[j1][1]:tb[j2 - 1][2]] if j2 > j1 else ""
+        mid = f"[{old} → {new}]" if old and new else (f"[+ {new}]" if new else f"[− {old}]")
+        out.append((printed[lo:at] + mid + printed[end:hi]).strip())
     return out
 
 
@@ -153,7 +164,8 @@ def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage
     by_id = {r.id: r for r in results}
     entries = [claim_entry(c, by_id[c.id], recheck, times) for c in claims if c.id in by_id]
     try:
-        heads = [(h.number, " ".join(h.title.replace("\\f", "--").split())) for h in headings(seed_text())]
+        heads = [(h.number, " ".join(re.sub(r"\\f\s*", "--", h.title).split()))
+                 for h in headings(seed_text())]
     except FileNotFoundError:
         heads = []
     known = {n for n, _ in heads}

@@ -1,0 +1,87 @@
+"""Shared walk-through for the proof scripts: one section of the paper, claim by claim.
+
+Each claim is printed as its statement, the formula as printed in the seed (LaTeX), its
+transcription (SymPy's LaTeX), the corrected formula where there is one, and then the result of
+running it now: the status, what the certificate shows, the numeric witness and the time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import textwrap
+from pathlib import Path
+
+try:
+    import symtop  # noqa: F401
+except ImportError:  # running from a clone without installation
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from symtop import registry, report  # noqa: E402
+from symtop import latex as L  # noqa: E402
+from symtop.claims import run  # noqa: E402
+from symtop.coverage import headings, seed_text  # noqa: E402
+
+
+def _wrap(s: str, indent: str = "    ") -> str:
+    return textwrap.fill(s, 100, initial_indent=indent, subsequent_indent=indent)
+
+
+def _in(section: str, prefix: str) -> bool:
+    return section == prefix or section.startswith(prefix + ".")
+
+
+def main(prefix: str, argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=f"Section {prefix} of Borisov & Mamaev (2001), checked.")
+    p.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
+    p.add_argument("--only", metavar="SUBSECTION", help="one subsection, e.g. 2.2")
+    args = p.parse_args(argv)
+    want = args.only or prefix
+    titles = {h.number: " ".join(re.sub(r"\\f\s*", "–", h.title).split())
+              for h in headings(seed_text())}
+    claims = [c for c in registry.all_claims() if _in(c.section, want)]
+    print(f"Section {want}: {titles.get(want, '')} — {len(claims)} claims\n")
+    bad, current = [], None
+    for i, c in enumerate(claims, 1):
+        if c.section != current:
+            current = c.section
+            print(f"== {current} {titles.get(current, '')}\n")
+        r = run(c, with_witness=not args.no_witness)
+        e = report.claim_entry(c, r)
+        lab = f"({c.label})" if c.label else "(unlabelled)"
+        print(f"[{i}] {c.id} {lab} — {c.title}")
+        if c.statement:
+            print(_wrap("Claim: " + c.statement))
+        print("    Printed (seed LaTeX):")
+        print(_wrap(c.printed_latex, "      "))
+        print("    Transcription (SymPy LaTeX):")
+        print(_wrap(L.formula(c.printed).replace("\n", " "), "      "))
+        if c.corrected is not None:
+            print("    Corrected (SymPy LaTeX):")
+            print(_wrap(L.formula(c.corrected).replace("\n", " "), "      "))
+            if c.correction_note:
+                print(_wrap("Change: " + c.correction_note, "      "))
+        for k in ("conventions", "hypotheses"):
+            if getattr(c, k):
+                print(_wrap(f"{k.capitalize()}: " + "; ".join(getattr(c, k))))
+        print(_wrap("Method: " + c.method))
+        mark = "as expected" if r.ok else f"UNEXPECTED (expected {r.expected})"
+        print(f"    Result: {r.status} — {mark} — {r.seconds:.3f} s")
+        for key, title in (("certificate", "Certificate"), ("corrected_certificate", "Corrected")):
+            d = e[key]
+            if d:
+                re_ = {True: " Re-checked: yes.", False: " Re-check FAILED.", None: ""}[d["rechecked"]]
+                print(_wrap(f"{title} ({d['kind']}): {d['summary']} [{d['shows']}]{re_}"))
+        if r.witness:
+            w = r.witness
+            print(_wrap(f"Witness ({w.method}, {w.digits} digits): max residual {w.max_residual}, "
+                        f"tolerance {w.tolerance}, {'agrees' if w.agrees else 'DISAGREES'}."))
+        if r.error:
+            print(_wrap("Error: " + r.error.splitlines()[0]))
+        print()
+        if not r.ok:
+            bad.append(c.id)
+    print(f"{len(claims) - len(bad)}/{len(claims)} claims of section {want} have their expected status"
+          + (": unexpected " + ", ".join(bad) if bad else "."))
+    return 1 if bad else 0

@@ -1,0 +1,264 @@
+"""The verification report (issue 6): LaTeX / Markdown / JSON, the misprint table, the CLI.
+
+Unit tests use small fake claims (fast, deterministic); the whole registry is run
+once per session (``full`` fixture) for the end-to-end checks and the pdflatex build.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from symtop import cli, registry, report
+from symtop import latex as L
+from symtop.algebra.certificates import Certificate
+from symtop.claims import Check, Claim, Formula, Witness, run
+from symtop.coverage import coverage
+from symtop.decide import identity
+from symtop.latex_normalize import canonical_math, normalize_latex
+from symtop.report_cli import compile_latex, pdflatex
+
+DATA = Path(__file__).parent / "data"
+a, b = sp.symbols("a b")
+
+
+def _decide(f: Formula) -> Check:
+    return identity(f["E"], "E expands to zero.", params=("a", "b"))
+
+
+def _undecided(f: Formula) -> Check:
+    return Check(None, Certificate("none", "no exact method for this one"))
+
+
+def _boom(f: Formula) -> Check:
+    raise ZeroDivisionError("deliberately broken")
+
+
+def _wit(f: Formula) -> Witness:
+    return Witness("random points", 40, "1.0e-41", "1.0e-30", True, "3 points")
+
+
+FAKE = [
+    Claim(id="fake.verified", label="Def4", section="1.1", title="A square (γ² → 1)",
+          printed_latex=r"(a+b)^2=a^2+2ab+b^2", printed=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2),
+          decide=_decide, witness=_wit, statement="The binomial formula; μ = 1, |γ| = 1 ⇒ γ₁² ≤ 1.",
+          conventions=("a, b symbolic",), method="identity"),
+    Claim(id="fake.misprint", label="g2p4f7", section="2.2", title="A misprinted square",
+          printed_latex=r"(a+b)^2=a^2+ab+b^2", printed=Formula(E=(a + b) ** 2 - a**2 - a * b - b**2),
+          corrected=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2), decide=_decide,
+          correction_note=r"ab \to 2ab", expected="misprint", method="identity"),
+    Claim(id="fake.fails", label=None, section="3", title="A false identity",
+          printed_latex=r"\text{it is claimed that $a = b$}", printed=Formula(E=a - b), decide=_decide,
+          expected="fails"),
+    Claim(id="fake.witness", label=None, section="3.2", title="Only witnessed",
+          printed_latex=r"\ch u\,\th u = \sh u", printed=Formula(E=a), decide=_undecided,
+          witness=_wit, expected="witness-only"),
+    Claim(id="fake.error", label=None, section="3.3", title="Broken decider",
+          printed_latex=r"\pt{H}{M} = \arr[cc]{1 & 2}", printed=Formula(E=a), decide=_boom,
+          expected="error"),
+]
+
+
+@pytest.fixture(scope="module")
+def fake():
+    results = [run(c) for c in FAKE]
+    return FAKE, results, report.build(FAKE, results, None)
+
+
+@pytest.fixture(scope="session")
+def full():
+    """The whole registry, run once (no numeric witnesses: the report machinery is under test)."""
+    claims = list(registry.all_claims())
+    results = [run(c, with_witness=False) for c in claims]
+    return claims, results, report.build(claims, results, coverage(claims))
+
+
+# --- content -------------------------------------------------------------------------------
+
+def test_statuses_are_computed(fake):
+    _, results, rep = fake
+    st = {e["id"]: e["status"] for s in rep["sections"] for e in s["claims"]}
+    assert st == {"fake.verified": "verified", "fake.misprint": "misprint", "fake.fails": "fails",
+                  "fake.witness": "witness-only", "fake.error": "error"}
+    assert rep["summary"]["all_as_expected"] and rep["summary"]["total"] == 5
+
+
+def test_sections_follow_the_paper(fake):
+    _, _, rep = fake
+    nums = [s["number"] for s in rep["sections"]]
+    assert nums[:11] == ["1", "1.1", "2", "2.1", "2.2", "2.3", "2.4", "3", "3.1", "3.2", "3.3"]
+    assert rep["sections"][1]["title"] == "A rigid body with a fixed point"
+    assert "Goryachev" in rep["sections"][7]["title"]
+
+
+def test_misprint_table_is_generated_from_results(fake):
+    _, _, rep = fake
+    (row,) = rep["misprints"]
+    assert row["claim"] == "fake.misprint" and row["label"] == "g2p4f7"
+    assert row["changes"][0]["key"] == "E"
+    (d,) = row["changes"][0]["diff"]
+    assert "[+ 2*]a*b" in d
+    assert row["note"] == r"ab \to 2ab"
+    assert row["proof"].startswith("the decisive polynomial expands to 0")
+    assert row["refutation"].startswith("the decisive polynomial is not zero")
+    # a claim whose corrected formula exists but whose printed one holds is no misprint row
+    c = dataclasses.replace(FAKE[1], printed=FAKE[1].corrected, expected="verified")
+    rep2 = report.build([c], [run(c)], None)
+    assert rep2["misprints"] == []
+
+
+def test_smallest_change():
+    assert report.smallest_change("x*gamma + M1", "x*g1 + M1") == ["x*[gamma → g1] + M1"]
+    assert report.smallest_change("a + b + c", "a + c") == ["a + [− b +] c"]
+    assert report.smallest_change("a + b", "a + b") == []
+
+
+def test_certificates_are_rechecked(fake):
+    _, _, rep = fake
+    e = {e["id"]: e for s in rep["sections"] for e in s["claims"]}
+    assert e["fake.verified"]["certificate"]["rechecked"] is True
+    assert e["fake.misprint"]["certificate"]["kind"] == "nonzero"
+    assert e["fake.misprint"]["corrected_certificate"]["rechecked"] is True
+    assert e["fake.error"]["error"].startswith("ZeroDivisionError")
+
+
+def test_three_formats_carry_the_same_claims(fake):
+    _, _, rep = fake
+    md, tex, js = report.to_markdown(rep), report.to_latex(rep), json.loads(report.to_json(rep))
+    for c in FAKE:
+        assert f"`{c.id}`" in md
+        assert L.text(c.id) in tex
+    assert [e["id"] for s in js["sections"] for e in s["claims"]] == [c.id for c in FAKE]
+    for status in ("verified", "misprint", "fails", "witness-only", "error"):
+        assert status in md and status in tex
+
+
+# --- LaTeX ---------------------------------------------------------------------------------
+
+def test_latex_regression(fake):
+    """The fake report's LaTeX, normalised, against the fixture (SYMTOP_REGEN=1 rewrites it)."""
+    _, _, rep = fake
+    got = report.to_latex(rep)
+    path = DATA / "report_fake.tex"
+    if os.environ.get("SYMTOP_REGEN"):
+        path.write_text(got, encoding="utf-8")
+    assert normalize_latex(got) == normalize_latex(path.read_text(encoding="utf-8"))
+
+
+def test_normaliser_forgives_printing_not_content():
+    base = r"\begin{gather*}H = \frac{M_{1}^{2}}{2} + M_{3}^{2} - g_{1} x,\quad F = \left(M_{1} + x\right)^{2}\end{gather*}"
+    reordered = r"\begin{gather*}H = - g_1 x + M_3^2+\frac{M_1^2}{2},\quad F = (x+M_{1} )^{2}\end{gather*}"
+    sign = base.replace("- g_{1} x", "+ g_{1} x")
+    expo = base.replace("M_{3}^{2}", "M_{3}^{3}")
+    assert normalize_latex(base) == normalize_latex(reordered)
+    assert normalize_latex(base) != normalize_latex(sign)
+    assert normalize_latex(base) != normalize_latex(expo)
+    assert normalize_latex(r"\textbf{Time:} 0.123\,s") == normalize_latex(r"\textbf{Time:} 9.9\,s")
+    assert canonical_math("b+a") == canonical_math("a+b") != canonical_math("a-b")
+
+
+def test_unicode_is_made_compile_safe():
+    unknown: list[str] = []
+    s = L.text("γ² → 1, M₁ ≤ 2·x, ϰ ∈ ℝ, 50% of $5 & more_{x}", unknown)
+    assert not unknown
+    assert all(ord(ch) < 128 for ch in s)
+    assert r"\ensuremath{\gamma}" in s and r"\ensuremath{^{2}}" in s and r"\%" in s and r"\_" in s
+    L.text("a ☃ b", unknown)
+    assert unknown == ["☃"]
+
+
+def test_printed_formula_wrappers():
+    assert "aligned" in L.printed(r"a&=b\\c&=d")
+    assert "gathered" in L.printed(r"a=b\\c=d")
+    assert L.printed(r"\begin{aligned}a&=b\end{aligned}").count(r"\begin{aligned}") == 1  # not wrapped twice
+    assert L.printed(r"\text{Functions $F_1$ are integrals.}").startswith(r"\begin{quote}")
+
+
+def test_preamble_defines_the_seed_macros():
+    pre = L.preamble("t", [r"\foo x + \bs M"])
+    assert r"\let\bs=\boldsymbol" in pre and r"\let\vfi=\varphi" in pre  # read from the seed
+    assert r"\def\ch{\cosh}" in pre and r"\def\tg{\tan}" in pre
+    assert r"\providecommand{\foo}" in pre
+
+
+needs_tex = pytest.mark.skipif(pdflatex() is None, reason="pdflatex is not installed "
+                               "(apt-get install texlive-latex-base texlive-latex-recommended)")
+
+
+@needs_tex
+def test_fake_report_compiles(fake):
+    assert compile_latex(report.to_latex(fake[2]), runs=1)[:4] == b"%PDF"
+
+
+@needs_tex
+def test_full_report_compiles(full):
+    assert compile_latex(report.to_latex(full[2]), runs=1)[:4] == b"%PDF"
+
+
+# --- the whole registry --------------------------------------------------------------------
+
+def test_full_report_lists_every_claim(full):
+    claims, results, rep = full
+    ids = [e["id"] for s in rep["sections"] for e in s["claims"]]
+    assert sorted(ids) == sorted(c.id for c in claims)
+    assert {m["claim"] for m in rep["misprints"]} == {r.id for r in results if r.status == "misprint"}
+    md = report.to_markdown(rep)
+    assert "## Coverage of the seed" in md and "Def8" in md
+
+
+# --- the CLI -------------------------------------------------------------------------------
+
+def test_cli_report_writes_three_files(tmp_path, capsys):
+    files = [tmp_path / n for n in ("r.tex", "r.md", "r.json")]
+    rc = cli.main(["report", "Def8", "sec3.HF", "--no-witness", "--latex", str(files[0]),
+                   "--markdown", str(files[1]), "--json", str(files[2])])
+    assert rc == 0
+    data = json.loads(files[2].read_text())
+    assert [m["claim"] for m in data["misprints"]] == ["sec3.HF"]
+    assert r"\begin{document}" in files[0].read_text() and "`sec3.HF`" in files[1].read_text()
+
+
+def test_cli_report_default_prints_markdown(capsys):
+    assert cli.main(["report", "Def8", "--no-witness"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("# ") and "`Def8`" in out
+
+
+def test_cli_report_unexpected_status_exits_1(tmp_path, monkeypatch):
+    c = dataclasses.replace(registry.get("Def8"), expected="fails")
+    monkeypatch.setattr(registry, "select", lambda ids: [c])
+    assert cli.main(["report", "--no-witness", "--json", str(tmp_path / "r.json")]) == 1
+    assert json.loads((tmp_path / "r.json").read_text())["summary"]["unexpected"] == ["Def8"]
+
+
+def test_cli_report_bad_input_writes_nothing(tmp_path):
+    ok = tmp_path / "r.md"
+    assert cli.main(["report", "Def8", "--markdown", str(ok), "--latex",
+                     str(tmp_path / "nope" / "r.tex")]) == 2
+    assert cli.main(["report", "Def9", "--markdown", str(ok)]) == 2
+    assert cli.main(["report", "Def8", "--markdown", str(ok), "--json", str(ok)]) == 2
+    assert cli.main(["report", "Def8", "--pdf", "--markdown", str(ok)]) == 2
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_verify_latex_uses_the_report(tmp_path):
+    out = tmp_path / "v.tex"
+    assert cli.main(["verify", "Def8", "--no-witness", "--latex", str(out)]) == 0
+    assert r"\documentclass" in out.read_text() and "Kovalevskaya" in out.read_text()
+
+
+def test_proof_script_runs():
+    script = Path(__file__).parent.parent / "proofs" / "section1.py"
+    if not script.exists():
+        pytest.skip("proofs/section1.py not present")
+    p = subprocess.run([shutil.which("python") or "python", str(script), "--no-witness"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    assert "Def1" in p.stdout and "verified" in p.stdout
