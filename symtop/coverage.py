@@ -349,6 +349,7 @@ class Coverage:
     entries: tuple[Entry, ...]
     problems: tuple[str, ...] = field(default=())
     seed_notes: tuple[str, ...] = field(default=())
+    not_verbatim: tuple[str, ...] = field(default=())  # claims whose printed LaTeX is not in the seed
 
     def missing(self, kinds: Iterable[str] = ("equation", "display")) -> list[Entry]:
         kinds = tuple(kinds)
@@ -356,7 +357,8 @@ class Coverage:
 
     def to_dict(self) -> dict:
         return dict(entries=[e.to_dict() for e in self.entries], problems=list(self.problems),
-                    seed_notes=list(self.seed_notes), missing=[e.key for e in self.missing()])
+                    seed_notes=list(self.seed_notes), not_verbatim=list(self.not_verbatim),
+                    missing=[e.key for e in self.missing()])
 
 
 def display_of(u: Unlabelled, ds: Sequence[Display]) -> list[Display]:
@@ -434,7 +436,33 @@ def coverage(claims: Sequence[Claim], text: str | None = None,
         notes_seed.append(f"\\ref{{{ref}}} refers to a label the seed does not define")
     order = {"equation": 0, "display": 0, "text": 1, "figure": 2, "section": 3, "unknown": 3}
     entries.sort(key=lambda e: (order.get(e.kind, 4), _sec_key(e.section), e.line))
-    return Coverage(tuple(entries), tuple(problems), tuple(notes_seed))
+    return Coverage(tuple(entries), tuple(problems), tuple(notes_seed),
+                    tuple(not_verbatim(claims, text)))
+
+
+def not_verbatim(claims: Sequence[Claim], text: str | None = None) -> list[str]:
+    """Ids of claims whose ``printed_latex`` is not (after normalisation) found in the seed:
+    at their label's equation, or for unlabelled claims in a display or anywhere in the text.
+    A claim stating a formula the paper does not print (e.g. a generalisation) lands here."""
+    text = text or seed_text()
+    eqs = {s.label: s.latex for s in seed_labels(text) if s.kind == "equation"}
+    ds = displays(text)
+    body, start = _body(text)
+    flat = " ".join(re.sub(r"\\(?:eq)?ref\s*\{([^}]*)\}", r"\1", body[start:]).split())
+    flat_tex = normalize_tex(body[start:])
+    out = []
+    for c in claims:
+        p = c.printed_latex
+        m = re.fullmatch(r"\\text\s*\{(.*)\}\.?", p.strip(), re.S)
+        if m:
+            ok = " ".join(m.group(1).split()).lower() in flat.lower()
+        elif c.label in eqs:
+            ok = tex_matches(p, eqs[c.label])
+        else:
+            ok = any(tex_matches(p, d.latex) for d in ds) or normalize_tex(p) in flat_tex
+        if not ok:
+            out.append(c.id)
+    return out
 
 
 def _sec_key(s: str) -> tuple:

@@ -320,6 +320,10 @@ def to_markdown(report: dict) -> str:
                     f"({', '.join(secs)})."]
         if cov["missing"]:
             out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
+        if cov.get("not_verbatim"):
+            out += ["", "Claims whose printed LaTeX is not found verbatim in the seed (a formula the "
+                        "paper does not print, or a transcription to review): "
+                    + ", ".join(f"`{i}`" for i in cov["not_verbatim"]) + "."]
         for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
             if cov.get(k):
                 out += ["", f"**{title}:**", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
@@ -425,6 +429,13 @@ def _tex_coverage(cov: dict) -> list[str]:
     secs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "section"]
     out += [f"Not checkable: figure captions ({', '.join(figs)}); section labels ({', '.join(secs)}).",
             ""]
+    if cov["missing"]:
+        out += [r"\noindent\textbf{Formulas without a claim:} "
+                + ", ".join(r"\texttt{" + L.text(k) + "}" for k in cov["missing"]) + ".", ""]
+    if cov.get("not_verbatim"):
+        out += ["Claims whose printed \\LaTeX{} is not found verbatim in the seed (a formula the paper "
+                "does not print, or a transcription to review): "
+                + ", ".join(r"\texttt{" + L.text(i) + "}" for i in cov["not_verbatim"]) + ".", ""]
     for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
         if cov.get(k):
             out += [r"\paragraph{" + title + r".}", r"\begin{itemize}"]
