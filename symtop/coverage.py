@@ -207,7 +207,7 @@ def displays(text: str | None = None) -> tuple[Display, ...]:
 
 # --- matching LaTeX ---------------------------------------------------------------------------
 
-_SPACING = re.compile(r"\\(?:[,;:!]|q?quad|qq|q(?![a-zA-Z])|left|right|[Bb]igg?[lr]?|displaystyle|ds)"
+_SPACING = re.compile(r"\\(?:[,;:! ]|q?quad|qq|q(?![a-zA-Z])|left|right|[Bb]igg?[lr]?|displaystyle|ds)"
                       r"(?![a-zA-Z])")
 _ALIAS = {r"\gam": r"\gamma", r"\vfi": r"\varphi", r"\ta": r"\theta", r"\lm": r"\lambda",
           r"\bM": r"\bs M", r"\boldsymbol": r"\bs", r"\mathbf": r"\bf", r"\t": r"\text",

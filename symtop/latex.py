@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 import re
+import unicodedata
 from collections.abc import Iterable
 
 import sympy as sp
@@ -43,7 +44,8 @@ _MATH = {
     "⊕": r"\oplus", "∇": r"\nabla", "ℝ": r"\mathbb{R}", "ℂ": r"\mathbb{C}", "ℚ": r"\mathbb{Q}",
     "ℤ": r"\mathbb{Z}", "ℕ": r"\mathbb{N}", "∼": r"\sim", "≪": r"\ll", "≫": r"\gg",
     "⟨": r"\langle", "⟩": r"\rangle", "‖": r"\|", "∥": r"\parallel", "⊥": r"\perp", "°": r"^\circ",
-    "∝": r"\propto", "ℓ": r"\ell", "ħ": r"\hbar", "′": r"'", "″": r"''", "−": "-",
+    "½": r"\tfrac{1}{2}", "⅓": r"\tfrac{1}{3}", "¼": r"\tfrac{1}{4}", "¾": r"\tfrac{3}{4}",
+    "⅔": r"\tfrac{2}{3}", "∝": r"\propto", "ℓ": r"\ell", "ħ": r"\hbar", "′": r"'", "″": r"''", "−": "-",
 }
 _SUP = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ", "0123456789+-=()ni"))
 _SUB = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₖₗₘₙₚₛₜ", "0123456789+-=()aeoxklmnpst"))
@@ -54,6 +56,21 @@ _TEXT = {
 }
 # Latin letters with accents are left to inputenc (utf8) and T1 fonts.
 _LATIN1_OK = set("àáâãäåæçèéêëìíîïñòóôõöøùúûüýÿÀÁÂÃÄÅÆÇÈÉÊËÌÍÎÏÑÒÓÔÕÖØÙÚÛÜÝßšŠžŽčČřŘ")
+
+
+_ACCENT = {"\u0307": "dot", "\u0308": "ddot", "\u0302": "hat", "\u0303": "tilde", "\u0304": "bar",
+           "\u0301": "acute", "\u0300": "grave", "\u0306": "breve", "\u030c": "check",
+           "\u20d7": "vec"}
+
+
+def _accented(base: str, marks: str) -> str | None:
+    """``\\dot{M}`` for M + U+0307 etc. (math), or None if a mark is unknown."""
+    b = base if ord(base) < 128 else _unicode_math(base)
+    if b is None or any(m not in _ACCENT for m in marks):
+        return None
+    for m in marks:
+        b = "\\" + _ACCENT[m] + "{" + b + "}"
+    return b
 
 
 def _unicode_math(ch: str) -> str | None:
@@ -79,6 +96,21 @@ def unicode_to_latex(s: str, math: bool = False, unknown: list[str] | None = Non
     i = 0
     while i < len(s):
         ch = s[i]
+        # a letter with dots or other accents (ẋ, Ṁ, φ̇, ω̈): \dot{…}, \ddot{…}
+        j = i + 1
+        while j < len(s) and s[j] in _ACCENT:
+            j += 1
+        base, marks = ch, s[i + 1:j]
+        if not marks and ord(ch) >= 128 and ch not in _LATIN1_OK:
+            d = unicodedata.normalize("NFD", ch)
+            if len(d) > 1 and all(m in _ACCENT for m in d[1:]):
+                base, marks = d[0], d[1:]
+        if marks:
+            acc = _accented(base, marks)
+            if acc is not None:
+                out.append(acc if math else r"\ensuremath{" + acc + "}")
+                i = j
+                continue
         if ord(ch) < 128:
             out.append(ch)
             i += 1

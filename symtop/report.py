@@ -79,7 +79,7 @@ def formula_changes(printed: Formula, corrected: Formula) -> list[dict]:
     return rows
 
 
-def describe_certificate(c: Certificate | None, recheck: bool = True) -> dict | None:
+def describe_certificate(c: Certificate | None, recheck: bool = True, times: bool = True) -> dict | None:
     """What a certificate shows, in words, plus an independent re-check of it."""
     if c is None:
         return None
@@ -107,7 +107,7 @@ def describe_certificate(c: Certificate | None, recheck: bool = True) -> dict | 
         except Exception as exc:  # reported, never hidden
             d["rechecked"] = False
             d["recheck_error"] = f"{type(exc).__name__}: {exc}"
-        d["recheck_seconds"] = round(time.perf_counter() - t0, 4)
+        d["recheck_seconds"] = round(time.perf_counter() - t0, 4) if times else None
     return d
 
 
@@ -133,8 +133,8 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
         correction_note=c.correction_note,
         changes=formula_changes(c.printed, c.corrected) if c.corrected is not None else [],
         status=r.status, expected=r.expected, ok=r.ok,
-        certificate=describe_certificate(cert, recheck),
-        corrected_certificate=describe_certificate(ccert, recheck),
+        certificate=describe_certificate(cert, recheck, times),
+        corrected_certificate=describe_certificate(ccert, recheck, times),
         witness=w, seconds=round(r.seconds, 3) if times else None, error=r.error)
 
 

@@ -19,7 +19,7 @@ import sympy as sp
 from symtop import cli, registry, report
 from symtop import latex as L
 from symtop.algebra.certificates import Certificate
-from symtop.claims import Check, Claim, Formula, Witness, run
+from symtop.claims import Check, Claim, Formula, Result, Witness, run
 from symtop.coverage import coverage
 from symtop.decide import identity
 from symtop.latex_normalize import canonical_math, normalize_latex
@@ -72,11 +72,27 @@ def fake():
     return FAKE, results, report.build(FAKE, results, None)
 
 
+def _unrun(c: Claim) -> Result:
+    """A result that renders the claim's own text and formulas without deciding it."""
+    return Result(c.id, c.label, c.expected, c.expected, c.printed.sympy_str(),
+                  c.corrected.sympy_str() if c.corrected is not None else None,
+                  None, None, None, 0.0, correction_note=c.correction_note)
+
+
 @pytest.fixture(scope="session")
 def full():
-    """The whole registry, run once (no numeric witnesses: the report machinery is under test)."""
+    """Every claim of the registry rendered (not decided: deciding them all is ``symtop verify``'s
+    job and the other modules' tests'); what can break the LaTeX is the claims' own text."""
     claims = list(registry.all_claims())
-    results = [run(c, with_witness=False) for c in claims]
+    results = [_unrun(c) for c in claims]
+    return claims, results, report.build(claims, results, coverage(claims))
+
+
+@pytest.fixture(scope="session")
+def full_run():
+    """The whole registry, decided once (slow: only for the tests marked slow)."""
+    claims = list(registry.all_claims())
+    results = [run(c) for c in claims]
     return claims, results, report.build(claims, results, coverage(claims))
 
 
@@ -198,8 +214,20 @@ def test_fake_report_compiles(fake):
 
 
 @needs_tex
-def test_full_report_compiles(full):
+def test_every_claim_renders_and_compiles(full):
     assert compile_latex(report.to_latex(full[2]), runs=1)[:4] == b"%PDF"
+
+
+@needs_tex
+@pytest.mark.slow
+def test_full_report_compiles(full_run):
+    assert compile_latex(report.to_latex(full_run[2]), runs=1)[:4] == b"%PDF"
+
+
+@pytest.mark.slow
+def test_full_report_misprints_are_the_computed_ones(full_run):
+    _, results, rep = full_run
+    assert {m["claim"] for m in rep["misprints"]} == {r.id for r in results if r.status == "misprint"}
 
 
 # --- the whole registry --------------------------------------------------------------------
@@ -208,7 +236,11 @@ def test_full_report_lists_every_claim(full):
     claims, results, rep = full
     ids = [e["id"] for s in rep["sections"] for e in s["claims"]]
     assert sorted(ids) == sorted(c.id for c in claims)
-    assert {m["claim"] for m in rep["misprints"]} == {r.id for r in results if r.status == "misprint"}
+    unknown: list[str] = []
+    for c in claims:  # the claims' text is compile-safe without fallbacks
+        for t in (c.title, c.statement, c.correction_note, *c.conventions, *c.hypotheses):
+            L.text(t, unknown)
+    assert not unknown, f"characters with no LaTeX mapping: {sorted(set(unknown))}"
     md = report.to_markdown(rep)
     assert "## Coverage of the seed" in md and "Def8" in md
 
