@@ -332,39 +332,269 @@ def _phase_point():
             "g3": _Q(6, 7)}
 
 
-def decide_kovalevskaya(form: Formula) -> Check:
-    """Decide g2p4f1–g2p4f2 (squared form) exactly, on every level h = H, c = F1, k² = F3, |γ| = 1."""
-    vt = kovalevskaya_vieta(form)
-    if any(sp.expand(i) != 0 for i in vt.imaginary):
-        return Check(None, cert.undecided("R(z1, z2), the radicand or s_i has a nonzero imaginary part: "
-                                          "the real-variable statement is not defined."))
-    if not vt.symmetric:
-        return decide_kovalevskaya_direct(form, vt)
+def decide_kovalevskaya_state(form: Formula) -> Check:
+    """Second, independent route (state variables): the remainder of E(S) modulo the quadratic,
+    after h, c, k² → H, F1, F3, reduced by γ² = 1.  Certificates: the counterexample value at a
+    rational state when it fails; the term counts when it holds (the polynomials are too long for
+    the certificate parser, the (z, ξ) route of :func:`decide_kovalevskaya` gives the certificate)."""
     pr = kovalevskaya_proof(form)
-    names = ("M1", "M2", "M3", "g1", "g2", "g3", "S")
-    Rg = ring_of(names)
-    where = ("s1, s2 are the roots of s² − σ s + π with σ = A/δ, π = B/δ² (Vieta, computed exactly in "
-             "Q(state)[W]/(W² − D): the W-parts cancel); with s = S/δ the two relations "
-             "(ṡ_i (s1 − s2))² = τ² P(s_i) are equivalent (s1 ≠ s2, δ ≠ 0) to E(S) = "
-             "(S(Ȧδ − Aδ̇) − (Ḃδ − 2Bδ̇))² δ^(N−6) − τ² Σ p_j S^j δ^(N−j) ≡ 0 modulo S² − A S + B. "
-             f"A = {sp.sstr(vt.A)}; B = {sp.sstr(vt.B)}; δ = {sp.sstr(vt.delta)}. "
-             "Time derivatives from the Def1 vector field (x = 1); then h, c, k² → H, F1 = (M, γ), F3.")
+    ctx = pr.E.context()
     if pr.holds:
-        sub = [pr.E.context().gen(i) for i in range(7)] + list(_kov_setup()[2:])
-        E1, quad1, Q1 = (p.compose(*sub) for p in (pr.E, pr.quad, pr.quotient))
-        sph = _sphere(pr.E.context())
-        c_ = cert.membership(flint_to_ring(E1, Rg), [flint_to_ring(quad1, Rg), flint_to_ring(sph, Rg)],
-                             [flint_to_ring(Q1, Rg), flint_to_ring(pr.sphere_cofactor, Rg)],
-                             where + " Shown: E(S) = Q·(S² − AS + B) + q·(γ1² + γ2² + γ3² − 1) in "
-                             "Q[M, γ, S] after the substitution, i.e. E vanishes on every level of "
-                             "(H, F1, F3) on |γ| = 1.")
+        return Check(True, cert.Certificate(
+            "none", f"State route: E(S) ≡ 0 modulo (S² − AS + B, γ² − 1) after h, c, k² → H, F1, F3 "
+                    f"({len(pr.E)} terms in E, {len(pr.remainder)} in the remainder)."))
+    pt = _phase_point()
+    vals = [ctx.gen(0)] + [ctx.constant(_fq(pt[n])) for n in _KCTX_NAMES[1:7]] + [ctx.constant(0)] * 3
+    at = pr.residue.compose(*vals)
+    Rs = ring_of(("S",))
+    return Check(False, cert.nonzero(_S_ring(at, Rs),
+                                     "State route: the remainder r1 S + r0, at the rational state "
+                                     f"{pt} on |γ| = 1, is this nonzero polynomial in S.", ))
+
+
+def _S_ring(p, Rs):
+    """A flint polynomial in which only S (index 0) occurs, as an element of Q[S]."""
+    out = {}
+    for m, cf in p.to_dict().items():
+        if any(m[1:]):
+            raise ValueError("not a polynomial in S alone")
+        out[(m[0],)] = QQ(int(cf.p), int(cf.q))
+    return Rs.from_dict(out)
+
+
+# --- the (z, ξ) route: Kovalevskaya's own variables, certificate-sized ------------------------
+
+xi1, xi2 = sp.symbols("xi1 xi2")  # ξ1 = z1²/2 + γ1 + iγ2, ξ2 = z2²/2 + γ1 − iγ2;  ξ1ξ2 = F3
+_zeta1, _zeta2 = xi1 - z1**2 / 2, xi2 - z2**2 / 2  # γ1 ± iγ2
+LEVEL_RELATIONS = Formula(
+    dz1_sq=z1**4 / 4 - h * z1**2 - 2 * c * z1 + xi1 * xi2 - 1 - xi1 * (z1 - z2) ** 2 / 2,
+    dz2_sq=z2**4 / 4 - h * z2**2 - 2 * c * z2 + xi1 * xi2 - 1 - xi2 * (z1 - z2) ** 2 / 2,
+    dz1_dz2=(h + (_zeta1 + _zeta2) / 2 - z1 * z2 / 2) * z1 * z2
+    + (c - (z1 * _zeta2 + z2 * _zeta1) / 2) * (z1 + z2) + 1 - _zeta1 * _zeta2,
+    Phi=(c - (z1 * _zeta2 + z2 * _zeta1) / 2) ** 2
+    - (h + (_zeta1 + _zeta2) / 2 - z1 * z2 / 2) * (1 - _zeta1 * _zeta2),
+    k2=xi1 * xi2)
+"""On every level h = H, c = (M, γ) of |γ| = 1 (x = 1): ż1², ż2², ż1ż2 as polynomials in
+z1, z2, ξ1, ξ2, h, c; Φ = 0 (the one relation among z1, z2, ξ1, ξ2, h, c: (M3γ3)² = M3²·γ3²);
+and F3 = ξ1ξ2.  Proven by :func:`decide_level_relations`."""
+
+_ZNAMES = ("S", "z1", "z2", "xi1", "xi2", "h", "c")
+_LNAMES = ("iu", "g1", "M1", "M2", "M3", "g2", "g3", "t1", "t2", "t3", "t4", "t5")
+
+
+def _fstr(p) -> str:
+    """flint's own printing ('^' for powers), which symtop's parser reads; fast for long polynomials."""
+    return str(p)
+
+
+def decide_level_relations(form: Formula = LEVEL_RELATIONS) -> Check:
+    """The lemma the (z, ξ) route rests on, in Q[I, M, γ]/(I² + 1, γ² − 1) after h → H, c → F1:
+    ż1² − A11, ż2² − A22, ż1ż2 − A12, Φ and ξ1ξ2 − F3 all lie in (I² + 1, |γ|² − 1).
+    One certificate: Σ t_j·target_j with independent indeterminates t_j."""
+    ctx = _ctx(_LNAMES)
+    G = {n: ctx.gen(i) for i, n in enumerate(_LNAMES)}
+    I_, m1, m2, m3, q1, q2, q3 = (G[n] for n in ("iu", "M1", "M2", "M3", "g1", "g2", "g3"))
+    top = kovalevskaya(1)
+    X = [to_flint(p.as_expr(), ctx) for p in top.vector_field()]
+    H = to_flint(top.H.as_expr(), ctx)
+    F3 = to_flint(top.integrals["F3"].as_expr(), ctx)
+    F1 = m1 * q1 + m2 * q2 + m3 * q3
+    Z1, Z2 = m1 + I_ * m2, m1 - I_ * m2
+    dZ1, dZ2 = X[0] + I_ * X[1], X[0] - I_ * X[1]
+    X1, X2 = Z1**2 / 2 + q1 + I_ * q2, Z2**2 / 2 + q1 - I_ * q2
+    zc = _ctx(("z1", "z2", "xi1", "xi2", "h", "c"))
+    sub = [Z1, Z2, X1, X2, H, F1]
+    rel = {k: to_flint(form[k], zc).compose(*sub, ctx=ctx) for k in form}
+    targets = [dZ1**2 - rel["dz1_sq"], dZ2**2 - rel["dz2_sq"], dZ1 * dZ2 - rel["dz1_dz2"], rel["Phi"],
+               rel["k2"] - F3]
+    T = sum((G[f"t{j + 1}"] * tg for j, tg in enumerate(targets)), 0 * H)
+    basis = [I_**2 + 1, q1**2 + q2**2 + q3**2 - 1]
+    qs, r = _reduce(T, basis)
+    Rg = ring_of(_LNAMES)
+    what = ("On every level h = H, c = (M, γ) of |γ| = 1, with z1,2 = M1 ± iM2, ξ1,2 = z1,2²/2 + γ1 ± iγ2, "
+            "ż from Def1 (x = 1): t1(ż1² − A11) + t2(ż2² − A22) + t3(ż1ż2 − A12) + t4·Φ + t5(ξ1ξ2 − F3) ")
+    if r.is_zero():
+        return Check(True, _membership_flint(T, basis, qs, what + "lies in (iu² + 1, γ1² + γ2² + γ3² − 1) "
+                                             "(iu: the imaginary unit as a variable): each relation holds on "
+                                             "the level.", Rg))
+    return Check(False, cert.nonzero(flint_to_ring(r, Rg), what + "is NOT in (I² + 1, γ² − 1): "
+                                     "normal form below (the t_j mark which relation fails)."))
+
+
+def _membership_flint(target, basis, cofactors, summary: str, Rg=None, target_text: str | None = None):
+    """An 'ideal' certificate, checked here in flint before it is issued (strings via flint)."""
+    rhs = 0 * target
+    for q, b in zip(cofactors, basis):
+        rhs += q * b
+    if target != rhs:
+        raise ArithmeticError("cofactors do not certify membership; refusing to issue a certificate")
+    names = tuple(target.context().names())
+    return cert.Certificate("ideal", summary, names, target=target_text or _fstr(target),
+                            generators=tuple(_fstr(b) for b in basis),
+                            cofactors=tuple(_fstr(q) for q in cofactors), power=1)
+
+
+@dataclass(frozen=True)
+class VietaZ:
+    """s1 + s2 = A/δ, s1 s2 = B/δ² with A, B, δ polynomials in z1, z2, h, c, k2."""
+
+    A: sp.Expr
+    B: sp.Expr
+    delta: sp.Expr
+    symmetric: bool  # the W-parts of s1 + s2 and s1 s2 cancel
+    real: bool  # R, the radicand and s_i are invariant under z1 <-> z2 (i.e. real for z2 = conj z1)
+    parts: tuple
+
+
+def kovalevskaya_vieta_z(form: Formula) -> VietaZ:
+    """Vieta for the s1, s2 of the Formula, exactly, in Q(z1, z2, h, c, k²)[W]/(W² − radicand)."""
+    Rz = sp.expand(form["R"])
+    swap = {z1: z2, z2: z1}
+    R1, R2 = Rz.subs(z2, z1), Rz.subs(z1, z2)
+    rad = sp.sympify(form["radicand"])
+    D = sp.expand(rad.subs({R1_: R1, R2_: R2}, simultaneous=True))
+    real = sp.expand(Rz - Rz.subs(swap, simultaneous=True)) == 0 and sp.expand(
+        rad - rad.subs({R1_: R2_, R2_: R1_}, simultaneous=True)) == 0
+    K = FracField(("z1", "z2", "h", "c", "k2"), QQ)
+    parts = []
+    for key in ("s1", "s2"):
+        num, den = sp.fraction(sp.together(sp.sympify(form[key])))
+        pnum = sp.Poly(sp.expand(num), W_)
+        if pnum.degree() > 1 or den.has(W_):
+            raise ValueError(f"{key} must be (alpha + beta W)/delta with alpha, beta, delta W-free")
+        al, be = pnum.coeff_monomial(1), pnum.coeff_monomial(W_)
+        for e in (al, be, den):
+            real = real and sp.expand(e - e.subs(swap, simultaneous=True)) == 0
+        parts.append(tuple(K.from_expr(sp.expand(sp.sympify(e).subs(R_, Rz))) for e in (al, be, den)))
+    (a1, b1, d1), (a2, b2, d2) = parts
+    DD = K.from_expr(D)
+    sig_w = b1 / d1 + b2 / d2
+    pi_w = (a1 * b2 + a2 * b1) / (d1 * d2)
+    sig = a1 / d1 + a2 / d2
+    pi_ = (a1 * a2 + b1 * b2 * DD) / (d1 * d2)
+    dl = sp.lcm(sig.denom.as_expr(), pi_.denom.as_expr())
+    Kd = K.from_expr(dl)
+    A, B = sig * Kd, pi_ * Kd * Kd
+    if A.denom != 1 or B.denom != 1:
+        raise ArithmeticError("Vieta: denominators did not clear")
+    return VietaZ(A.numer.as_expr(), B.numer.as_expr(), dl, sig_w == 0 and pi_w == 0, real,
+                  tuple(tuple(e.as_expr() for e in pr) for pr in parts))
+
+
+@dataclass(frozen=True)
+class ZProof:
+    holds: bool
+    E_text: str
+    E: object
+    quad: object
+    Phi: object
+    cofactors: tuple
+    remainder: object
+    seconds: float
+
+
+def _z_pieces(form: Formula, vz: VietaZ, ctx) -> dict:
+    """A, B, δ, a1, a2, L² = a1²ż1² + 2a1a2ż1ż2 + a2²ż2² (level relations), the quadratic, Φ."""
+    Sg = ctx.gen(0)
+    kx = {k2: xi1 * xi2}
+    A, B, dl = (to_flint(sp.sympify(e).subs(kx), ctx) for e in (vz.A, vz.B, vz.delta))
+    rel = {k: to_flint(LEVEL_RELATIONS[k], ctx) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
+    ak = []
+    for i in (1, 2):
+        Ai, Bi, di = A.derivative(i), B.derivative(i), dl.derivative(i)
+        ak.append(Sg * (Ai * dl - A * di) - (Bi * dl - 2 * B * di))
+    a1, a2 = ak
+    L2 = a1 * a1 * rel["dz1_sq"] + 2 * a1 * a2 * rel["dz1_dz2"] + a2 * a2 * rel["dz2_sq"]
+    return dict(A=A, B=B, dl=dl, a1=a1, a2=a2, L2=L2, quad=Sg**2 - A * Sg + B, Phi=rel["Phi"], rel=rel)
+
+
+def kovalevskaya_zproof(form: Formula, vz: VietaZ | None = None) -> ZProof:
+    """E(S) ∈ (S² − AS + B, Φ) in Q[S, z1, z2, ξ1, ξ2, h, c] with k² = ξ1ξ2 (python-flint)."""
+    t0 = time.perf_counter()
+    vz = vz or kovalevskaya_vieta_z(form)
+    ctx = _ctx(_ZNAMES)
+    Sg = ctx.gen(0)
+    pc = _z_pieces(form, vz, ctx)
+    a1, a2, dl, rel = pc["a1"], pc["a2"], pc["dl"], pc["rel"]
+    Pp = sp.Poly(sp.expand(sp.sympify(form["P"]).subs({k2: xi1 * xi2})), s)
+    N = max(6, Pp.degree())
+    tau2 = sp.Rational(sp.sympify(form["tau"]) ** 2)
+    E = pc["L2"] * dl ** (N - 6)
+    ptxt = []
+    for j in range(Pp.degree() + 1):
+        cj = Pp.coeff_monomial(s**j)
+        if cj != 0:
+            E -= _fq(tau2) * to_flint(cj, ctx) * Sg**j * dl ** (N - j)
+            ptxt.append(f"({_fstr(to_flint(cj, ctx))})*S^{j}*({_fstr(dl)})^{N - j}")
+    quad = pc["quad"]
+    qs, r = _reduce(E, [quad, pc["Phi"]])
+    dz = {k: _fstr(v) for k, v in rel.items()}
+    text = (f"(({_fstr(a1)})^2*({dz['dz1_sq']}) + 2*({_fstr(a1)})*({_fstr(a2)})*({dz['dz1_dz2']}) + "
+            f"({_fstr(a2)})^2*({dz['dz2_sq']}))*({_fstr(dl)})^{N - 6} - ({tau2})*(" + " + ".join(ptxt or ["0"])
+            + ")")
+    return ZProof(r.is_zero(), text, E, quad, pc["Phi"], tuple(qs), r, time.perf_counter() - t0)
+
+
+def _counterexample(r, pt: dict):
+    """The remainder r1 S + r0 (flint, over (S, z, ξ, h, c)) at the real state pt: a polynomial in S
+    with coefficients in Q(i), as (real part, imaginary part) in Q[S]."""
+    lc = _ctx(("S", "I"))
+    Sg, I_ = lc.gens()
+    q = {k: _fq(v) for k, v in pt.items()}
+    z1v, z2v = q["M1"] + I_ * q["M2"], q["M1"] - I_ * q["M2"]
+    x1v, x2v = z1v**2 / 2 + q["g1"] + I_ * q["g2"], z2v**2 / 2 + q["g1"] - I_ * q["g2"]
+    hv = (q["M1"] ** 2 + q["M2"] ** 2 + 2 * q["M3"] ** 2) / 2 - q["g1"]
+    cv = q["M1"] * q["g1"] + q["M2"] * q["g2"] + q["M3"] * q["g3"]
+    val = r.compose(Sg, z1v, z2v, x1v, x2v, lc.constant(hv), lc.constant(cv), ctx=lc)
+    _, val = divmod(val, I_**2 + 1)
+    re, im = {}, {}
+    for m, cf in val.to_dict().items():
+        (im if m[1] else re)[(m[0],)] = QQ(int(cf.p), int(cf.q))
+    Rs = ring_of(("S",))
+    return Rs.from_dict(re) if re else Rs.zero, Rs.from_dict(im) if im else Rs.zero
+
+
+def decide_kovalevskaya(form: Formula) -> Check:
+    """Decide g2p4f1–g2p4f2 exactly (squared form), on every level h = H, c = F1, k² = F3 of |γ| = 1.
+
+    (z, ξ) route: with s = S/δ, σ = s1 + s2 = A/δ, π = s1 s2 = B/δ² and the chain rule
+    σ̇ = σ_z1 ż1 + σ_z2 ż2, both relations (ṡ_i (s1 − s2))² = τ² P(s_i) (i = 1, 2) are equivalent
+    (s1 ≠ s2, δ ≠ 0) to E(S) ≡ 0 modulo S² − AS + B, where
+    E = (a1² ż1² + 2 a1 a2 ż1ż2 + a2² ż2²) δ^(N−6) − τ² Σ p_j S^j δ^(N−j),
+    a_k = S(A_k δ − A δ_k) − (B_k δ − 2B δ_k).  ż1², ż1ż2, ż2² are replaced by the level
+    relations (:data:`LEVEL_RELATIONS`, proven by :func:`decide_level_relations`), k² by ξ1ξ2, and
+    E is reduced modulo the quadratic and Φ (leading monomials S², a monomial free of S: a
+    Gröbner basis).
+    """
+    vz = kovalevskaya_vieta_z(form)
+    if not vz.real:
+        return Check(None, cert.undecided("R(z1, z2), the radicand or the s-formula is not symmetric in "
+                                          "z1 <-> z2, so s1, s2 are not real-variable functions; undecided."))
+    if not vz.symmetric:
+        return decide_kovalevskaya_direct(form)
+    zp = kovalevskaya_zproof(form, vz)
+    where = (f"Vieta in Q(z1, z2, h, c, k²)[W]/(W² − radicand): s1 + s2 = A/δ, s1 s2 = B/δ² with A = "
+             f"{sp.sstr(vz.A)}, B = {sp.sstr(vz.B)}, δ = {sp.sstr(vz.delta)}.  Put s = S/δ; by the chain "
+             "rule and ṡ1(s1 − s2) = s1σ̇ − π̇, ṡ2(s1 − s2) = π̇ − s2σ̇, the two relations "
+             "(ṡ_i (s1 − s2))² = τ²P(s_i) hold iff E(S) vanishes at both roots of S² − AS + B; ż1², ż1ż2, "
+             "ż2² replaced by the proven level relations, k² = ξ1ξ2.  Variables: S, z1, z2, ξ1 = xi1, "
+             "ξ2 = xi2, h, c (ξ1,2 = z1,2²/2 + γ1 ± iγ2). ")
+    if zp.holds:
+        c_ = _membership_flint(zp.E, [zp.quad, zp.Phi], zp.cofactors,
+                               where + f"Shown: E = Q·(S² − AS + B) + q·Φ (E given unexpanded; {len(zp.E)} "
+                               f"terms expanded; {zp.seconds * 1e3:.1f} ms).", target_text=zp.E_text)
         return Check(True, c_)
     pt = _phase_point()
-    c_ = cert.nonzero(flint_to_ring(pr.residue, Rg),
-                      where + " The remainder r1 S + r0 of E, reduced modulo γ² = 1, is NOT zero "
-                      "(normal form below; nonzero at the rational state on |γ| = 1 given as `point`, "
-                      "where δ ≠ 0 and s1 ≠ s2): at least one relation fails there.", point=pt)
-    return Check(False, c_)
+    re, im = _counterexample(zp.remainder, pt)
+    res = re if re != 0 else im
+    if res == 0:  # the remainder vanishes at this state: fall back to the normal form itself
+        return Check(False, cert.nonzero(flint_to_ring(zp.remainder, ring_of(_ZNAMES)),
+                                         where + " The remainder modulo (quadratic, Φ) is NOT zero:"))
+    return Check(False, cert.nonzero(
+        res, where + f"The remainder of E modulo (S² − AS + B, Φ) has {len(zp.remainder)} terms; at the "
+        f"rational state {dict((k, str(v)) for k, v in pt.items())} on |γ| = 1 (h, c, k² its integrals) "
+        f"it is the nonzero r1 S + r0 with real part below (imaginary part {sp.sstr(im.as_expr())}); "
+        "since s1 ≠ s2 and δ ≠ 0 there, a relation fails at that state."))
 
 
 # --- the direct route: Q(state)[W]/(W² − D) ---------------------------------------------
@@ -455,67 +685,70 @@ def weighted_monomials(weight: int):
             if 2 * a + b + 4 * d <= weight and (2 * a + b + 4 * d - weight) % 2 == 0]
 
 
-def solve_P_ansatz(R_expr, npoints: int = 60, seed: int = 3):
-    """Undetermined coefficients: P(s) = Σ_j p_j(h, c, k²) s^j, p_j weighted-homogeneous of weight
-    10 − 2j (h ~ 2, c ~ 1, k² ~ 4, x ~ 2, s ~ 2), for the variables of g2p4f1 built on ``R_expr``.
+def solve_P_ansatz(R_expr, tau=1, rows_first: int = 400):
+    """Undetermined coefficients: P(s) = Σ_j p_j(h, c, k²) s^j with p_j a combination, with unknown
+    rational coefficients, of the monomials h^a c^b k^(2d) of weight ≤ 10 − 2j and of its parity
+    (h ~ 2, c ~ 1, k² ~ 4, s ~ 2; x = 1 absorbs the rest), for the variables s1, s2 of g2p4f1 built
+    on ``R_expr``.  An affine change of s and a rescaling of t keep this class (they only change the
+    p_j), so this searches over them too.
 
-    The linear conditions come from the exact remainder of E(S) at rational states on |γ| = 1
-    (evaluated exactly, over Q).  Returns ``(P, rank, n_unknowns)`` with P a sympy expression, or
-    ``(None, rank, n)`` when the system is inconsistent (no such P exists).
+    Exact: E(S) = L(S)² − τ² Σ p_j S^j δ^(6−j) must reduce to 0 modulo (S² − AS + B, Φ) (the (z, ξ)
+    route of :func:`decide_kovalevskaya`).  Normal forms are unique (Gröbner basis), so the condition
+    is the linear system "coefficient of every monomial = 0", solved by exact row reduction.
+    Returns ``(P or None, rank, number of unknowns, number of equations)``.
     """
-    import random
-
-    from sympy.polys.matrices import DomainMatrix
-
-    form = KOVALEVSKAYA_PRINTED.replace(R=R_expr, P=sp.Integer(0), tau=1)
-    ctx, E0, quad, (H, F1, F3) = kovalevskaya_E(form)
-    # E0 = L² (P = 0).  Remainders of S^j δ^(6−j) modulo the quadratic, evaluated at points.
-    vt = kovalevskaya_vieta(form)
-    A, B, dl = (to_flint(e, ctx) for e in (vt.A, vt.B, vt.delta))
-    Sg = ctx.gen(0)
-    rem_L = divmod(E0, quad)[1]
-    rems = []
-    pw = ctx.constant(1)
-    for j in range(6):
-        rems.append(divmod(pw * dl ** (6 - j), quad)[1])
-        pw *= Sg
+    form = KOVALEVSKAYA_PRINTED.replace(R=R_expr, P=s**5, tau=tau)
+    vz = kovalevskaya_vieta_z(form)
+    ctx = _ctx(_ZNAMES)
+    Sg, Hh, Cc, X1, X2 = ctx.gen(0), ctx.gen(5), ctx.gen(6), ctx.gen(3), ctx.gen(4)
+    pieces = _z_pieces(form, vz, ctx)
+    L2, quad, Phi, dl = pieces["L2"], pieces["quad"], pieces["Phi"], pieces["dl"]
+    basis = [quad, Phi]
+    nf0 = _reduce(L2, basis)[1]
     unk = [(j, m) for j in range(6) for m in weighted_monomials(10 - 2 * j)]
-    rng = random.Random(seed)
-    rows, rhs = [], []
-
-    def rat():
-        return sp.Rational(rng.choice([i for i in range(-9, 10) if i]), rng.randint(1, 5))
-
-    for _ in range(npoints):
-        a, b = rat(), rat()
-        n = 1 + a * a + b * b
-        gm = [(1 - a * a - b * b) / n, 2 * a / n, 2 * b / n]
-        rng.shuffle(gm)
-        st = [rat(), rat(), rat()] + gm
-        vals = dict(zip(PHASE, st))
-        hv = sp.Rational(vals["M1"] ** 2 + vals["M2"] ** 2 + 2 * vals["M3"] ** 2, 2) - vals["g1"]
-        cv = vals["M1"] * vals["g1"] + vals["M2"] * vals["g2"] + vals["M3"] * vals["g3"]
-        kv = ((vals["M1"] ** 2 - vals["M2"] ** 2) / 2 + vals["g1"]) ** 2 + (vals["M1"] * vals["M2"] + vals["g2"]) ** 2
-        full = {**vals, "h": hv, "c": cv, "k2": kv}
-        point = [ctx.constant(_fq(full[nm])) if nm != "S" else Sg for nm in ctx.names()]
-
-        def ev(p, point=point):
-            return _coeffs_S(p.compose(*point))
-
-        l1, l0 = ev(rem_L)
-        cols = [ev(r_) for r_ in rems]
-        for comp, target in ((0, l1), (1, l0)):
-            rows.append([cols[j][comp] * hv ** m[0] * cv ** m[1] * kv ** m[2] for j, m in unk])
-            rhs.append(target)
-    Mx = DomainMatrix([[QQ(e) for e in r_] + [QQ(b_)] for r_, b_ in zip(rows, rhs)],
-                      (len(rows), len(unk) + 1), QQ)
-    rref, piv = Mx.rref()
-    if len(unk) in piv:
-        return None, len(piv), len(unk)
-    Mm = rref.to_Matrix()
-    P = sum((Mm[i, -1] * h ** unk[p][1][0] * c ** unk[p][1][1] * k2 ** unk[p][1][2] * s ** unk[p][0]
-             for i, p in enumerate(piv)), sp.Integer(0))
-    return sp.expand(P), len(piv), len(unk)
+    t2 = _fq(sp.Rational(sp.sympify(tau) ** 2))
+    cols = []
+    for j, (ea, eb, ed) in unk:
+        cols.append(_reduce(t2 * Hh**ea * Cc**eb * (X1 * X2) ** ed * Sg**j * dl ** (6 - j), basis)[1])
+    monos = sorted(set(nf0.monoms()).union(*[set(cl.monoms()) for cl in cols]))
+    n = len(unk)
+    # A subset of the equations first: inconsistent there => inconsistent (a proof); of full rank
+    # there => the only candidate, which is then proven (or refuted) by the full exact decision.
+    step = max(1, len(monos) // rows_first)
+    for chosen in (monos[::step], monos):
+        index = {m: i for i, m in enumerate(chosen)}
+        rows = [[flint.fmpq(0)] * (n + 1) for _ in chosen]
+        for k, cl in enumerate(cols):
+            for m, cf in zip(cl.monoms(), cl.coeffs()):
+                i = index.get(tuple(m))
+                if i is not None:
+                    rows[i][k] = cf
+        for m, cf in zip(nf0.monoms(), nf0.coeffs()):
+            i = index.get(tuple(m))
+            if i is not None:
+                rows[i][n] = cf
+        rref, rank = flint.fmpq_mat(rows).rref()
+        pivots = []
+        for i in range(rank):
+            for k in range(n + 1):
+                if rref[i, k] != 0:
+                    pivots.append(k)
+                    break
+        if n in pivots or rank == n:
+            break
+    if n in pivots:
+        return None, rank, n, len(monos)
+    if rank < n:
+        return None, rank, n, len(monos)  # underdetermined even on all equations: not unique
+    P = sp.Integer(0)
+    for i, k in enumerate(pivots):
+        j, (ea, eb, ed) = unk[k]
+        q = rref[i, n]
+        P += sp.Rational(int(q.p), int(q.q)) * h**ea * c**eb * k2**ed * s**j
+    P = sp.expand(P)
+    if decide_kovalevskaya(form.replace(P=P)).holds is not True:
+        return None, rank, n, len(monos)
+    return P, rank, n, len(monos)
 
 
 def _coeffs_S(q):
@@ -612,7 +845,7 @@ def _mp_radicand(expr):
 
 # --- Goryachev–Chaplygin (g2p5f1, g2p5f2): the direct route ------------------------------
 
-_GCTX_NAMES = ("M1", "g3", "M2", "M3", "g1", "g2", "h", "f", "x")
+_GCTX_NAMES = ("M1", "g3", "M2", "M3", "g1", "g2", "h", "f", "x", "t1", "t2", "t3", "t4")
 
 
 def chaplygin_uv_exact(form: Formula):
@@ -632,8 +865,7 @@ def chaplygin_uv_exact(form: Formula):
 def decide_chaplygin(form: Formula) -> Check:
     """Decide g2p5f1–g2p5f2 (squared form) exactly on the level H = h, F = f, (M, γ) = 0, |γ| = 1."""
     t0 = time.perf_counter()
-    names = PHASE + ("h", "f", "x")
-    K = _fieldK(names)
+    K = _fieldK(PHASE + ("h", "f", "x"))
     top = goryachev_chaplygin("x")
     X = [K.from_expr(p.as_expr()) for p in top.vector_field()]
     gens = K.gens[:6]
@@ -669,42 +901,38 @@ def decide_chaplygin(form: Formula) -> Check:
     Ff = to_flint(top.integrals["F"].as_expr(), ctx)
     area = G["M1"] * G["g1"] + G["M2"] * G["g2"] + G["M3"] * G["g3"]
     sph = _sphere(ctx)
-    sub = [G[n] for n in _GCTX_NAMES[:6]] + [Hf, Ff, G["x"]]
-    Rg = ring_of(PHASE + ("x",))
-    results = []
+    sub = [G[n] for n in _GCTX_NAMES[:6]] + [Hf, Ff, G["x"]] + [G[f"t{j}"] for j in range(1, 5)]
+    nums = []
     for var, val, rate, Pk in (("u", U, Xu, "P1"), ("v", V, Yv, "P2")):
         Pp = sp.Poly(sp.expand(form[Pk]), sp.Symbol(var))
         coeffs = [K.from_expr(Pp.coeff_monomial(sp.Symbol(var) ** j)) for j in range(Pp.degree() + 1)]
         dv_ = ext.deriv(val)
         Ei = ext.add(ext.mul(dv_, dv_), ext.scale(-1, ext.mul(ext.mul(rate, rate), ext.poly(coeffs, val))))
-        for label, part in (("rational", Ei[0]), ("W", Ei[1])):
-            n = to_flint(part.numer.as_expr(), ctx).compose(*sub)
-            qs, res = _reduce(n, [area, sph])
-            results.append((var, label, n, qs, res))
+        for part in Ei:
+            nums.append(to_flint(part.numer.as_expr(), ctx).compose(*sub))
+    T = sum((G[f"t{j + 1}"] * n for j, n in enumerate(nums)), 0 * area)
+    qs, res = _reduce(T, [area, sph])
     where = (f"u, v from g2p5f1 in Q(state)[W]/(W² − D), D = {sp.sstr(D)}, u = {sp.sstr(u_e[0])} + "
              f"({sp.sstr(u_e[1])})W; g2p5f2 solved for du/dt/√P1 and dv/dt/√P2; the relations "
-             "(du/dt)² = (du/dt/√P1)²·P1(u), (dv/dt)² = (dv/dt/√P2)²·P2(v) written as a + bW; numerators "
-             "after h → H, f → F reduced modulo ((M, γ), |γ|² − 1) (leading monomials M1·g1, g3²: a "
-             "Gröbner basis).  Time derivatives from Def1 with a = (1, 1, 4), r = (x, 0, 0), x symbolic.")
-    bad = [r for r in results if not r[4].is_zero()]
+             "(du/dt)² = (du/dt/√P1)²·P1(u), (dv/dt)² = (dv/dt/√P2)²·P2(v) written as a + bW; the four "
+             "numerators n1..n4 (rational and W parts of the u- and v-relations), after h → H, f → F, "
+             "combined as t1 n1 + … + t4 n4 (t_j independent) and reduced modulo ((M, γ), |γ|² − 1) "
+             "(leading monomials M1·g1, g3²: a Gröbner basis).  Time derivatives from Def1 with "
+             "a = (1, 1, 4), r = (x, 0, 0), x symbolic.")
     dt_ = time.perf_counter() - t0
-    if bad:
-        var, label, _, _, res = bad[0]
-        pt = {"M1": _Q(1, 2), "M2": _Q(1, 3), "M3": _Q(-15, 56), "g1": _Q(2, 7), "g2": _Q(3, 7),
+    if not res.is_zero():
+        pt = {"M1": _Q(1, 2), "M2": _Q(1, 3), "M3": _Q(-1, 3), "g1": _Q(2, 7), "g2": _Q(3, 7),
               "g3": _Q(6, 7), "x": _Q(3, 2)}
+        Rg = ring_of(_GCTX_NAMES[:6] + ("x", "t1", "t2", "t3", "t4"))
+        rr = flint_to_ring(res, Rg)
+        at = rr.as_expr().subs({sp.Symbol(k): v_ for k, v_ in pt.items()})
         return Check(False, cert.nonzero(
-            flint_to_ring(res.compose(*[G[n] for n in _GCTX_NAMES[:8]] + [G["x"]]), Rg)
-            if False else _to_ring_gc(res, Rg),
-            where + f" The {label} part of the relation for {var} is NOT in the ideal (normal form "
-            "below).", point=pt))
-    var, label, n, qs, _ = results[0]
-    c_ = cert.membership(_to_ring_gc(n, Rg), [_to_ring_gc(area, Rg), _to_ring_gc(sph, Rg)],
-                         [_to_ring_gc(q, Rg) for q in qs],
-                         where + f" Shown: all four numerators lie in the ideal (the certificate lists the "
-                         f"cofactors for the rational part of the u-relation; the other three: "
-                         f"{', '.join(str(len(r[2])) + ' terms' for r in results[1:])}, remainders 0). "
-                         f"{dt_:.2f} s.")
-    return Check(True, c_)
+            rr, where + " The combination is NOT in the ideal: its normal form is below (the t_j show "
+            "which relation fails)" + (", nonzero at the rational point of the level given." if at != 0
+                                      else "."), point=pt if at != 0 else None))
+    return Check(True, _membership_flint(
+        T, [area, sph], qs, where + f" Shown: t1 n1 + … + t4 n4 = q1·(M, γ) + q2·(|γ|² − 1); all four "
+        f"relations hold on the level ({dt_:.2f} s)."))
 
 
 def _to_ring_gc(p, Rg):
