@@ -18,10 +18,10 @@ try:
 except ImportError:  # running from a clone without installation
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from symtop import registry, report  # noqa: E402
-from symtop import latex as L  # noqa: E402
-from symtop.claims import run  # noqa: E402
-from symtop.coverage import headings, seed_text  # noqa: E402
+from symtop import latex as L
+from symtop import registry, report
+from symtop.claims import run
+from symtop.coverage import headings, seed_text
 
 
 def _wrap(s: str, indent: str = "    ") -> str:

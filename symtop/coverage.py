@@ -94,7 +94,7 @@ _LABEL = re.compile(r"\\label\s*\{([^}]*)\}")
 _BEGIN_EQ = re.compile(r"\\begin\s*\{equation\}")
 _END_EQ = re.compile(r"\\end\s*\{equation\}")
 _FIG = re.compile(r"\\(fig|ffig|wfig)\b")
-_DISPLAY = re.compile(r"\$\$(.*?)\$\$", re.S)
+_DISPLAY = re.compile(r"\$\$(.*?)\$\$", re.DOTALL)
 
 
 def _group(text: str, i: int) -> tuple[str, int]:
@@ -118,7 +118,7 @@ def _body(text: str) -> tuple[str, int]:
     """The text up to the bibliography (offsets kept), and where the body starts."""
     a = text.find(r"\maketitle")
     m = re.search(r"\\begin\s*\{thebibliography\}", text)
-    return text[: m.start() if m else len(text)], (a if a >= 0 else 0)
+    return text[: m.start() if m else len(text)], (max(a, 0))
 
 
 @lru_cache(maxsize=4)
@@ -160,7 +160,7 @@ def seed_labels(text: str | None = None) -> tuple[SeedLabel, ...]:
     found: list[tuple[int, SeedLabel]] = []
     eq_spans: list[tuple[int, int]] = []
     for m in _EQ.finditer(body):
-        content, end = _group(body, m.end() - 1)
+        content, _end = _group(body, m.end() - 1)
         found.append((m.start(), SeedLabel(m.group(2).strip(), "equation", m.group(1),
                                            _line(text, m.start()), _section_at(heads, m.start()),
                                            content.strip())))
@@ -303,8 +303,8 @@ UNLABELLED: tuple[Unlabelled, ...] = (
 # Labelled equations that are definitions rather than statements: the reason, and the
 # claims through which their content is checked.  Kept minimal on purpose.
 LABEL_NOTES: dict[str, tuple[str, tuple[str, ...]]] = {
-    "Def2": ("a definition (the Hamiltonian form ẋ = {x, H}); its content is checked where it is "
-             "used", ("Def1", "Def6")),
+    "Def2": (("a definition (the Hamiltonian form ẋ = {x, H}); its content is checked where it is "
+             "used"), ("Def1", "Def6")),
 }
 
 
@@ -336,9 +336,9 @@ class Entry:
         return "MISSING"
 
     def to_dict(self) -> dict:
-        return dict(key=self.key, kind=self.kind, section=self.section, line=self.line,
-                    description=self.description, claims=list(self.claims), via=list(self.via),
-                    reason=self.reason, status=self.status)
+        return {"key": self.key, "kind": self.kind, "section": self.section, "line": self.line,
+                    "description": self.description, "claims": list(self.claims), "via": list(self.via),
+                    "reason": self.reason, "status": self.status}
 
 
 @dataclass(frozen=True)
@@ -356,9 +356,9 @@ class Coverage:
         return [e for e in self.entries if e.kind in kinds and not e.covered]
 
     def to_dict(self) -> dict:
-        return dict(entries=[e.to_dict() for e in self.entries], problems=list(self.problems),
-                    seed_notes=list(self.seed_notes), not_verbatim=list(self.not_verbatim),
-                    missing=[e.key for e in self.missing()])
+        return {"entries": [e.to_dict() for e in self.entries], "problems": list(self.problems),
+                    "seed_notes": list(self.seed_notes), "not_verbatim": list(self.not_verbatim),
+                    "missing": [e.key for e in self.missing()]}
 
 
 def display_of(u: Unlabelled, ds: Sequence[Display]) -> list[Display]:
@@ -453,7 +453,7 @@ def not_verbatim(claims: Sequence[Claim], text: str | None = None) -> list[str]:
     out = []
     for c in claims:
         p = c.printed_latex
-        m = re.fullmatch(r"\\text\s*\{(.*)\}\.?", p.strip(), re.S)
+        m = re.fullmatch(r"\\text\s*\{(.*)\}\.?", p.strip(), re.DOTALL)
         if m:
             ok = " ".join(m.group(1).split()).lower() in flat.lower()
         elif c.label in eqs:
@@ -469,6 +469,23 @@ def _sec_key(s: str) -> tuple:
     return tuple(int(p) if p.isdigit() else 99 for p in s.split("."))
 
 
-__all__ = ["Coverage", "Display", "Entry", "Heading", "LABEL_NOTES", "SeedLabel", "SeedNotFound",
-           "UNLABELLED", "Unlabelled", "coverage", "displays", "equation_labels", "headings",
-           "normalize_tex", "seed_labels", "seed_path", "seed_text", "tex_matches"]
+__all__ = [
+    "LABEL_NOTES",
+    "UNLABELLED",
+    "Coverage",
+    "Display",
+    "Entry",
+    "Heading",
+    "SeedLabel",
+    "SeedNotFound",
+    "Unlabelled",
+    "coverage",
+    "displays",
+    "equation_labels",
+    "headings",
+    "normalize_tex",
+    "seed_labels",
+    "seed_path",
+    "seed_text",
+    "tex_matches",
+]

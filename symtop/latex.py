@@ -44,6 +44,11 @@ _MATH = {
     "⊕": r"\oplus", "∇": r"\nabla", "ℝ": r"\mathbb{R}", "ℂ": r"\mathbb{C}", "ℚ": r"\mathbb{Q}",
     "ℤ": r"\mathbb{Z}", "ℕ": r"\mathbb{N}", "∼": r"\sim", "≪": r"\ll", "≫": r"\gg",
     "⟨": r"\langle", "⟩": r"\rangle", "‖": r"\|", "∥": r"\parallel", "⊥": r"\perp", "°": r"^\circ",
+    "∠": r"\angle", "⊙": r"\odot", "≔": r":=", "∮": r"\oint", "≃": r"\simeq",
+    "≅": r"\cong", "⋯": r"\cdots", "⋮": r"\vdots", "∗": r"\ast", "∣": r"\mid", "⟶": r"\longrightarrow",
+    "⟹": r"\Longrightarrow", "⟺": r"\Longleftrightarrow", "↑": r"\uparrow", "↓": r"\downarrow",
+    "⌊": r"\lfloor", "⌋": r"\rfloor", "⌈": r"\lceil", "⌉": r"\rceil", "∙": r"\bullet",
+    "⁄": "/", "‑": "-", "≲": r"\lesssim", "≳": r"\gtrsim", "⊂": r"\subset", "∤": r"\nmid",
     "½": r"\tfrac{1}{2}", "⅓": r"\tfrac{1}{3}", "¼": r"\tfrac{1}{4}", "¾": r"\tfrac{3}{4}",
     "⅔": r"\tfrac{2}{3}", "∝": r"\propto", "ℓ": r"\ell", "ħ": r"\hbar", "′": r"'", "″": r"''", "−": "-",
 }
@@ -235,7 +240,7 @@ def _top_level(s: str) -> str:
     prev = None
     while prev != s:
         prev = s
-        s = re.sub(r"\\begin\s*\{(\w+\*?)\}(?:(?!\\begin\s*\{).)*?\\end\s*\{\1\}", " ", s, flags=re.S)
+        s = re.sub(r"\\begin\s*\{(\w+\*?)\}(?:(?!\\begin\s*\{).)*?\\end\s*\{\1\}", " ", s, flags=re.DOTALL)
     prev = None
     while prev != s:
         prev = s
@@ -258,8 +263,34 @@ def _prose(latex: str) -> str | None:
     return None
 
 
+def _balanced(s: str) -> bool:
+    d = 0
+    for i, ch in enumerate(s):
+        if ch in "{}" and (i == 0 or s[i - 1] != "\\"):
+            d += 1 if ch == "{" else -1
+            if d < 0:
+                return False
+    return d == 0
+
+
+def well_formed(latex: str) -> bool:
+    """A formula that can stand inside a display: balanced braces and environments, no ``$$``,
+    no display or sectioning commands of its own."""
+    if not _balanced(latex) or "$$" in latex or re.search(
+            r"\\(?:\[|\]|section|subsection|paragraph|par(?![a-z])|begin\s*\{(?:equation|document)"
+            r"|end\s*\{(?:equation|document))", latex):
+        return False
+    begins = re.findall(r"\\begin\s*\{([^}]*)\}", latex)
+    ends = re.findall(r"\\end\s*\{([^}]*)\}", latex)
+    return sorted(begins) == sorted(ends) and latex.count("$") % 2 == 0
+
+
 def printed(latex: str) -> str:
-    """A printed formula of the seed as a display (a prose ``\\text{…}`` as a quotation)."""
+    """A printed formula of the seed as a display (a prose ``\\text{…}`` as a quotation);
+    LaTeX that cannot stand in a display is shown as source."""
+    if not well_formed(latex):
+        return ("\\begin{quote}\\small (not a well-formed formula; the source:) "
+                + tt(latex, limit=1500) + "\n\\end{quote}")
     prose = _prose(latex)
     if prose is not None:
         return "\\begin{quote}\\itshape " + unicode_to_latex(prose) + "\n\\end{quote}"

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import re
 
-_MATH_BLOCK = re.compile(r"(\\begin\{(gather\*|equation\*)\})(.*?)(\\end\{\2\})|(\$\$)(.*?)(\$\$)", re.S)
+_MATH_BLOCK = re.compile(r"(\\begin\{(gather\*|equation\*)\})(.*?)(\\end\{\2\})|(\$\$)(.*?)(\$\$)", re.DOTALL)
 _OPEN, _CLOSE = "({[", ")}]"
 
 
@@ -86,7 +86,7 @@ def canonical_math(s: str) -> str:
     s = _canon_groups(s)
     items = []
     for item in _split_top(s, ","):
-        item = item[1:] if item.startswith(",") else item
+        item = item.removeprefix(",")
         sides = []
         for side in re.split(r"(?<![<>\\])=", item):
             terms = _split_top(side, "+-")

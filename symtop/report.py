@@ -73,9 +73,9 @@ def formula_changes(printed: Formula, corrected: Formula) -> list[dict]:
         c = sp.sstr(corrected[k]) if k in corrected else None
         if p == c:
             continue
-        rows.append(dict(key=k, printed=p, corrected=c,
-                         diff=smallest_change(p or "", c or "") if p and c else
-                         [f"[{p or '∅'} → {c or '∅'}]"]))
+        rows.append({"key": k, "printed": p, "corrected": c,
+                         "diff": smallest_change(p or "", c or "") if p and c else
+                         [f"[{p or '∅'} → {c or '∅'}]"]})
     return rows
 
 
@@ -97,14 +97,14 @@ def describe_certificate(c: Certificate | None, recheck: bool = True, times: boo
             shows += " (nonzero at " + ", ".join(f"{k} = {v}" for k, v in c.point) + ")"
     else:
         shows = "no exact decision"
-    d = dict(kind=c.kind, summary=c.summary, shows=shows, power=c.power,
-             generators=len(c.generators), residue=c.residue if c.kind == "nonzero" else None,
-             extra=dict(c.extra), rechecked=None, recheck_seconds=None)
+    d = {"kind": c.kind, "summary": c.summary, "shows": shows, "power": c.power,
+             "generators": len(c.generators), "residue": c.residue if c.kind == "nonzero" else None,
+             "extra": dict(c.extra), "rechecked": None, "recheck_seconds": None}
     if recheck and c.kind in ("identity", "ideal", "nonzero"):
         t0 = time.perf_counter()
         try:
             d["rechecked"] = bool(c.recheck())
-        except Exception as exc:  # reported, never hidden
+        except Exception as exc:  # noqa: BLE001 - a failed re-check is reported, never hidden
             d["rechecked"] = False
             d["recheck_error"] = f"{type(exc).__name__}: {exc}"
         d["recheck_seconds"] = round(time.perf_counter() - t0, 4) if times else None
@@ -116,7 +116,7 @@ def _safe_latex(f: Formula | None) -> str | None:
         return None
     try:
         return L.formula(f)
-    except Exception as exc:  # a printing failure must not lose the report
+    except Exception as exc:  # noqa: BLE001 - a printing failure must not lose the report
         return r"\text{[not printable: " + L.text(type(exc).__name__) + "]}"
 
 
@@ -125,17 +125,17 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
     cert = r.check.certificate if r.check else None
     ccert = r.corrected_check.certificate if r.corrected_check else None
     w = r.witness.to_dict() if r.witness else None
-    return dict(
-        id=c.id, label=c.label, section=c.section, title=c.title, statement=c.statement,
-        conventions=list(c.conventions), hypotheses=list(c.hypotheses), method=c.method,
-        printed_latex=c.printed_latex, printed=r.printed, printed_tex=_safe_latex(c.printed),
-        corrected=r.corrected, corrected_tex=_safe_latex(c.corrected),
-        correction_note=c.correction_note,
-        changes=formula_changes(c.printed, c.corrected) if c.corrected is not None else [],
-        status=r.status, expected=r.expected, ok=r.ok,
-        certificate=describe_certificate(cert, recheck, times),
-        corrected_certificate=describe_certificate(ccert, recheck, times),
-        witness=w, seconds=round(r.seconds, 3) if times else None, error=r.error)
+    return {
+        "id": c.id, "label": c.label, "section": c.section, "title": c.title, "statement": c.statement,
+        "conventions": list(c.conventions), "hypotheses": list(c.hypotheses), "method": c.method,
+        "printed_latex": c.printed_latex, "printed": r.printed, "printed_tex": _safe_latex(c.printed),
+        "corrected": r.corrected, "corrected_tex": _safe_latex(c.corrected),
+        "correction_note": c.correction_note,
+        "changes": formula_changes(c.printed, c.corrected) if c.corrected is not None else [],
+        "status": r.status, "expected": r.expected, "ok": r.ok,
+        "certificate": describe_certificate(cert, recheck, times),
+        "corrected_certificate": describe_certificate(ccert, recheck, times),
+        "witness": w, "seconds": round(r.seconds, 3) if times else None, "error": r.error}
 
 
 def misprint_rows(entries: Sequence[dict]) -> list[dict]:
@@ -144,13 +144,13 @@ def misprint_rows(entries: Sequence[dict]) -> list[dict]:
     for e in entries:
         if e["status"] != "misprint":
             continue
-        rows.append(dict(label=e["label"], claim=e["id"], section=e["section"],
-                         printed_latex=e["printed_latex"], printed=e["printed"],
-                         corrected=e["corrected"], printed_tex=e["printed_tex"],
-                         corrected_tex=e["corrected_tex"], changes=e["changes"],
-                         note=e["correction_note"],
-                         proof=(e["corrected_certificate"] or {}).get("shows"),
-                         refutation=(e["certificate"] or {}).get("shows")))
+        rows.append({"label": e["label"], "claim": e["id"], "section": e["section"],
+                         "printed_latex": e["printed_latex"], "printed": e["printed"],
+                         "corrected": e["corrected"], "printed_tex": e["printed_tex"],
+                         "corrected_tex": e["corrected_tex"], "changes": e["changes"],
+                         "note": e["correction_note"],
+                         "proof": (e["corrected_certificate"] or {}).get("shows"),
+                         "refutation": (e["certificate"] or {}).get("shows")})
     return rows
 
 
@@ -169,28 +169,28 @@ def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage
     except FileNotFoundError:
         heads = []
     known = {n for n, _ in heads}
-    sections = [dict(number=n, title=t, claims=[e for e in entries if e["section"] == n])
+    sections = [{"number": n, "title": t, "claims": [e for e in entries if e["section"] == n]}
                 for n, t in heads]
     other = sorted({e["section"] for e in entries if e["section"] not in known}, key=_sec_key)
     for n in other:
-        sections.append(dict(number=n, title=f"Section {n}",
-                             claims=[e for e in entries if e["section"] == n]))
+        sections.append({"number": n, "title": f"Section {n}",
+                             "claims": [e for e in entries if e["section"] == n]})
     statuses = sorted({e["status"] for e in entries})
-    summary = dict(total=len(entries), as_expected=sum(e["ok"] for e in entries),
-                   by_status={s: sum(e["status"] == s for e in entries) for s in statuses},
-                   unexpected=[e["id"] for e in entries if not e["ok"]],
-                   seconds=round(sum(by_id[e["id"]].seconds for e in entries), 3) if times else None)
+    summary = {"total": len(entries), "as_expected": sum(e["ok"] for e in entries),
+                   "by_status": {s: sum(e["status"] == s for e in entries) for s in statuses},
+                   "unexpected": [e["id"] for e in entries if not e["ok"]],
+                   "seconds": round(sum(by_id[e["id"]].seconds for e in entries), 3) if times else None}
     summary["all_as_expected"] = summary["as_expected"] == summary["total"]
+    from importlib.metadata import PackageNotFoundError, version
     try:
-        from importlib.metadata import version
         symtop_version = version("symtop")
-    except Exception:  # not installed: running from a clone
+    except PackageNotFoundError:  # not installed: running from a clone
         symtop_version = "unknown"
-    return dict(
-        title=TITLE_MD, generator=dict(symtop=symtop_version, sympy=sp.__version__,
-                                       mpmath=mpmath.__version__, python=platform.python_version()),
-        summary=summary, sections=sections, misprints=misprint_rows(entries),
-        coverage=coverage.to_dict() if coverage is not None else None)
+    return {
+        "title": TITLE_MD, "generator": {"symtop": symtop_version, "sympy": sp.__version__,
+                                       "mpmath": mpmath.__version__, "python": platform.python_version()},
+        "summary": summary, "sections": sections, "misprints": misprint_rows(entries),
+        "coverage": coverage.to_dict() if coverage is not None else None}
 
 
 def to_json(report: dict) -> str:
@@ -275,8 +275,8 @@ def to_markdown(report: dict) -> str:
     s = report["summary"]
     g = report["generator"]
     out = [f"# {report['title']}", "",
-           f"Generated by symtop {g['symtop']} (SymPy {g['sympy']}, mpmath {g['mpmath']}, "
-           f"Python {g['python']}).", "", "## Summary", "",
+           (f"Generated by symtop {g['symtop']} (SymPy {g['sympy']}, mpmath {g['mpmath']}, "
+           f"Python {g['python']})."), "", "## Summary", "",
            f"{s['as_expected']}/{s['total']} claims have their expected status"
            + (f"; total time {s['seconds']:.2f} s." if s["seconds"] is not None else "."), "",
            "| status | claims |", "|---|---|"]
@@ -316,8 +316,8 @@ def to_markdown(report: dict) -> str:
                        f"| {_md_inline(what)} |")
         figs = [e["key"] for e in cov["entries"] if e["kind"] == "figure"]
         secs = [e["key"] for e in cov["entries"] if e["kind"] == "section"]
-        out += ["", f"Not checkable: figure captions ({', '.join(figs)}); section labels "
-                    f"({', '.join(secs)})."]
+        out += ["", (f"Not checkable: figure captions ({', '.join(figs)}); section labels "
+                    f"({', '.join(secs)}).")]
         if cov["missing"]:
             out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
         if cov.get("not_verbatim"):
@@ -351,8 +351,8 @@ def _tex_claim(e: dict) -> list[str]:
     mark = "as expected" if e["ok"] else r"\textbf{UNEXPECTED}"
     lab = f"label \\texttt{{{L.text(e['label'])}}}" if e["label"] else "unlabelled"
     out = [f"\\subsubsection*{{\\texttt{{{L.text(e['id'])}}} --- {L.text(e['title'])}}}",
-           f"\\noindent {lab}\\quad\\textbf{{Status:}} {L.text(e['status'])} (expected "
-           f"{L.text(e['expected'])}, {mark}){_tex_time(e['seconds'])}", ""]
+           (f"\\noindent {lab}\\quad\\textbf{{Status:}} {L.text(e['status'])} (expected "
+           f"{L.text(e['expected'])}, {mark}){_tex_time(e['seconds'])}"), ""]
     if e["statement"]:
         out += [r"\noindent\textbf{Statement.} " + L.text(e["statement"]), ""]
     out += [r"\noindent\textbf{Printed} (the seed's \LaTeX):", L.printed(e["printed_latex"]),
@@ -392,12 +392,12 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     out = [r"\section*{Misprints}", r"\addcontentsline{toc}{section}{Misprints}"]
     if not rows:
         return out + ["No claim has the status misprint.", ""]
-    out += ["Generated from the results: a row exists exactly when the printed formula is refuted "
+    out += [("Generated from the results: a row exists exactly when the printed formula is refuted "
             "exactly and the corrected one is proved.  The change is given as the claim states it "
-            "(in the seed's \\LaTeX) and as computed from the two transcriptions.", "",
-            r"{\small\begin{longtable}{>{\raggedright}p{0.08\linewidth}>{\raggedright}p{0.22\linewidth}"
+            "(in the seed's \\LaTeX) and as computed from the two transcriptions."), "",
+            (r"{\small\begin{longtable}{>{\raggedright}p{0.08\linewidth}>{\raggedright}p{0.22\linewidth}"
             r">{\raggedright}p{0.22\linewidth}>{\raggedright}p{0.28\linewidth}"
-            r">{\raggedright\arraybackslash}p{0.1\linewidth}}",
+            r">{\raggedright\arraybackslash}p{0.1\linewidth}}"),
             r"label & printed & corrected & smallest change & claim \\ \hline\endhead"]
     for m in rows:
         ch = "; ".join(L.tt(d, limit=200) for c in m["changes"] for d in c["diff"])
@@ -411,10 +411,10 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
 
 def _tex_coverage(cov: dict) -> list[str]:
     out = [r"\section*{Coverage of the seed}", r"\addcontentsline{toc}{section}{Coverage of the seed}",
-           "Every labelled equation and every unlabelled display of the seed, and the claims that "
-           "check it (derived from the registry and the seed).", "",
-           r"\begin{longtable}{>{\raggedright}p{0.2\linewidth}p{0.1\linewidth}p{0.08\linewidth}"
-           r">{\raggedright\arraybackslash}p{0.52\linewidth}}",
+           ("Every labelled equation and every unlabelled display of the seed, and the claims that "
+           "check it (derived from the registry and the seed)."), "",
+           (r"\begin{longtable}{>{\raggedright}p{0.2\linewidth}p{0.1\linewidth}p{0.08\linewidth}"
+           r">{\raggedright\arraybackslash}p{0.52\linewidth}}"),
            r"formula & kind & section & claims / reason \\ \hline\endhead"]
     for e in cov["entries"]:
         if e["kind"] in ("figure", "section"):
@@ -451,8 +451,8 @@ def to_latex(report: dict, seed: str | None = None) -> str:
     s = report["summary"]
     g = report["generator"]
     out = [L.preamble(L.text(report["title"]), formulas, seed=seed), r"\begin{document}", r"\maketitle",
-           f"\\noindent Generated by symtop {L.text(g['symtop'])} (SymPy {L.text(g['sympy'])}, "
-           f"mpmath {L.text(g['mpmath'])}, Python {L.text(g['python'])}).", "",
+           (f"\\noindent Generated by symtop {L.text(g['symtop'])} (SymPy {L.text(g['sympy'])}, "
+           f"mpmath {L.text(g['mpmath'])}, Python {L.text(g['python'])})."), "",
            r"\section*{Summary}", r"\addcontentsline{toc}{section}{Summary}",
            f"{s['as_expected']} of {s['total']} claims have their expected status"
            + (f"; total time {s['seconds']:.2f}\\,s." if s["seconds"] is not None else "."), "",

@@ -99,7 +99,7 @@ def full_run():
 # --- content -------------------------------------------------------------------------------
 
 def test_statuses_are_computed(fake):
-    _, results, rep = fake
+    _, _results, rep = fake
     st = {e["id"]: e["status"] for s in rep["sections"] for e in s["claims"]}
     assert st == {"fake.verified": "verified", "fake.misprint": "misprint", "fake.fails": "fails",
                   "fake.witness": "witness-only", "fake.error": "error"}
@@ -197,6 +197,13 @@ def test_printed_formula_wrappers():
     assert L.printed(r"\text{Functions $F_1$ are integrals.}").startswith(r"\begin{quote}")
 
 
+def test_malformed_printed_latex_is_shown_as_source():
+    bad = r"\frac{ds_1}{dt},}" + "\nwhere $$P(s)=1$$"
+    assert not L.well_formed(bad) and L.well_formed(r"\frac{a}{b}")
+    out = L.printed(bad)
+    assert "equation" not in out and "$$" not in out and r"\texttt{" in out
+
+
 def test_preamble_defines_the_seed_macros():
     pre = L.preamble("t", [r"\foo x + \bs M"])
     assert r"\let\bs=\boldsymbol" in pre and r"\let\vfi=\varphi" in pre  # read from the seed
@@ -233,7 +240,7 @@ def test_full_report_misprints_are_the_computed_ones(full_run):
 # --- the whole registry --------------------------------------------------------------------
 
 def test_full_report_lists_every_claim(full):
-    claims, results, rep = full
+    claims, _results, rep = full
     ids = [e["id"] for s in rep["sections"] for e in s["claims"]]
     assert sorted(ids) == sorted(c.id for c in claims)
     unknown: list[str] = []
@@ -291,6 +298,6 @@ def test_proof_script_runs():
     if not script.exists():
         pytest.skip("proofs/section1.py not present")
     p = subprocess.run([shutil.which("python") or "python", str(script), "--no-witness"],
-                       capture_output=True, text=True, timeout=120)
+                       capture_output=True, text=True, timeout=120, check=False)
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     assert "Def1" in p.stdout and "verified" in p.stdout
