@@ -48,7 +48,7 @@ _MATH = {
     "≅": r"\cong", "⋯": r"\cdots", "⋮": r"\vdots", "∗": r"\ast", "∣": r"\mid", "⟶": r"\longrightarrow",
     "⟹": r"\Longrightarrow", "⟺": r"\Longleftrightarrow", "↑": r"\uparrow", "↓": r"\downarrow",
     "⌊": r"\lfloor", "⌋": r"\rfloor", "⌈": r"\lceil", "⌉": r"\rceil", "∙": r"\bullet",
-    "⁄": "/", "‑": "-", "≲": r"\lesssim", "≳": r"\gtrsim", "⊂": r"\subset", "∤": r"\nmid",
+    "⁄": "/", "‑": "-", "≲": r"\lesssim", "≳": r"\gtrsim", "∤": r"\nmid",
     "½": r"\tfrac{1}{2}", "⅓": r"\tfrac{1}{3}", "¼": r"\tfrac{1}{4}", "¾": r"\tfrac{3}{4}",
     "⅔": r"\tfrac{2}{3}", "∝": r"\propto", "ℓ": r"\ell", "ħ": r"\hbar", "′": r"'", "″": r"''", "−": "-",
 }
