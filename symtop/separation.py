@@ -862,10 +862,10 @@ def chaplygin_uv_exact(form: Formula):
     return D, u_, v_
 
 
-def decide_chaplygin(form: Formula) -> Check:
-    """Decide g2p5f1–g2p5f2 (squared form) exactly on the level H = h, F = f, (M, γ) = 0, |γ| = 1."""
-    t0 = time.perf_counter()
-    K = _fieldK(PHASE + ("h", "f", "x"))
+def _chaplygin_numerators(form: Formula, extra: tuple[str, ...] = ()):
+    """The four numerators (rational and W parts of the u- and v-relations) after h → H, f → F,
+    as flint polynomials over (M1, g3, M2, M3, g1, g2, h, f, x, t1..t4, *extra)."""
+    K = _fieldK(PHASE + ("h", "f", "x") + extra)
     top = goryachev_chaplygin("x")
     X = [K.from_expr(p.as_expr()) for p in top.vector_field()]
     gens = K.gens[:6]
@@ -895,13 +895,14 @@ def decide_chaplygin(form: Formula) -> Check:
     dinv = ext.inv(det)
     Xu = ext.mul(ext.add(ext.mul(c1, b2), ext.scale(-1, ext.mul(c2, b1))), dinv)  # du/dt / sqrt(P1)
     Yv = ext.mul(ext.add(ext.mul(a1, c2), ext.scale(-1, ext.mul(a2, c1))), dinv)  # dv/dt / sqrt(P2)
-    ctx = _ctx(_GCTX_NAMES)
-    G = {n: ctx.gen(ctx.variable_to_index(n)) for n in _GCTX_NAMES}
+    ctx = _ctx(_GCTX_NAMES + extra)
+    G = {n: ctx.gen(ctx.variable_to_index(n)) for n in _GCTX_NAMES + extra}
     Hf = to_flint(top.H.as_expr(), ctx)
     Ff = to_flint(top.integrals["F"].as_expr(), ctx)
     area = G["M1"] * G["g1"] + G["M2"] * G["g2"] + G["M3"] * G["g3"]
     sph = _sphere(ctx)
-    sub = [G[n] for n in _GCTX_NAMES[:6]] + [Hf, Ff, G["x"]] + [G[f"t{j}"] for j in range(1, 5)]
+    sub = ([G[n] for n in _GCTX_NAMES[:6]] + [Hf, Ff, G["x"]] + [G[f"t{j}"] for j in range(1, 5)]
+           + [G[n] for n in extra])
     nums = []
     for var, val, rate, Pk in (("u", U, Xu, "P1"), ("v", V, Yv, "P2")):
         Pp = sp.Poly(sp.expand(form[Pk]), sp.Symbol(var))
@@ -910,6 +911,31 @@ def decide_chaplygin(form: Formula) -> Check:
         Ei = ext.add(ext.mul(dv_, dv_), ext.scale(-1, ext.mul(ext.mul(rate, rate), ext.poly(coeffs, val))))
         for part in Ei:
             nums.append(to_flint(part.numer.as_expr(), ctx).compose(*sub))
+    return ctx, G, nums, area, sph, D, u_e
+
+
+def chaplygin_factor_gcd(form: Formula, T: sp.Symbol) -> sp.Poly:
+    """For a Formula containing the unknown T: the gcd in Q[T] of the coefficient polynomials (in T)
+    of the four numerators reduced modulo ((M, γ), |γ|² − 1).  Its roots are exactly the T for
+    which the relations hold on the level."""
+    ctx, G, nums, area, sph, _, _ = _chaplygin_numerators(form, (T.name,))
+    it = ctx.variable_to_index(T.name)
+    g = sp.Poly(0, T)
+    for n in nums:
+        _, r = _reduce(n, [area, sph])
+        groups: dict = {}
+        for m, cf in zip(r.monoms(), r.coeffs()):
+            key = tuple(e for i, e in enumerate(m) if i != it)
+            groups.setdefault(key, {})[m[it]] = sp.Rational(int(cf.p), int(cf.q))
+        for coeffs in groups.values():
+            g = sp.gcd(g, sp.Poly(sum(cv * T**k for k, cv in coeffs.items()), T))
+    return g
+
+
+def decide_chaplygin(form: Formula) -> Check:
+    """Decide g2p5f1–g2p5f2 (squared form) exactly on the level H = h, F = f, (M, γ) = 0, |γ| = 1."""
+    t0 = time.perf_counter()
+    ctx, G, nums, area, sph, D, u_e = _chaplygin_numerators(form)
     T = sum((G[f"t{j + 1}"] * n for j, n in enumerate(nums)), 0 * area)
     qs, res = _reduce(T, [area, sph])
     where = (f"u, v from g2p5f1 in Q(state)[W]/(W² − D), D = {sp.sstr(D)}, u = {sp.sstr(u_e[0])} + "
