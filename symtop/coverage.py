@@ -400,7 +400,6 @@ def coverage(claims: Sequence[Claim], text: str | None = None,
             entries.append(Entry(s.label, s.kind, s.section, s.line, why,
                                  tuple(by_label.get(s.label, ())), reason=why))
     # unlabelled displays: hand-written keys and claims, plus claims matched by their LaTeX
-    unlabelled_claims = [c for c in claims if not c.label]
     matched: set[str] = set()
     used: dict[int, str] = {}
     for u in unlabelled:
@@ -417,8 +416,12 @@ def coverage(claims: Sequence[Claim], text: str | None = None,
                 problems.append(f"display at line {d.line} is named by both {used[d.line]!r} and "
                                 f"{u.key!r}")
             used[d.line] = u.key
-        auto = [c.id for c in unlabelled_claims
-                if d is not None and c.id not in u.claims and tex_matches(c.printed_latex, d.latex)]
+        # claims whose printed LaTeX is this display or contains it (a labelled claim may quote
+        # the display that follows its equation, e.g. g2p4f2 with the quintic P(s))
+        auto = [c.id for c in claims
+                if d is not None and c.id not in u.claims and (
+                    (not c.label and tex_matches(c.printed_latex, d.latex))
+                    or (c.label and normalize_tex(d.latex) in normalize_tex(c.printed_latex)))]
         cl = tuple(cid for cid in u.claims if cid in ids) + tuple(auto)
         matched.update(cl)
         entries.append(Entry(u.key, "display", d.section if d else "?", d.line if d else 0,

@@ -186,11 +186,17 @@ def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage
         symtop_version = version("symtop")
     except PackageNotFoundError:  # not installed: running from a clone
         symtop_version = "unknown"
-    return {
-        "title": TITLE_MD, "generator": {"symtop": symtop_version, "sympy": sp.__version__,
-                                       "mpmath": mpmath.__version__, "python": platform.python_version()},
-        "summary": summary, "sections": sections, "misprints": misprint_rows(entries),
-        "coverage": coverage.to_dict() if coverage is not None else None}
+    misprints = misprint_rows(entries)
+    if coverage is not None:  # an unlabelled misprint is named by its display
+        where = {cid: e.key for e in coverage.entries if e.kind == "display" for cid in e.claims}
+        for m in misprints:
+            if not m["label"] and m["claim"] in where:
+                m["display"] = f"display {where[m['claim']]}"
+    generator = {"symtop": symtop_version, "sympy": sp.__version__, "mpmath": mpmath.__version__,
+                 "python": platform.python_version()}
+    return {"title": TITLE_MD, "generator": generator, "summary": summary, "sections": sections,
+            "misprints": misprints,
+            "coverage": coverage.to_dict() if coverage is not None else None}
 
 
 def to_json(report: dict) -> str:
@@ -288,9 +294,10 @@ def to_markdown(report: dict) -> str:
         out += ["| label | printed | corrected | smallest change | proved by |", "|---|---|---|---|---|"]
         for m in report["misprints"]:
             ch = "; ".join(d for c in m["changes"] for d in c["diff"])
-            note = f"{m['note']} (computed: {ch})" if m["note"] else ch
-            out.append(f"| {m['label'] or '—'} | {_md_code(m['printed'])} | {_md_code(m['corrected'])} "
-                       f"| {_md_inline(note)} | `{m['claim']}` |")
+            note = (_md_code(m["note"]) + (f" (computed: {_md_code(ch)})" if ch else "")
+                    if m["note"] else _md_code(ch))
+            out.append(f"| {m['label'] or m.get('display') or '—'} | {_md_code(m['printed_latex'])} "
+                       f"| {_md_code(m['corrected'])} | {note} | `{m['claim']}` |")
     else:
         out.append("No claim has the status misprint.")
     out.append("")
@@ -402,7 +409,7 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     for m in rows:
         ch = "; ".join(L.tt(d, limit=200) for c in m["changes"] for d in c["diff"])
         note = (L.tt(m["note"]) + ("; computed: " if ch else "")) if m["note"] else ""
-        out.append(f"{L.text(m['label'] or '--')} & {L.tt(m['printed_latex'], limit=300)} & "
+        out.append(f"{L.text(m['label'] or m.get('display') or '--')} & {L.tt(m['printed_latex'], limit=300)} & "
                    f"{L.tt(m['corrected'] or '', limit=300)} & {note}{ch} & "
                    f"\\texttt{{{L.text(m['claim'])}}} \\\\")
     out += [r"\end{longtable}}", ""]
