@@ -169,12 +169,20 @@ def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage
     except FileNotFoundError:
         heads = []
     known = {n for n, _ in heads}
-    sections = [{"number": n, "title": t, "claims": [e for e in entries if e["section"] == n]}
+
+    def home(sec: str) -> str:
+        """The paper's (sub)section a claim belongs to: its own, or the longest known prefix."""
+        parts = sec.split(".")
+        for k in range(len(parts), 0, -1):
+            if ".".join(parts[:k]) in known:
+                return ".".join(parts[:k])
+        return sec
+
+    sections = [{"number": n, "title": t, "claims": [e for e in entries if home(e["section"]) == n]}
                 for n, t in heads]
-    other = sorted({e["section"] for e in entries if e["section"] not in known}, key=_sec_key)
-    for n in other:
-        sections.append({"number": n, "title": f"Section {n}",
-                             "claims": [e for e in entries if e["section"] == n]})
+    other = sorted({home(e["section"]) for e in entries} - known, key=_sec_key)
+    sections += [{"number": n, "title": f"Section {n}",
+                  "claims": [e for e in entries if home(e["section"]) == n]} for n in other]
     statuses = sorted({e["status"] for e in entries})
     summary = {"total": len(entries), "as_expected": sum(e["ok"] for e in entries),
                    "by_status": {s: sum(e["status"] == s for e in entries) for s in statuses},

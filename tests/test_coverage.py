@@ -104,6 +104,22 @@ def test_seed_found_as_package_data():
         assert p.read_bytes() == shared.read_bytes(), "symtop/data/seed.tex differs from the seed"
 
 
+def test_seed_found_without_package_data(monkeypatch, tmp_path):
+    """Installed without the package data: fall back to ../shared/seed/ beside the repository."""
+    class NoData:
+        @staticmethod
+        def files(pkg):
+            return tmp_path  # an empty directory: data/seed.tex is not there
+
+    monkeypatch.setattr(cv, "resources", NoData)
+    shared = Path(__file__).resolve().parents[2] / "shared" / "seed" / cv.SEED_NAME
+    if shared.is_file():
+        assert cv.seed_path() == shared
+    else:
+        with pytest.raises(cv.SeedNotFound):
+            cv.seed_path()
+
+
 def test_seed_notes(cov):
     assert any("'gb4' is defined twice" in n for n in cov.seed_notes)
 

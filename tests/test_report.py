@@ -114,6 +114,14 @@ def test_sections_follow_the_paper(fake):
     assert "Goryachev" in rep["sections"][7]["title"]
 
 
+def test_unknown_subsection_goes_to_its_parent():
+    c = dataclasses.replace(FAKE[0], id="fake.deep", section="2.2.7")
+    d = dataclasses.replace(FAKE[0], id="fake.appendix", section="9")
+    rep = report.build([c, d], [run(c), run(d)], None)
+    where = {e["id"]: s["number"] for s in rep["sections"] for e in s["claims"]}
+    assert where == {"fake.deep": "2.2", "fake.appendix": "9"}
+
+
 def test_misprint_table_is_generated_from_results(fake):
     _, _, rep = fake
     (row,) = rep["misprints"]
