@@ -685,7 +685,17 @@ def weighted_monomials(weight: int):
             if 2 * a + b + 4 * d <= weight and (2 * a + b + 4 * d - weight) % 2 == 0]
 
 
-def solve_P_ansatz(R_expr, tau=1, rows_first: int = 400):
+@dataclass(frozen=True)
+class AnsatzResult:
+    P: sp.Expr | None
+    rank: int
+    unknowns: int
+    equations_used: int
+    equations: int
+    verdict: str
+
+
+def solve_P_ansatz(R_expr, tau=1, rows_first: int = 3000) -> AnsatzResult:
     """Undetermined coefficients: P(s) = Σ_j p_j(h, c, k²) s^j with p_j a combination, with unknown
     rational coefficients, of the monomials h^a c^b k^(2d) of weight ≤ 10 − 2j and of its parity
     (h ~ 2, c ~ 1, k² ~ 4, s ~ 2; x = 1 absorbs the rest), for the variables s1, s2 of g2p4f1 built
@@ -695,7 +705,9 @@ def solve_P_ansatz(R_expr, tau=1, rows_first: int = 400):
     Exact: E(S) = L(S)² − τ² Σ p_j S^j δ^(6−j) must reduce to 0 modulo (S² − AS + B, Φ) (the (z, ξ)
     route of :func:`decide_kovalevskaya`).  Normal forms are unique (Gröbner basis), so the condition
     is the linear system "coefficient of every monomial = 0", solved by exact row reduction.
-    Returns ``(P or None, rank, number of unknowns, number of equations)``.
+    Returns :class:`AnsatzResult`: verdict ``"inconsistent"`` (no P: the right-hand side is a pivot
+    column, a proof), ``"unique"`` (P found, rank = number of unknowns, and proven by
+    :func:`decide_kovalevskaya`), ``"underdetermined"`` or ``"refuted"`` (the only candidate fails).
     """
     form = KOVALEVSKAYA_PRINTED.replace(R=R_expr, P=s**5, tau=tau)
     vz = kovalevskaya_vieta_z(form)
@@ -736,10 +748,11 @@ def solve_P_ansatz(R_expr, tau=1, rows_first: int = 400):
                     break
         if n in pivots or rank == n:
             break
+    used = len(chosen)
     if n in pivots:
-        return None, rank, n, len(monos)
+        return AnsatzResult(None, rank, n, used, len(monos), "inconsistent")
     if rank < n:
-        return None, rank, n, len(monos)  # underdetermined even on all equations: not unique
+        return AnsatzResult(None, rank, n, used, len(monos), "underdetermined")
     P = sp.Integer(0)
     for i, k in enumerate(pivots):
         j, (ea, eb, ed) = unk[k]
@@ -747,8 +760,8 @@ def solve_P_ansatz(R_expr, tau=1, rows_first: int = 400):
         P += sp.Rational(int(q.p), int(q.q)) * h**ea * c**eb * k2**ed * s**j
     P = sp.expand(P)
     if decide_kovalevskaya(form.replace(P=P)).holds is not True:
-        return None, rank, n, len(monos)
-    return P, rank, n, len(monos)
+        return AnsatzResult(None, rank, n, used, len(monos), "refuted")
+    return AnsatzResult(P, rank, n, used, len(monos), "unique")
 
 
 def _coeffs_S(q):

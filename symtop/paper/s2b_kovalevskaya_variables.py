@@ -188,15 +188,16 @@ def _perturb_P(f: Formula) -> Formula:
 
 def decide_ansatz(f: Formula) -> Check:
     """Is the Formula's P the unique solution of the exact P-ansatz for the Formula's R?"""
-    P, rank, n, neq = sep.solve_P_ansatz(f["R"], f["tau"])
+    a = sep.solve_P_ansatz(f["R"], f["tau"])
     base = (f"Ansatz P(s) = Σ_j p_j s^j, p_j = unknown rational combinations of h^a c^b k^(2d) of weight "
-            f"≤ 10 − 2j ({n} unknowns); E(S) reduced modulo (S² − AS + B, Φ) and every coefficient set "
-            f"to 0 ({neq} equations over Q), solved by exact row reduction: rank {rank}. ")
-    if P is None:
+            f"≤ 10 − 2j ({a.unknowns} unknowns); E(S) reduced modulo (S² − AS + B, Φ), every coefficient "
+            f"set to 0 ({a.equations} equations over Q, {a.equations_used} used), exact row reduction: rank "
+            f"{a.rank}, verdict {a.verdict}. ")
+    if a.P is None:
         return Check(False, cert.Certificate(
-            "none", base + "No solution: the system is INCONSISTENT (the right-hand side is a pivot "
-                           "column), or the only candidate fails the exact decision: no quintic of this class "
-                           "(so no affine change of s, no rescaling of t) makes these variables separate."))
+            "none", base + "No quintic of this class (so no affine change of s and no rescaling of t of "
+                           "any such P) makes these variables separate."))
+    P = a.P
     diff = sp.expand(P - sp.sympify(f["P"]))
     p = to_poly(diff, ring_of(("s", "h", "c", "k2")))
     return Check(p == 0, cert.identity(p, base + f"Unique solution P = {sp.sstr(sp.factor(P))}, proven by the "

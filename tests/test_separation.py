@@ -1,0 +1,231 @@
+"""Separating variables: g2p4f1, g2p4f2 (Kovalevskaya) and g2p5f1, g2p5f2 (Goryachev–Chaplygin).
+
+Keyed by the paper's labels.  Each proof has perturbations that must fail: one coefficient of R
+or of P, the sign of the radical, the sign under it, the time scale.
+"""
+
+import mpmath as mp
+import pytest
+import sympy as sp
+
+from symtop import separation as sep
+from symtop.claims import run
+from symtop.paper import s2b_kovalevskaya_variables as kv
+from symtop.paper import s3b_chaplygin_variables as gc
+
+s, z1, z2, h, c, k2 = sep.s, sep.z1, sep.z2, sep.h, sep.c, sep.k2
+CORR, PRINTED = sep.KOVALEVSKAYA_CORRECTED, sep.KOVALEVSKAYA_PRINTED
+
+
+def _claim(mod, cid):
+    return next(cl for cl in mod.CLAIMS if cl.id == cid)
+
+
+@pytest.mark.parametrize("cid,expected", [("g2p4f1", "verified"), ("g2p4f1.level", "verified"),
+                                          ("g2p4f2", "misprint"), ("g2p4f2.ansatz", "misprint")])
+def test_g2p4_statuses(cid, expected):
+    r = run(_claim(kv, cid), with_witness=False)
+    assert r.error is None, r.error
+    assert r.status == expected
+    assert r.certificate.kind in ("identity", "ideal", "nonzero", "none")
+    if r.certificate.kind in ("identity", "ideal", "nonzero") and cid != "g2p4f2":
+        assert r.certificate.recheck()
+
+
+@pytest.mark.parametrize("cid,expected", [("g2p5f1", "verified"), ("g2p5f2", "misprint"),
+                                          ("g2p5f2.time", "misprint")])
+def test_g2p5_statuses(cid, expected):
+    r = run(_claim(gc, cid), with_witness=False)
+    assert r.error is None, r.error
+    assert r.status == expected
+    if r.certificate.kind in ("identity", "ideal", "nonzero"):
+        assert r.certificate.recheck()
+
+
+# --- g2p4f2: the printed statement fails, the corrected one is proven -------------------------
+
+def test_g2p4f2_printed_fails_with_counterexample():
+    chk = sep.decide_kovalevskaya(PRINTED)
+    assert chk.holds is False
+    assert chk.certificate.kind == "nonzero" and chk.certificate.recheck()
+
+
+def test_g2p4f2_corrected_certificate_rechecks():
+    chk = sep.decide_kovalevskaya(CORR)
+    assert chk.holds is True and chk.certificate.kind == "ideal"
+    assert chk.certificate.recheck()  # re-expands the unexpanded E and the cofactors in sympy
+
+
+def test_g2p4f2_state_route_agrees():
+    """The independent route in state variables (h, c, k² → H, F1, F3, modulo |γ|² = 1)."""
+    assert sep.decide_kovalevskaya_state(CORR).holds is True
+    assert sep.decide_kovalevskaya_state(PRINTED).holds is False
+
+
+def test_g2p4f2_direct_route_agrees():
+    """The direct route in Q(state)[W]/(W² − D), no symmetric functions."""
+    assert sep.decide_kovalevskaya_direct(CORR).holds is True
+
+
+@pytest.mark.parametrize("name,form", [
+    ("P: s^4 coefficient + 1", CORR.replace(P=sp.expand(CORR["P"]) + s**4)),
+    ("P: c²/16 -> c²/8", CORR.replace(P=((2 * s + h / 2) ** 2 - k2 / 4) * (
+        4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 4 + sp.Rational(1, 4)) * s + c**2 / 8))),
+    ("R: h/2 -> h/3", CORR.replace(R=sep.R_corrected(z1, z2).subs(h, sp.Rational(2, 3) * h))),
+    ("R: k² -> k²/4 only", CORR.replace(R=sep.R_printed(z1, z2).subs(c, -c))),
+    ("R: -c -> +c only", CORR.replace(R=sep.R_corrected(z1, z2).subs(c, -c))),
+    ("radicand sign", CORR.replace(radicand=-sep.R1_ * sep.R2_)),
+    ("time scale 2", CORR.replace(tau=2)),
+])
+def test_g2p4f2_perturbations_fail(name, form):
+    assert sep.decide_kovalevskaya(form).holds is False, name
+
+
+def test_g2p4f2_radical_sign_fails():
+    """s2 with −√(R1R2): then s1 = s2, the symmetric route does not apply, the direct one refutes."""
+    f = CORR.replace(s2=(sep.R_ - sep.W_) / (2 * (z1 - z2) ** 2))
+    chk = sep.decide_kovalevskaya(f)
+    assert chk.holds is False and chk.certificate.recheck()
+
+
+def test_g2p4f2_swapping_s1_s2_is_not_a_change():
+    """The squared relations are symmetric under s1 <-> s2 (the sign of the radical in both)."""
+    assert sep.decide_kovalevskaya(CORR.replace(s1=CORR["s2"], s2=CORR["s1"])).holds is True
+
+
+def test_g2p4f2_asymmetric_R_is_undecided():
+    assert sep.decide_kovalevskaya(CORR.replace(R=sep.R_corrected(z1, z2) + z1)).holds is None
+
+
+def test_printed_text_holds_under_kovalevskaya_normalization():
+    """The printed R and P are exactly the corrected ones read with k² := 4F3 and c := −(M, γ)."""
+    sub = {k2: 4 * k2, c: -c}
+    assert sp.expand(sep.R_printed(z1, z2).subs(sub, simultaneous=True) - sep.R_corrected(z1, z2)) == 0
+    assert sp.expand(sep.KOVALEVSKAYA_P_PRINTED.subs(sub, simultaneous=True) - CORR["P"]) == 0
+
+
+def test_printed_P_differs_only_in_k2_over_16():
+    assert sp.expand(sep.KOVALEVSKAYA_P_PRINTED.subs(k2, 4 * k2) - CORR["P"]) == 0
+    assert sp.expand(sep.KOVALEVSKAYA_P_PRINTED - CORR["P"]) != 0
+
+
+# --- the ansatz ---------------------------------------------------------------------------
+
+def test_ansatz_printed_R_has_no_quintic():
+    a = sep.solve_P_ansatz(sep.R_printed(z1, z2))
+    assert a.P is None and a.verdict == "inconsistent"  # the right-hand side column is a pivot
+
+
+def test_ansatz_corrected_R_has_exactly_the_corrected_quintic():
+    a = sep.solve_P_ansatz(sep.R_corrected(z1, z2))
+    assert a.verdict == "unique" and a.rank == a.unknowns and sp.expand(a.P - CORR["P"]) == 0
+
+
+def test_ansatz_claim_perturbation_fails():
+    f = CORR.replace(P=sp.expand(CORR["P"]) + s**4)
+    assert kv.decide_ansatz(f).holds is False
+
+
+# --- the steps in between (g2p4f1) --------------------------------------------------------
+
+@pytest.mark.parametrize("R", [sep.R_printed(z1, z2), sep.R_corrected(z1, z2)])
+def test_R2_minus_R1R2_divisible_by_z1_minus_z2_squared(R):
+    num = sp.expand(R**2 - R.subs(z2, z1) * R.subs(z1, z2))
+    q, r = sp.div(sp.Poly(num, z1, z2, h, c, k2), sp.Poly((z1 - z2) ** 2, z1, z2, h, c, k2))
+    assert r.is_zero and not q.is_zero
+
+
+def test_quadratic_claim_perturbations():
+    f = kv.QUADRATIC
+    assert kv.decide_quadratic(f).holds is True
+    assert kv.decide_quadratic(f.replace(R=sep.R_corrected(z1, z2))).holds is True
+    assert kv.decide_quadratic(kv._perturb_quadratic(f)).holds is False
+    bad = f.replace(quadratic=4 * (z1 - z2) ** 2 * s**2 - 3 * sep.R_ * s
+                    + (sep.R_**2 - sep.R1_ * sep.R2_) / (z1 - z2) ** 2)
+    assert kv.decide_quadratic(bad).holds is False
+
+
+def test_level_relations_and_perturbation():
+    assert sep.decide_level_relations().holds is True
+    L = sep.LEVEL_RELATIONS
+    assert sep.decide_level_relations(L.replace(dz1_sq=L["dz1_sq"] + c * z1)).holds is False
+    assert sep.decide_level_relations(L.replace(Phi=L["Phi"] + 1)).holds is False
+
+
+def test_vieta_in_z():
+    vz = sep.kovalevskaya_vieta_z(CORR)
+    assert vz.symmetric and vz.real
+    R = sep.R_corrected(z1, z2)
+    assert sp.cancel(vz.A / vz.delta - R / (z1 - z2) ** 2) == 0
+
+
+# --- witnesses ----------------------------------------------------------------------------
+
+def test_g2p4f2_witness_corrected_agrees_printed_does_not():
+    w = kv.abel_jacobi_witness(CORR)
+    assert w.digits >= 30 and w.agrees, w
+    assert not kv.abel_jacobi_witness(PRINTED).agrees
+
+
+def test_g2p5f2_witness_corrected_agrees_printed_does_not():
+    w = gc.chaplygin_witness(sep.CHAPLYGIN_CORRECTED)
+    assert w.digits >= 30 and w.agrees, w
+    assert not gc.chaplygin_witness(sep.CHAPLYGIN_PRINTED).agrees
+
+
+# --- Goryachev–Chaplygin ------------------------------------------------------------------
+
+def test_g2p5f2_time_factor_is_four():
+    T = sp.Symbol("T")
+    g = gc.time_factor_ansatz(sep.CHAPLYGIN_PRINTED)
+    assert sp.Poly(g.monic().as_expr() - (T**2 - 16), T).is_zero
+
+
+@pytest.mark.parametrize("name,form", [
+    ("P1: u^6 coefficient", sep.CHAPLYGIN_CORRECTED.replace(P1=sp.expand(sep.P1_PRINTED) + sep.u**6)),
+    ("P2: sign of f", sep.CHAPLYGIN_CORRECTED.replace(P2=sep.P2_PRINTED.subs(sep.f, -sep.f))),
+    ("first equation sign", sep.CHAPLYGIN_CORRECTED.replace(b1=1)),
+    ("time factor 2", sep.CHAPLYGIN_CORRECTED.replace(c2=2)),
+])
+def test_g2p5f2_perturbations_fail(name, form):
+    assert sep.decide_chaplygin(form).holds is False, name
+
+
+def test_g2p5f2_P2_is_P1_at_minus_v():
+    """Why the squared system is symmetric: P2(v) = P1(−v)."""
+    assert sp.expand(sep.P2_PRINTED - sep.P1_PRINTED.subs(sep.u, -sep.v)) == 0
+
+
+# --- the public API -----------------------------------------------------------------------
+
+def test_kovalevskaya_P_is_the_proven_one():
+    assert sp.expand(sep.kovalevskaya_P(h, c, k2) - CORR["P"]) == 0
+    P = sep.kovalevskaya_P(1, sp.Rational(1, 2), 3)
+    assert P.free_symbols == {sp.Symbol("s")}
+    assert sp.expand(sep.KOVALEVSKAYA_P_PRINTED - PRINTED["P"]) == 0
+
+
+def test_kovalevskaya_s_are_the_roots_and_real():
+    with mp.workdps(40):
+        y = [mp.mpf("0.7"), mp.mpf("0.4"), mp.mpf("-0.3"), mp.mpf(3) / 5, mp.mpf(0), mp.mpf(4) / 5]
+        s1, s2 = sep.kovalevskaya_s(y)
+        assert isinstance(s1, mp.mpf) and isinstance(s2, mp.mpf)
+        hv, cv, kv_ = sep.kovalevskaya_integrals(y)
+        z = (y[0] + 1j * y[1], y[0] - 1j * y[1])
+        R = sp.lambdify((z1, z2, h, c, k2), CORR["R"], "mpmath")
+        d2 = (z[0] - z[1]) ** 2
+        assert abs((s1 + s2) - R(*z, hv, cv, kv_) / d2) < mp.mpf(10) ** -30
+        assert s1 != s2
+        assert sep.kovalevskaya_s(y, h=hv, c=cv, k2=kv_) == (s1, s2)
+
+
+def test_chaplygin_api():
+    with mp.workdps(40):
+        y = [mp.mpf(2) / 5, mp.mpf(1) / 2, mp.mpf(-3) / 10, mp.mpf(3) / 5, 0, mp.mpf(4) / 5]
+        uu, vv = sep.chaplygin_uv(y)
+        assert abs(4 * uu * vv - (y[0] ** 2 + y[1] ** 2)) < mp.mpf(10) ** -35
+        assert abs(uu - vv - y[2]) < mp.mpf(10) ** -35
+    u, v, f = sep.u, sep.v, sep.f
+    assert sp.expand(sep.chaplygin_P1(u, h, f) - sep.P1_PRINTED.subs(sep.x, 1)) == 0
+    assert sp.expand(sep.chaplygin_P2(v, h, f, 2) - sep.P2_PRINTED.subs(sep.x, 2)) == 0
+    assert sep.chaplygin_time_factor() == 4
