@@ -165,7 +165,8 @@ def tt(s: str, limit: int | None = None) -> str:
     if limit is not None and len(s) > limit:
         s = s[:limit] + f" … [{len(s) - limit} more characters]"
     body = text(s)
-    body = re.sub(r"([+*,=/-]|\\textasciicircum\{\})", r"\1\\allowbreak{}", body)
+    body = re.sub(r"([+*,=/-]|\\textasciicircum\{\}|\\\}|\\\{)", r"\1\\allowbreak{}", body)
+    body = body.replace(r"\textbackslash{}", r"\allowbreak{}\textbackslash{}")
     return r"\texttt{" + body + "}"
 
 
@@ -248,6 +249,30 @@ def _top_level(s: str) -> str:
     return s
 
 
+_SEP = re.compile(r",\s*\\(?:(?:qquad|quad|qq|q)(?![a-zA-Z])|\s)\s*")
+
+
+def _break_rows(body: str) -> str:
+    """A long one-line formula broken into rows at its top-level ``,\\quad`` separators."""
+    depth, env, out, i = 0, 0, [], 0
+    while i < len(body):
+        if body.startswith("\\begin", i):
+            env += 1
+        elif body.startswith("\\end", i):
+            env -= 1
+        ch = body[i]
+        if ch in "{}" and (i == 0 or body[i - 1] != "\\"):
+            depth += 1 if ch == "{" else -1
+        m = _SEP.match(body, i) if depth == 0 and env == 0 else None
+        if m:
+            out.append(",\\\\ ")
+            i = m.end()
+            continue
+        out.append(ch)
+        i += 1
+    return "".join(out)
+
+
 def _prose(latex: str) -> str | None:
     """The text of a printed "formula" that is one ``\\text{…}`` group (a sentence), or None."""
     s = latex.strip().rstrip(".").rstrip()
@@ -288,6 +313,7 @@ def well_formed(latex: str) -> bool:
 def printed(latex: str) -> str:
     """A printed formula of the seed as a display (a prose ``\\text{…}`` as a quotation);
     LaTeX that cannot stand in a display is shown as source."""
+    latex = re.sub(r"\\label\s*\{[^}]*\}", "", latex)
     if not well_formed(latex):
         return ("\\begin{quote}\\small (not a well-formed formula; the source:) "
                 + tt(latex, limit=1500) + "\n\\end{quote}")
@@ -295,6 +321,8 @@ def printed(latex: str) -> str:
     if prose is not None:
         return "\\begin{quote}\\itshape " + unicode_to_latex(prose) + "\n\\end{quote}"
     body = unicode_to_latex(latex.strip(), math=True)
+    if len(body) > 150 and "\\\\" not in _top_level(body):
+        body = _break_rows(body)
     top = _top_level(body)
     if "&" in top:
         body = "\\begin{aligned}" + body + "\\end{aligned}"

@@ -407,20 +407,25 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     out = [r"\section*{Misprints}", r"\addcontentsline{toc}{section}{Misprints}"]
     if not rows:
         return out + ["No claim has the status misprint.", ""]
-    out += [("Generated from the results: a row exists exactly when the printed formula is refuted "
+    out += ["Generated from the results: an entry exists exactly when the printed formula is refuted "
             "exactly and the corrected one is proved.  The change is given as the claim states it "
-            "(in the seed's \\LaTeX) and as computed from the two transcriptions."), "",
-            (r"{\small\begin{longtable}{>{\raggedright}p{0.08\linewidth}>{\raggedright}p{0.22\linewidth}"
-            r">{\raggedright}p{0.22\linewidth}>{\raggedright}p{0.28\linewidth}"
-            r">{\raggedright\arraybackslash}p{0.1\linewidth}}"),
-            r"label & printed & corrected & smallest change & claim \\ \hline\endhead"]
+            "(in the seed's \\LaTeX) and as computed from the two transcriptions.", "",
+            r"{\small\begin{longtable}{>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.2\linewidth}"
+            r">{\raggedright\arraybackslash}p{0.56\linewidth}}",
+            r"label & claim & smallest change \\ \hline\endhead"]
     for m in rows:
-        ch = "; ".join(L.tt(d, limit=200) for c in m["changes"] for d in c["diff"])
-        note = (L.tt(m["note"]) + ("; computed: " if ch else "")) if m["note"] else ""
-        out.append(f"{L.text(m['label'] or m.get('display') or '--')} & {L.tt(m['printed_latex'], limit=300)} & "
-                   f"{L.tt(m['corrected'] or '', limit=300)} & {note}{ch} & "
-                   f"\\texttt{{{L.text(m['claim'])}}} \\\\")
-    out += [r"\end{longtable}}", ""]
+        note = L.tt(m["note"], limit=300) if m["note"] else ""
+        out.append(f"{L.text(m['label'] or m.get('display') or '--')} & \\texttt{{{L.text(m['claim'])}}} "
+                   f"& {note} \\\\")
+    out += [r"\end{longtable}}", r"\begin{description}"]
+    for m in rows:
+        ch = "; ".join(L.tt(d, limit=300) for c in m["changes"] for d in c["diff"])
+        out += [f"\\item[{L.text(m['label'] or m.get('display') or '--')}] (claim "
+                f"\\texttt{{{L.text(m['claim'])}}}) printed:", L.printed(m["printed_latex"]),
+                "corrected (transcription):", m["corrected_tex"] or "",
+                "change: " + (L.tt(m["note"], limit=300) + "; " if m["note"] else "") + "computed: " + ch
+                + ".", ""]
+    out += [r"\end{description}", ""]
     return out
 
 
