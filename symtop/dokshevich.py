@@ -10,7 +10,7 @@ one of :func:`symtop.tops.kovalevskaya` (the bracket engine), lifted to that fie
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 from sympy.polys.domains import QQ
@@ -26,7 +26,7 @@ M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 x, h, k2, c = sp.symbols("x h k2 c")
 
 
-@lru_cache(maxsize=None)
+@cache
 def phase_field() -> FracField:
     """Q(M1, M2, M3, g1, g2, g3, x)."""
     return FracField(PHASE + ("x",), QQ)
@@ -59,7 +59,7 @@ def compose_with_itself(formula) -> tuple[FracElement, ...]:
     return tuple(evaluate(formula[n], atoms, K) for n in NEW)
 
 
-@lru_cache(maxsize=None)
+@cache
 def flow() -> Derivation:
     """d/dt along the Kovalevskaya flow (symbolic x), from the bracket engine."""
     top = kovalevskaya("x")
@@ -90,7 +90,7 @@ def in_new_variables(expr, image: tuple[FracElement, ...], extra: dict | None = 
     return evaluate(expr, atoms, K)
 
 
-@lru_cache(maxsize=None)
+@cache
 def unit_sphere_tower():
     """The relation |γ|² = 1 as a tower rule g1² = 1 − g2² − g3² on Q[M, γ, x]."""
     from sympy.polys.rings import PolyRing
@@ -100,5 +100,14 @@ def unit_sphere_tower():
     return Tower.of(R, {"g1": 1 - G2**2 - G3**2})
 
 
-__all__ = ["NEW", "phase_field", "printed_map", "map_in_field", "compose_with_itself", "flow",
-           "integrals_in_field", "in_new_variables", "unit_sphere_tower"]
+__all__ = [
+    "NEW",
+    "compose_with_itself",
+    "flow",
+    "in_new_variables",
+    "integrals_in_field",
+    "map_in_field",
+    "phase_field",
+    "printed_map",
+    "unit_sphere_tower",
+]

@@ -313,6 +313,10 @@ def evaluate(expr, mapping: Mapping, K):
         b = evaluate(e.base, mapping, K)
         n = int(e.exp)
         return b**n if n >= 0 else (K(1) / b) ** (-n)
+    if e.is_Pow and e.exp.is_Rational and e.exp.q == 2 and sp.sqrt(e.base) in mapping:
+        r = evaluate(sp.sqrt(e.base), mapping, K)  # a mapped square root: base**(p/2) = r**p
+        n = int(e.exp.p)
+        return r**n if n >= 0 else (K(1) / r) ** (-n)
     raise ValueError(f"cannot evaluate {e!r}: not a rational expression in the given atoms")
 
 
@@ -356,5 +360,19 @@ def stacked(parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str,
     return False, cert.Certificate(**{**c.__dict__, "extra": tuple(legend)})
 
 
-__all__ = ["evaluate", "stacked", "sn", "cn", "dn", "jacobi_mp", "Tower", "Derivation", "elliptic_field", "jacobi_derivation",
-           "jacobi_tower", "hyperbolic_field", "hyperbolic_derivation", "hyperbolic_tower"]
+__all__ = [
+    "Derivation",
+    "Tower",
+    "cn",
+    "dn",
+    "elliptic_field",
+    "evaluate",
+    "hyperbolic_derivation",
+    "hyperbolic_field",
+    "hyperbolic_tower",
+    "jacobi_derivation",
+    "jacobi_mp",
+    "jacobi_tower",
+    "sn",
+    "stacked",
+]

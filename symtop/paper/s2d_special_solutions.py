@@ -19,7 +19,7 @@ from __future__ import annotations
 import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from functools import lru_cache
+from functools import cache
 
 import mpmath as mp
 import sympy as sp
@@ -30,8 +30,19 @@ from sympy.polys.rings import PolyElement, PolyRing
 
 from .. import numeric
 from ..algebra import certificates as cert
-from ..algebra.elliptic import (Derivation, Tower, cn, dn, evaluate, hyperbolic_derivation,
-                                hyperbolic_tower, jacobi_derivation, jacobi_tower, sn, stacked)
+from ..algebra.elliptic import (
+    Derivation,
+    Tower,
+    cn,
+    dn,
+    evaluate,
+    hyperbolic_derivation,
+    hyperbolic_tower,
+    jacobi_derivation,
+    jacobi_tower,
+    sn,
+    stacked,
+)
 from ..algebra.rings import PHASE
 from ..claims import Check, Claim, Formula, Witness
 from ..tops import kovalevskaya
@@ -132,7 +143,7 @@ class Level:
     reduce: Callable
 
 
-@lru_cache(maxsize=None)
+@cache
 def level(name: str) -> Level:
     """The invariant sets used in this module and in s2e (``class3``, ``g2p4f15``, ``staude``)."""
     if name in ("class3", "g2p4f15"):
@@ -170,7 +181,7 @@ def level_check(parts: Sequence[tuple[str, PolyElement]], lv: Level, summary: st
 # --------------------------------------------------------------------------- class III: the field with ρ
 
 
-@lru_cache(maxsize=None)
+@cache
 def _rho_field() -> tuple[FracField, PolyRing, Derivation]:
     """Q(M, γ, h, x, ρ) with d/dt of the Kovalevskaya flow (ρ̇ = (M1Ṁ1 + M3Ṁ3)/ρ, ḣ = 0)."""
     names = PHASE + ("h", "x", "rho")
@@ -224,6 +235,19 @@ def _decide_in_class3(expr, summary: str) -> Check:
     A, B = _split_rho(nf, level("class3"))
     return level_check([("A (rho^0 part)", A), ("B (rho^1 part)", B)], level("class3"),
                        summary + " The numerator was reduced modulo ρ² = M1² + M3² to A + ρB;")
+
+
+def decide_f9(f: Formula) -> Check:
+    """g2p4f9's remark: k1² + k2² = F3 (at x = 1, as the paper states; also for symbolic x with
+    k1 = xγ1 + …), and the φ parametrisation is consistent: (ρ sin φ)² + (ρ cos φ)² = ρ²."""
+    R = PolyRing(PHASE + ("x",), QQ, "lex")
+    sym = {sp.Symbol(n): R.gens[i] for i, n in enumerate(PHASE + ("x",))}
+    K1 = evaluate(f["k1"], sym, R)
+    K2 = evaluate(f["k2"], sym, R)
+    X = R(f["x"]) if f["x"] != x else R.gens[6]
+    F3 = ((R.gens[0] ** 2 - R.gens[1] ** 2) / 2 + X * R.gens[3]) ** 2 + (R.gens[0] * R.gens[1] + X * R.gens[4]) ** 2
+    p = K1**2 + K2**2 - F3
+    return Check(p == 0, cert.identity(p, f"k1² + k2² − F3 at x = {f['x']} in Q[M, γ, x]."))
 
 
 def decide_f10(f: Formula) -> Check:
@@ -319,11 +343,13 @@ def decide_f12(f: Formula) -> Check:
 def decide_remark_c(f: Formula) -> Check:
     """The remark's equation with the φ of g2p4f9, on the class III set with c ≠ 0,
     {H = h, (M, γ) = c, F3 = (h − c²)², |γ| = 1}, norm test as in g2p4f12, at the exact
-    specialization x = 1, c = 1/2 (a membership identity would survive specialization, so a
-    nonzero normal form there certifies the failure for symbolic x, c)."""
-    xv, cv = QQ(1), QQ(1, 2)
-    Kc = FracField(PHASE + ("h", "rho"), QQ)
-    m1, m2, m3, G1, G2, G3, H_, rho = Kc.gens
+    specialization x = 1, c = 1/2, h = 2 (inside the class III range c² ≤ h ≤ c² + 1/(2c²)); a
+    membership identity would survive specialization, so a nonzero normal form there certifies
+    the failure for symbolic x, c, h)."""
+    xv, cv, hv = QQ(1), QQ(1, 2), QQ(2)
+    Kc = FracField(PHASE + ("rho",), QQ)
+    m1, m2, m3, G1, G2, G3, rho = Kc.gens
+    H_ = Kc(hv)
     d = Derivation.of(Kc, {"M1": m2 * m3, "M2": -m1 * m3 - xv * G3, "M3": xv * G2,
                            "g1": 2 * G2 * m3 - G3 * m2, "g2": G3 * m1 - 2 * G1 * m3,
                            "g3": G1 * m2 - G2 * m1})
@@ -335,31 +361,44 @@ def decide_remark_c(f: Formula) -> Check:
     N = Rc(e.numer.as_expr())
     M1r, M3r = Rc.gens[0], Rc.gens[2]
     nf, _ = Tower.of(Rc, {"rho": M1r**2 + M3r**2}).reduce(N)
-    R9 = PolyRing(PHASE + ("h",), QQ, grevlex)
+    R9 = PolyRing(PHASE, QQ, grevlex)
     A = R9({mm[:-1]: co for mm, co in nf.terms() if mm[-1] == 0})
     B = R9({mm[:-1]: co for mm, co in nf.terms() if mm[-1] == 1})
     r2 = R9.gens[0] ** 2 + R9.gens[2] ** 2
     A, B, _ = _cancel_r2(A, B, r2)
     norm = A**2 - r2 * B**2
-    n1, n2, n3, q1, q2, q3, hh = R9.gens
+    n1, n2, n3, q1, q2, q3 = R9.gens
+    hh = R9(hv)
     Hh = (n1**2 + n2**2 + 2 * n3**2) / 2 - xv * q1
     F3 = ((n1**2 - n2**2) / 2 + xv * q1) ** 2 + (n1 * n2 + xv * q2) ** 2
     gens = [Hh - hh, F3 - (hh - cv**2) ** 2, n1 * q1 + n2 * q2 + n3 * q3 - cv, q1**2 + q2**2 + q3**2 - 1]
-    GB = _sympy_groebner(gens)
-    rp = norm.rem(GB)
-    summary = ("With φ of g2p4f9 (tan φ = M1/M3), x = 1, c = 1/2: the norm of the numerator of "
-               "φ̇² − 2(x − (k + c²) cos φ) cos φ (k = h − c²) modulo a Gröbner basis of "
-               "(H − h, F3 − (h − c²)², (M, γ) − c, |γ|² − 1) in Q[M, γ, h]")
+    rp = _flint_normal_form(norm, gens)
+    summary = ("With φ of g2p4f9 (tan φ = M1/M3), x = 1, c = 1/2, h = 2: the norm of the numerator of "
+               "φ̇² − 2(x − (k + c²) cos φ) cos φ (k = h − c²) modulo a Gröbner basis (python-flint) of "
+               "(H − h, F3 − (h − c²)², (M, γ) − c, |γ|² − 1) in Q[M, γ]")
     if rp == 0:
-        return Check(True, cert.identity(rp, summary + " is 0 (holds at this specialization)."))
+        return Check(None, cert.undecided(summary + " is 0: the equation may hold (no cofactors computed)."))
     return Check(False, cert.nonzero(rp, summary + " is nonzero: the equation fails on that set."))
 
 
-def _sympy_groebner(gens: list[PolyElement]) -> list[PolyElement]:
-    """sympy's Buchberger on ring elements (no cofactors; used to certify non-membership)."""
-    from sympy.polys.groebnertools import groebner as _gb
+def _flint_normal_form(p: PolyElement, gens: list[PolyElement]) -> PolyElement:
+    """Normal form (up to a positive rational factor) of ``p`` modulo the ideal of ``gens`` over Q:
+    python-flint's Buchberger (fmpz_mpoly_vec.buchberger_naive, degrevlex, primitive integer
+    polynomials) and reduction_primitive_part.  No cofactors: used to certify non-membership."""
+    import flint
 
-    return _gb(gens, gens[0].ring, method="buchberger")
+    R = p.ring
+    ctx = flint.fmpz_mpoly_ctx.get(tuple(str(v) for v in R.symbols), "degrevlex")
+
+    def to_flint(q: PolyElement):
+        den = 1
+        for co in q.values():
+            den = sp.ilcm(den, int(co.denominator))
+        return ctx.from_dict({m: int(co * den) for m, co in q.terms()})
+
+    G = flint.fmpz_mpoly_vec([to_flint(g) for g in gens], ctx).buchberger_naive()
+    r = to_flint(p).reduction_primitive_part(G)
+    return R({tuple(int(e) for e in m): QQ(int(co)) for m, co in r.to_dict().items()})
 
 
 def decide_theta(f: Formula) -> Check:
@@ -368,7 +407,7 @@ def decide_theta(f: Formula) -> Check:
     M1² + M3² − k1 = h (identity); and on h = k, M1² + M3² = 2k cos²θ (= k + k1)."""
     top = kovalevskaya("x")
     R = top.ring
-    m1, m2, m3, G1, G2, G3, X = R.gens
+    m1, m2, _m3, G1, G2, _G3, X = R.gens
     K1 = X * G1 + (m1**2 - m2**2) / 2
     K2 = X * G2 + m1 * m2
     names = PHASE + ("x",)
@@ -538,7 +577,7 @@ def decide_f6(f: Formula) -> Check:
     """g2p4f6: y = M1/√(2x) as printed, u = σ√x t; the quadrature at c = +√(2x) becomes
     σ² y_u² = 2y(1 − y²)(−1 − y) (see the staude quadrature claim).  Both signs ±."""
     K = FracField(("sh", "ch"), QQ)
-    S_, Ch = K.gens
+    _S, Ch = K.gens
     sig = sp.expand(f["scale"] / sp.sqrt(x))
     if sig.free_symbols:
         return Check(None, cert.undecided("the time scale is not a rational multiple of √x"))
@@ -577,7 +616,7 @@ def _class3_point(seed: int, dps: int = 40, cval=0):
             return Mv + [G1, dd * u2 - s * u3, dd * u3 + s * u2]
 
         def F(hv):
-            m1, m2, m3, G1, G2, G3 = state(hv)
+            m1, m2, _m3, G1, G2, _G3 = state(hv)
             return ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2 - (hv - cc**2) ** 2
 
         hv = mp.findroot(F, mp.mpf("0.5"))
@@ -597,7 +636,7 @@ def _class3_trajectory_witness(residual: Callable, what: str, cval=0) -> Witness
 
 
 def _phi_parts(yv, dy):
-    m1, m2, m3 = yv[:3]
+    m1, _m2, m3 = yv[:3]
     rho = mp.sqrt(m1**2 + m3**2)
     pd = (dy[0] * m3 - m1 * dy[2]) / rho**2
     return pd, m3 / rho, m1 / rho
@@ -696,6 +735,7 @@ def _witness_staude_q(f: Formula) -> Witness:
 CONV3 = ("Kovalevskaya top, x symbolic", "c = 0", "h = k > 0 (class III, upper branch)", "|γ| = 1",
          "φ: M1 = ρ sin φ, M3 = ρ cos φ, ρ = √(M1² + M3²)")
 
+F9 = Formula(k1=g1 + (M1**2 - M2**2) / 2, k2=g2 + M1 * M2, x=1)
 F10 = Formula(phid=M2 - M1 * k2s / (M1**2 + M3**2), k2=x * g2 + M1 * M2)
 F11_PRINTED = Formula(lhs=2 * phidd * cosphi + phid * sinphi, rhs=2 * h * cosphi**2 * sinphi)
 F11_CORRECTED = F11_PRINTED.replace(lhs=2 * phidd * cosphi + phid**2 * sinphi)
@@ -727,18 +767,17 @@ def _perturb_row(f: Formula) -> Formula:
 
 CLAIMS = [
     Claim(
-        id="g2p4f6.quadrature", label=None, section="2.2",
+        id="g2p4f6.quadrature", label="g2p4f5", section="2.2",
         title="Delone quadrature g2p4f5 at the Staude point c² = 2x, h = 2x, k = 0",
-        printed_latex=r"\dot M_1=M_2M_3=\left((h-M_1^2)(2z-M_1^2)\right)^{1/2},\ "
-                      r"z=x\frac{-cM_1\pm\sqrt{(h-c^2)(h-M_1^2)}}{h}\ \text{at}\ c^2=2,\ h=2",
+        printed_latex=r"\dot M_1=M_2M_3=\left((h-M_1^2)(2z-M_1^2)\right)^{1/2},",
         printed=STAUDE_Q, decide=decide_staude_quadrature,
         perturb=lambda f: f.replace(rhs=(2 * x - M1**2) * (-2 * c * M1 - M1**2)),
         witness=_witness_staude_q,
         statement="On the Delone set k1 = k2 = 0 with h = 2x, (M, γ) = c, c² = 2x (z re-derived: "
                   "h z² + 2xcM1 z + x²(c² − h + M1²) = 0 has the double root z = −cM1/2), "
                   "Ṁ1² = (2x − M1²)(−cM1 − M1²); the square of the difference lies in the ideal.",
-        conventions=("x symbolic", "k² = 0 via the Delone relations g2p4f3", "h = 2x, c² = 2x (the paper's "
-                     "c² = 2, h = 2 at x = 1, made homogeneous)", "|γ| = 1"),
+        conventions=("x symbolic", "k² = 0 via the Delone relations g2p4f3", ("h = 2x, c² = 2x (the paper's "
+                     "c² = 2, h = 2 at x = 1, made homogeneous)"), "|γ| = 1"),
         hypotheses=("k1 = k2 = 0", "H = 2x", "(M, γ) = c", "c² = 2x"),
         method="radical membership (power 2) with cofactors (tracked Buchberger)"),
     Claim(
@@ -750,6 +789,14 @@ CLAIMS = [
                   "M1 → −√(2x) (the Staude rotation γ = (−1, 0, 0)) as t → ±∞.",
         conventions=("y = M1/√(2x)", "c = +√(2x) (for c = −√(2x) replace M1 by −M1)", "x > 0"),
         method="substitution; exact reduction modulo ch² = 1 + sh²"),
+    Claim(
+        id="g2p4f9", label="g2p4f9", section="2.2", title="Class III: the parametrisation by φ, θ",
+        printed_latex=r"M_1 =\sqrt {M_1^2+M_3^2} \sin\vfi, \q M_3 =\sqrt {M_1^2+M_3^2} \cos\vfi \\ "
+                      r"k_1=k\cos 2\ta, \qq k_2=k\sin 2\ta,",
+        printed=F9, decide=decide_f9, perturb=lambda f: f.replace(k2=g2 + 2 * M1 * M2),
+        statement="With k1 = γ1 + (M1² − M2²)/2, k2 = γ2 + M1M2 (x = 1, as printed), F3 = k1² + k2², so "
+                  "k1 = k cos 2θ, k2 = k sin 2θ parametrise the level F3 = k² (and M1, M3 by ρ, φ trivially).",
+        conventions=("x = 1 (as the paper states here)",), method="identity"),
     Claim(
         id="g2p4f10", label="g2p4f10", section="2.2", title="Class III: φ̇",
         printed_latex=r"\dot\vfi=M_2-\frac {M_1k_2} {M_1^2+M_3^2}.",

@@ -10,19 +10,24 @@ written in the old variables (the map is its own inverse, so that is F3, c in th
 from __future__ import annotations
 
 import random
-from functools import lru_cache
+from functools import cache
 
 import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.fields import FracField
-from sympy.polys.orderings import grevlex
 from sympy.polys.rings import PolyRing
 
 from .. import dokshevich as dk
 from .. import numeric
 from ..algebra import certificates as cert
-from ..algebra.elliptic import Derivation, evaluate, hyperbolic_derivation, hyperbolic_tower, stacked
+from ..algebra.elliptic import (
+    Derivation,
+    evaluate,
+    hyperbolic_derivation,
+    hyperbolic_tower,
+    stacked,
+)
 from ..algebra.rings import PHASE
 from ..claims import Check, Claim, Formula, Witness
 from ..tops import kovalevskaya
@@ -133,7 +138,7 @@ LINES = [
 # --------------------------------------------------------------------------- g2p4f18, g2p4f19
 
 
-@lru_cache(maxsize=None)
+@cache
 def _field_h():
     """Q(M, γ, h, x), the image of the map, and d/dt there."""
     K = FracField(PHASE + ("h", "x"), QQ)
@@ -146,7 +151,7 @@ def _field_h():
 
 def _in_level(expr, extra: dict | None = None):
     """numerator of an expression in (L, s, h, x, s3dd, ...) as an element of the g2p4f15 ring."""
-    K, sym, image, d = _field_h()
+    K, sym, image, _d = _field_h()
     atoms = dict(sym)
     atoms.update({sp.Symbol(n): v for n, v in zip(dk.NEW, image)})
     atoms.update(extra or {})
@@ -155,8 +160,9 @@ def _in_level(expr, extra: dict | None = None):
 
 
 def _flow_atoms() -> dict:
-    K, sym, image, d = _field_h()
-    return {sp.Symbol("s1dot"): d(image[3]), s3dd: d(d(image[5]))}
+    _K, _sym, image, d = _field_h()
+    return {sp.Symbol("s1dot"): d(image[3]), s3dd: d(d(image[5])), sp.Symbol("L3dot"): d(image[2]),
+            sp.Symbol("s2dot"): d(image[4])}
 
 
 def decide_parts(f: Formula) -> Check:
@@ -169,7 +175,8 @@ def decide_parts(f: Formula) -> Check:
 
 s1dot = sp.Symbol("s1dot")
 F18 = Formula(s2_sq=s2**2 - (1 - s1**2), L3_sq=L3**2 - (h + x * s1),
-              s1dot_sq=s1dot**2 - 4 * (h + x * s1) * (1 - s1**2))
+              s1dot=s1dot - 2 * L3 * s2)
+F15 = Formula(L3=sp.Symbol("L3dot") - x * s2, s1=s1dot - 2 * L3 * s2, s2=sp.Symbol("s2dot") + 2 * L3 * s1)
 F19_L2 = Formula(L2_sq=L2**2 - (h * s3**2 - s1 / (4 * x)))
 F19_L1 = Formula(L1=s1 * L1 + L3 * s3 + s2 * L2)
 F19_S3_PRINTED = Formula(s3dd=s3dd + x * (1 + 2 * s1) * s3)
@@ -243,7 +250,7 @@ def _witness_level(f: Formula) -> Witness:
             a = mp.mpf(rng.randint(200, 600)) / 1000
             b = mp.mpf(rng.randint(200, 600)) / 1000
 
-            def eqs(m3, G1, G2, G3):
+            def eqs(m3, G1, G2, G3, a=a, b=b):
                 return [(a**2 + b**2 + 2 * m3**2) / 2 - G1 - hv,
                         ((a**2 - b**2) / 2 + G1) ** 2 + (a * b + G2) ** 2 - 1,
                         a * G1 + b * G2 + m3 * G3, G1**2 + G2**2 + G3**2 - 1]
@@ -251,10 +258,8 @@ def _witness_level(f: Formula) -> Witness:
             y = [a, b] + [sol[i] for i in range(4)]
             new = [F(*y, 1) for F in comp]
 
-            def along(tau, j, y=y):
-                v = ep(0, y)
-                return comp[j](*[p + tau * q for p, q in zip(y, v)], 1)
-            d_s1 = mp.diff(lambda tau: along(tau, 3), 0)
+            v0 = ep(0, y)
+            d_s1 = mp.diff(lambda tau, y=y, v0=v0: comp[3](*[p + tau * q for p, q in zip(y, v0)], 1), 0)
             d2_s3 = _second_derivative(ep, y, comp[5])
             for n in names:
                 worst = max(worst, abs(fns[n](*new, hv, 1, d_s1, d2_s3)))
@@ -281,17 +286,29 @@ CLAIMS = [
                       r"\ L_2=-\frac{M_2}{M_1^2+M_2^2},\ s_2=-\gam_2+4x\gam_3^2\frac{M_1M_2}{(M_1^2+M_2^2)^2},"
                       r"\ L_3=M_3+2x\gam_3\frac{M_1}{M_1^2+M_2^2},\ s_3=\frac{\gam_3}{M_1^2+M_2^2}",
         printed=Formula(dk.printed_map()), decide=decide_involution, witness=_witness_involution,
-        perturb=lambda f: f.replace(s1=-g1 + 3 * x * g3**2 * (M1**2 - M2**2) / (M1**2 + M2**2) ** 2),
-        statement="D∘D = id on M1² + M2² ≠ 0, identically (|γ| = 1 is not needed).",
+        perturb=lambda f: f.replace(s3=2 * g3 / (M1**2 + M2**2)),
+        statement="D∘D = id on M1² + M2² ≠ 0, identically (|γ| = 1 is not needed).  Note: the involution "
+                  "property does not fix the coefficients 2x, 4x, 2x (any values give an involution); "
+                  "g2p4f17 does.",
         conventions=("x symbolic", "M1² + M2² ≠ 0"), method="composition in a fraction field"),
     *LINES,
+    Claim(
+        id="g2p4f15", label="g2p4f15", section="2.2", title="Under k² = x², c = 0 the (L3, s1, s2) equations separate",
+        printed_latex=r"k^2=x^2, \q h > 0, \q c=0.",
+        printed=F15, decide=decide_parts, perturb=_perturb_first,
+        statement="On the level g2p4f15 the flow gives L̇3 = x s2, ṡ1 = 2L3 s2, ṡ2 = −2L3 s1 (g2p4f17 as "
+                  "corrected, at k² = x², c = 0): a closed system in (L3, s1, s2).",
+        conventions=CONV15, hypotheses=("H = h", "F3 = x²", "(M, γ) = 0", "|γ| = 1"),
+        method="ideal membership with cofactors"),
     Claim(
         id="g2p4f18", label="g2p4f18", section="2.2", title="The separated subsystem and its quadrature",
         printed_latex=r"s_2 = (1-s_1^2) ^ {1/2}, \q L_3 = (h+xs_1) ^ {1/2}, \\ \dot s_1=2\sqrt {(h+xs_1) (1-s_1^2)}.",
         printed=F18, decide=decide_parts, witness=_witness_level, perturb=_perturb_first,
-        statement="On g2p4f15: s1² + s2² = 1, L3² = h + x s1 and ṡ1² = 4(h + x s1)(1 − s1²) (squared forms of "
-                  "the printed roots; ṡ1 computed along the flow).",
-        conventions=CONV15 + ("the square roots read as 'the square of the left side equals the radicand'",),
+        statement="On g2p4f15: s1² + s2² = 1, L3² = h + x s1, and ṡ1 (computed along the flow) = 2 L3 s2, "
+                  "which is the printed 2√((h + x s1)(1 − s1²)) with the roots s2 = √(1 − s1²), "
+                  "L3 = √(h + x s1) of the first line.",
+        conventions=CONV15 + (("s2 = (1 − s1²)^{1/2}, L3 = (h + x s1)^{1/2} read as s2² = 1 − s1², "
+                              "L3² = h + x s1; the root in ṡ1 is the product of these two roots"),),
         hypotheses=("H = h", "F3 = x²", "(M, γ) = 0", "|γ| = 1"),
         method="ideal membership with cofactors (tracked Buchberger)"),
     Claim(
