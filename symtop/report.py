@@ -407,11 +407,11 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     out = [r"\section*{Misprints}", r"\addcontentsline{toc}{section}{Misprints}"]
     if not rows:
         return out + ["No claim has the status misprint.", ""]
-    out += ["Generated from the results: an entry exists exactly when the printed formula is refuted "
-            "exactly and the corrected one is proved.  The change is given as the claim states it "
-            "(in the seed's \\LaTeX) and as computed from the two transcriptions.", "",
-            r"{\small\begin{longtable}{>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.2\linewidth}"
-            r">{\raggedright\arraybackslash}p{0.56\linewidth}}",
+    out += [("Generated from the results: an entry exists exactly when the printed formula is refuted "
+             "exactly and the corrected one is proved.  The change is given as the claim states it "
+             "(in the seed's \\LaTeX) and as computed from the two transcriptions."), "",
+            (r"{\small\begin{longtable}{>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.2\linewidth}"
+             r">{\raggedright\arraybackslash}p{0.56\linewidth}}"),
             r"label & claim & smallest change \\ \hline\endhead"]
     for m in rows:
         note = L.tt(m["note"], limit=300) if m["note"] else ""
@@ -420,8 +420,8 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     out += [r"\end{longtable}}", r"\begin{description}"]
     for m in rows:
         ch = "; ".join(L.tt(d, limit=300) for c in m["changes"] for d in c["diff"])
-        out += [f"\\item[{L.text(m['label'] or m.get('display') or '--')}] (claim "
-                f"\\texttt{{{L.text(m['claim'])}}}) printed:", L.printed(m["printed_latex"]),
+        out += [(f"\\item[{L.text(m['label'] or m.get('display') or '--')}] (claim "
+                 f"\\texttt{{{L.text(m['claim'])}}}) printed:"), L.printed(m["printed_latex"]),
                 "corrected (transcription):", m["corrected_tex"] or "",
                 "change: " + (L.tt(m["note"], limit=300) + "; " if m["note"] else "") + "computed: " + ch
                 + ".", ""]
