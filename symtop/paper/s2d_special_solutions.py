@@ -659,6 +659,21 @@ def _witness_f10(f: Formula) -> Witness:
     return _class3_trajectory_witness(res, "φ̇(numeric) − printed φ̇")
 
 
+def _witness_f11(f: Formula) -> Witness:
+    """lhs − rhs of g2p4f11 along a trajectory; φ̈ by mpmath.diff of φ̇(state) along the field."""
+    fn = numeric.mp_function(f["lhs"] - f["rhs"], ["phidd", "phid", "cosphi", "sinphi", "h"])
+    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+
+    def phid_at(yv):
+        return _phi_parts(yv, rhs(0, yv))[0]
+
+    def res(yv, hv, dy):
+        pd, cph, sph = _phi_parts(yv, dy)
+        pdd = mp.diff(lambda tau: phid_at([p + tau * q for p, q in zip(yv, dy)]), 0)
+        return fn(pdd, pd, cph, sph, hv)
+    return _class3_trajectory_witness(res, "2φ̈ cos φ + φ̇^p sin φ − 2h cos²φ sin φ")
+
+
 def _witness_remark(f: Formula) -> Witness:
     fn = numeric.mp_function(f["phid2"] - f["rhs"], ["phid", "cosphi", "k", "c", "x"])
     cval = mp.mpf(3) / 10
@@ -786,7 +801,10 @@ CLAIMS = [
         printed=F6, decide=decide_f6, witness=_witness_f6,
         perturb=lambda f: f.replace(scale=sp.sqrt(2 * x)),
         statement="M1(t) solves the quadrature of g2p4f6.quadrature for c = +√(2x) (both signs ±); "
-                  "M1 → −√(2x) (the Staude rotation γ = (−1, 0, 0)) as t → ±∞.",
+                  "M1 → −√(2x) (the Staude rotation γ = (−1, 0, 0)) as t → ±∞.  Only the lower sign is a "
+                  "real motion: M2² = −2x y(1 + y) ≥ 0 and M3² = 2x(1 − y²) ≥ 0 need y = M1/√(2x) ∈ [−1, 0], "
+                  "and y₋ = −(ch u − 1)/(ch u + 3) stays there, while y₊ = (ch u + 1)/(3 − ch u) has a pole "
+                  "at ch u = 3 (it solves the ODE but not the motion).",
         conventions=("y = M1/√(2x)", "c = +√(2x) (for c = −√(2x) replace M1 by −M1)", "x > 0"),
         method="substitution; exact reduction modulo ch² = 1 + sh²"),
     Claim(
@@ -808,7 +826,7 @@ CLAIMS = [
     Claim(
         id="g2p4f11", label="g2p4f11", section="2.2", title="Class III: second-order equation for φ",
         printed_latex=r"2\ddot\vfi\cos\vfi+\dot\vfi\sin\vfi=2h\cos^2\vfi\sin\vfi.",
-        printed=F11_PRINTED, corrected=F11_CORRECTED, decide=decide_f11,
+        printed=F11_PRINTED, corrected=F11_CORRECTED, decide=decide_f11, witness=_witness_f11,
         correction_note=r"\dot\vfi\sin\vfi \to \dot\vfi^2\sin\vfi (a dropped square)",
         perturb=lambda f: f.replace(rhs=3 * h * cosphi**2 * sinphi),
         statement="On the class III set, 2φ̈ cos φ + φ̇² sin φ = 2h cos²φ sin φ; the printed φ̇ sin φ "
