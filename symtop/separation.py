@@ -434,51 +434,89 @@ def _membership_flint(target, basis, cofactors, summary: str, Rg=None, target_te
                             cofactors=tuple(_fstr(q) for q in cofactors), power=1)
 
 
+_VNAMES = ("z1", "z2", "h", "c", "k2")
+
+
+def flint_to_expr(p) -> sp.Expr:
+    """A flint polynomial as a sympy expression (for display and for sympy-side users)."""
+    syms = [sp.Symbol(n) for n in p.context().names()]
+    terms = []
+    for m, cf in zip(p.monoms(), p.coeffs()):
+        t = sp.Rational(int(cf.p), int(cf.q))
+        for sy, e in zip(syms, m):
+            if e:
+                t *= sy ** int(e)
+        terms.append(t)
+    return sp.Add(*terms)
+
+
 @dataclass(frozen=True)
 class VietaZ:
-    """s1 + s2 = A/δ, s1 s2 = B/δ² with A, B, δ polynomials in z1, z2, h, c, k2."""
+    """s1 + s2 = A/δ, s1 s2 = B/δ² with A, B, δ polynomials in z1, z2, h, c, k2 (flint, ctx _VNAMES)."""
 
-    A: sp.Expr
-    B: sp.Expr
-    delta: sp.Expr
+    fA: object
+    fB: object
+    fdelta: object
     symmetric: bool  # the W-parts of s1 + s2 and s1 s2 cancel
     real: bool  # R, the radicand and s_i are invariant under z1 <-> z2 (i.e. real for z2 = conj z1)
-    parts: tuple
+
+    @property
+    def A(self) -> sp.Expr:
+        return flint_to_expr(self.fA)
+
+    @property
+    def B(self) -> sp.Expr:
+        return flint_to_expr(self.fB)
+
+    @property
+    def delta(self) -> sp.Expr:
+        return flint_to_expr(self.fdelta)
+
+
+def _frac(n, d):
+    """n/d in lowest terms (flint polynomials), denominator with leading coefficient 1."""
+    g = n.gcd(d)
+    if not g.is_one():
+        n, d = divmod(n, g)[0], divmod(d, g)[0]
+    lc = d.leading_coefficient()
+    return n / lc, d / lc
 
 
 def kovalevskaya_vieta_z(form: Formula) -> VietaZ:
-    """Vieta for the s1, s2 of the Formula, exactly, in Q(z1, z2, h, c, k²)[W]/(W² − radicand)."""
-    Rz = sp.expand(form["R"])
-    swap = {z1: z2, z2: z1}
-    R1, R2 = Rz.subs(z2, z1), Rz.subs(z1, z2)
-    rad = sp.sympify(form["radicand"])
-    D = sp.expand(rad.subs({R1_: R1, R2_: R2}, simultaneous=True))
-    real = sp.expand(Rz - Rz.subs(swap, simultaneous=True)) == 0 and sp.expand(
-        rad - rad.subs({R1_: R2_, R2_: R1_}, simultaneous=True)) == 0
-    K = FracField(("z1", "z2", "h", "c", "k2"), QQ)
+    """Vieta for the s1, s2 of the Formula, exactly, in Q(z1, z2, h, c, k²)[W]/(W² − radicand)
+    (python-flint: numerators and denominators in lowest terms by gcd)."""
+    vc = _ctx(_VNAMES)
+    Z1, Z2 = vc.gen(0), vc.gen(1)
+    Rz = to_flint(form["R"], vc)
+    R1, R2 = Rz.compose(Z1, Z1, *vc.gens()[2:]), Rz.compose(Z2, Z2, *vc.gens()[2:])
+    swap = [Z2, Z1] + list(vc.gens()[2:])
+    rc = _ctx(("R1", "R2"))
+    rad = to_flint(form["radicand"], rc)
+    D = rad.compose(R1, R2, ctx=vc)
+    real = Rz == Rz.compose(*swap) and rad == rad.compose(rc.gen(1), rc.gen(0))
+    sc = _ctx(("R", "z1", "z2"))
     parts = []
     for key in ("s1", "s2"):
         num, den = sp.fraction(sp.together(sp.sympify(form[key])))
         pnum = sp.Poly(sp.expand(num), W_)
         if pnum.degree() > 1 or den.has(W_):
             raise ValueError(f"{key} must be (alpha + beta W)/delta with alpha, beta, delta W-free")
-        al, be = pnum.coeff_monomial(1), pnum.coeff_monomial(W_)
-        for e in (al, be, den):
-            real = real and sp.expand(e - e.subs(swap, simultaneous=True)) == 0
-        parts.append(tuple(K.from_expr(sp.expand(sp.sympify(e).subs(R_, Rz))) for e in (al, be, den)))
+        trip = tuple(to_flint(e, sc).compose(Rz, Z1, Z2, ctx=vc)
+                     for e in (pnum.coeff_monomial(1), pnum.coeff_monomial(W_), den))
+        real = real and all(e == e.compose(*swap) for e in trip)
+        parts.append(trip)
     (a1, b1, d1), (a2, b2, d2) = parts
-    DD = K.from_expr(D)
-    sig_w = b1 / d1 + b2 / d2
-    pi_w = (a1 * b2 + a2 * b1) / (d1 * d2)
-    sig = a1 / d1 + a2 / d2
-    pi_ = (a1 * a2 + b1 * b2 * DD) / (d1 * d2)
-    dl = sp.lcm(sig.denom.as_expr(), pi_.denom.as_expr())
-    Kd = K.from_expr(dl)
-    A, B = sig * Kd, pi_ * Kd * Kd
-    if A.denom != 1 or B.denom != 1:
+    symmetric = (b1 * d2 + b2 * d1).is_zero() and (a1 * b2 + a2 * b1).is_zero()
+    sn, sd = _frac(a1 * d2 + a2 * d1, d1 * d2)
+    pn, pd = _frac(a1 * a2 + b1 * b2 * D, d1 * d2)
+    g = sd.gcd(pd)
+    dl = divmod(sd * pd, g)[0]
+    dl = dl / dl.leading_coefficient()
+    A, ra = divmod(sn * dl, sd)
+    B, rb = divmod(pn * dl * dl, pd)
+    if not (ra.is_zero() and rb.is_zero()):
         raise ArithmeticError("Vieta: denominators did not clear")
-    return VietaZ(A.numer.as_expr(), B.numer.as_expr(), dl, sig_w == 0 and pi_w == 0, real,
-                  tuple(tuple(e.as_expr() for e in pr) for pr in parts))
+    return VietaZ(A, B, dl, symmetric, real)
 
 
 @dataclass(frozen=True)
@@ -493,19 +531,26 @@ class ZProof:
     seconds: float
 
 
+@lru_cache(maxsize=1)
+def _level_flint() -> dict:
+    ctx = _ctx(_ZNAMES)
+    return {k: to_flint(LEVEL_RELATIONS[k], ctx) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
+
+
 def _z_pieces(form: Formula, vz: VietaZ, ctx) -> dict:
     """A, B, δ, a1, a2, L² = a1²ż1² + 2a1a2ż1ż2 + a2²ż2² (level relations), the quadratic, Φ."""
     Sg = ctx.gen(0)
-    kx = {k2: xi1 * xi2}
-    A, B, dl = (to_flint(sp.sympify(e).subs(kx), ctx) for e in (vz.A, vz.B, vz.delta))
-    rel = {k: to_flint(LEVEL_RELATIONS[k], ctx) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
+    sub = [ctx.gen(1), ctx.gen(2), ctx.gen(5), ctx.gen(6), ctx.gen(3) * ctx.gen(4)]  # k2 = ξ1ξ2
+    A, B, dl = (p.compose(*sub, ctx=ctx) for p in (vz.fA, vz.fB, vz.fdelta))
+    rel = _level_flint()
     ak = []
     for i in (1, 2):
         Ai, Bi, di = A.derivative(i), B.derivative(i), dl.derivative(i)
         ak.append(Sg * (Ai * dl - A * di) - (Bi * dl - 2 * B * di))
     a1, a2 = ak
     L2 = a1 * a1 * rel["dz1_sq"] + 2 * a1 * a2 * rel["dz1_dz2"] + a2 * a2 * rel["dz2_sq"]
-    return dict(A=A, B=B, dl=dl, a1=a1, a2=a2, L2=L2, quad=Sg**2 - A * Sg + B, Phi=rel["Phi"], rel=rel)
+    return {"A": A, "B": B, "dl": dl, "a1": a1, "a2": a2, "L2": L2, "quad": Sg**2 - A * Sg + B,
+            "Phi": rel["Phi"], "rel": rel}
 
 
 def kovalevskaya_zproof(form: Formula, vz: VietaZ | None = None) -> ZProof:
@@ -574,7 +619,7 @@ def decide_kovalevskaya(form: Formula) -> Check:
         return decide_kovalevskaya_direct(form)
     zp = kovalevskaya_zproof(form, vz)
     where = (f"Vieta in Q(z1, z2, h, c, k²)[W]/(W² − radicand): s1 + s2 = A/δ, s1 s2 = B/δ² with A = "
-             f"{sp.sstr(vz.A)}, B = {sp.sstr(vz.B)}, δ = {sp.sstr(vz.delta)}.  Put s = S/δ; by the chain "
+             f"{_fstr(vz.fA)}, B = {_fstr(vz.fB)}, δ = {_fstr(vz.fdelta)}.  Put s = S/δ; by the chain "
              "rule and ṡ1(s1 − s2) = s1σ̇ − π̇, ṡ2(s1 − s2) = π̇ − s2σ̇, the two relations "
              "(ṡ_i (s1 − s2))² = τ²P(s_i) hold iff E(S) vanishes at both roots of S² − AS + B; ż1², ż1ż2, "
              "ż2² replaced by the proven level relations, k² = ξ1ξ2.  Variables: S, z1, z2, ξ1 = xi1, "
@@ -592,7 +637,7 @@ def decide_kovalevskaya(form: Formula) -> Check:
                                          where + " The remainder modulo (quadratic, Φ) is NOT zero:"))
     return Check(False, cert.nonzero(
         res, where + f"The remainder of E modulo (S² − AS + B, Φ) has {len(zp.remainder)} terms; at the "
-        f"rational state {dict((k, str(v)) for k, v in pt.items())} on |γ| = 1 (h, c, k² its integrals) "
+        f"rational state { {k: str(v) for k, v in pt.items()} } on |γ| = 1 (h, c, k² its integrals) "
         f"it is the nonzero r1 S + r0 with real part below (imaginary part {sp.sstr(im.as_expr())}); "
         "since s1 ≠ s2 and δ ≠ 0 there, a relation fails at that state."))
 
@@ -931,7 +976,7 @@ def chaplygin_factor_gcd(form: Formula, T: sp.Symbol) -> sp.Poly:
     """For a Formula containing the unknown T: the gcd in Q[T] of the coefficient polynomials (in T)
     of the four numerators reduced modulo ((M, γ), |γ|² − 1).  Its roots are exactly the T for
     which the relations hold on the level."""
-    ctx, G, nums, area, sph, _, _ = _chaplygin_numerators(form, (T.name,))
+    ctx, _, nums, area, sph, _, _ = _chaplygin_numerators(form, (T.name,))
     it = ctx.variable_to_index(T.name)
     g = sp.Poly(0, T)
     for n in nums:
@@ -948,7 +993,7 @@ def chaplygin_factor_gcd(form: Formula, T: sp.Symbol) -> sp.Poly:
 def decide_chaplygin(form: Formula) -> Check:
     """Decide g2p5f1–g2p5f2 (squared form) exactly on the level H = h, F = f, (M, γ) = 0, |γ| = 1."""
     t0 = time.perf_counter()
-    ctx, G, nums, area, sph, D, u_e = _chaplygin_numerators(form)
+    _, G, nums, area, sph, D, u_e = _chaplygin_numerators(form)
     T = sum((G[f"t{j + 1}"] * n for j, n in enumerate(nums)), 0 * area)
     qs, res = _reduce(T, [area, sph])
     where = (f"u, v from g2p5f1 in Q(state)[W]/(W² − D), D = {sp.sstr(D)}, u = {sp.sstr(u_e[0])} + "
@@ -1018,6 +1063,6 @@ def chaplygin_uv(state):
 
 def chaplygin_integrals(state, x_val=1):
     """(h, f) = (H, F) of a state (Section 3, H with −xγ1)."""
-    m1, m2, m3, q1, q2, q3 = (mp.mpmathify(q) for q in state)
+    m1, m2, m3, q1, _, q3 = (mp.mpmathify(q) for q in state)
     xv = mp.mpmathify(x_val)
     return (m1**2 + m2**2 + 4 * m3**2) / 2 - xv * q1, m3 * (m1**2 + m2**2) + xv * m1 * q3
