@@ -674,6 +674,21 @@ def _witness_f11(f: Formula) -> Witness:
     return _class3_trajectory_witness(res, "2φ̈ cos φ + φ̇^p sin φ − 2h cos²φ sin φ")
 
 
+def _witness_theta(f: Formula) -> Witness:
+    """θ = ½ atan2(k2, k1): θ̇ (by mpmath.diff along the field) against the printed θ̇ = −M3,
+    along a trajectory on the class III level (x = 1)."""
+    thd = numeric.mp_function(f["thetad"], list(PHASE))
+    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+
+    def theta(yv):
+        m1, m2, _m3, G1, G2, _G3 = yv
+        return mp.atan2(G2 + m1 * m2, G1 + (m1**2 - m2**2) / 2) / 2
+
+    def res(yv, hv, dy):
+        return mp.diff(lambda tau: theta([p + tau * q for p, q in zip(yv, dy)]), 0) - thd(*yv)
+    return _class3_trajectory_witness(res, "θ̇ − (−M3), θ = atan2(k2, k1)/2")
+
+
 def _witness_remark(f: Formula) -> Witness:
     fn = numeric.mp_function(f["phid2"] - f["rhs"], ["phid", "cosphi", "k", "c", "x"])
     cval = mp.mpf(3) / 10
@@ -867,7 +882,7 @@ CLAIMS = [
         id="sec2.2.III.theta", label=None, section="2.2", title="Class III: the θ equations",
         printed_latex=r"\dot\ta=-M_3=-\sqrt{M_1^2+M_3^2}\cos\vfi,\ M_1^2+M_3^2-k_1=h,\ "
                       r"\sqrt{M_1^2+M_3^2}=\pm\sqrt{2k}\cos\ta",
-        printed=THETA, decide=decide_theta,
+        printed=THETA, decide=decide_theta, witness=_witness_theta,
         perturb=lambda f: f.replace(thetad=-2 * M3),
         statement="With k1 = k cos 2θ, k2 = k sin 2θ: θ̇ = −M3 identically; M1² + M3² − k1 = H "
                   "identically; and M1² + M3² = 2k cos²θ on H = k (exact division by H − k).",

@@ -239,7 +239,8 @@ def _witness_bs(f: Formula) -> Witness:
 def _witness_level(f: Formula) -> Witness:
     """At points of the g2p4f15 level (x = 1, h = 3/2): random M1, M2 and a numeric solve."""
     names = [n for n in f if not isinstance(f[n], str)]
-    fns = {n: numeric.mp_function(f[n], list(dk.NEW) + ["h", "x", "s1dot", "s3dd"]) for n in names}
+    fns = {n: numeric.mp_function(f[n], list(dk.NEW) + ["h", "x", "s1dot", "s3dd", "L3dot", "s2dot"])
+           for n in names}
     comp = [numeric.mp_function(dk.printed_map()[n], list(PHASE) + ["x"]) for n in dk.NEW]
     ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
     rng = random.Random(11)
@@ -259,10 +260,11 @@ def _witness_level(f: Formula) -> Witness:
             new = [F(*y, 1) for F in comp]
 
             v0 = ep(0, y)
-            d_s1 = mp.diff(lambda tau, y=y, v0=v0: comp[3](*[p + tau * q for p, q in zip(y, v0)], 1), 0)
+            dd = [mp.diff(lambda tau, y=y, v0=v0, j=j: comp[j](*[p + tau * q for p, q in zip(y, v0)], 1), 0)
+                  for j in (3, 2, 4)]
             d2_s3 = _second_derivative(ep, y, comp[5])
             for n in names:
-                worst = max(worst, abs(fns[n](*new, hv, 1, d_s1, d2_s3)))
+                worst = max(worst, abs(fns[n](*new, hv, 1, dd[0], d2_s3, dd[1], dd[2])))
         tol = mp.mpf(10) ** (-(numeric.DIGITS - 12))
     return Witness("level points", numeric.DIGITS, mp.nstr(worst, 5), mp.nstr(tol, 3), bool(worst <= tol),
                    "residuals at 2 points of H = 3/2, F3 = 1, c = 0, |γ| = 1 (x = 1), time derivatives along Def1")
@@ -295,7 +297,7 @@ CLAIMS = [
     Claim(
         id="g2p4f15", label="g2p4f15", section="2.2", title="Under k² = x², c = 0 the (L3, s1, s2) equations separate",
         printed_latex=r"k^2=x^2, \q h > 0, \q c=0.",
-        printed=F15, decide=decide_parts, perturb=_perturb_first,
+        printed=F15, decide=decide_parts, witness=_witness_level, perturb=_perturb_first,
         statement="On the level g2p4f15 the flow gives L̇3 = x s2, ṡ1 = 2L3 s2, ṡ2 = −2L3 s1 (g2p4f17 as "
                   "corrected, at k² = x², c = 0): a closed system in (L3, s1, s2).",
         conventions=CONV15, hypotheses=("H = h", "F3 = x²", "(M, γ) = 0", "|γ| = 1"),
