@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import multiprocessing as mpc
+import queue
 import resource
 import time
 
@@ -83,7 +84,7 @@ def m_sympy_ring(q):
 
     vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
     t0 = time.perf_counter()
-    Rg, S, z1, z2, x1, x2, h, c = ring("S,z1,z2,xi1,xi2,h,c", QQ, "lex")
+    Rg, S, z1, z2, *_ = ring("S,z1,z2,xi1,xi2,h,c", QQ, "lex")
     kx = {sep.k2: sep.xi1 * sep.xi2}
 
     def P(e):
@@ -148,7 +149,7 @@ def _run(fn, timeout):
         return (fn.__doc__ or fn.__name__).strip().splitlines()[0], None, None, f"timeout {timeout:.0f} s"
     try:
         name, secs, mem, ok = q.get(timeout=5)
-    except Exception:
+    except queue.Empty:
         return fn.__name__, None, None, f"failed (exit {p.exitcode}, {time.perf_counter() - t0:.1f} s)"
     return name, secs, mem, "proven" if ok else "NOT zero"
 
