@@ -309,3 +309,11 @@ def test_proof_script_runs():
                        capture_output=True, text=True, timeout=120, check=False)
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     assert "Def1" in p.stdout and "verified" in p.stdout
+
+
+@needs_tex
+def test_cli_report_pdf(tmp_path):
+    tex = tmp_path / "r.tex"
+    assert cli.main(["report", "Def8", "--no-witness", "--latex", str(tex), "--pdf"]) == 0
+    assert (tmp_path / "r.pdf").read_bytes()[:4] == b"%PDF"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.pdf", "r.tex"]  # no temporaries left
