@@ -678,7 +678,6 @@ def _witness_theta(f: Formula) -> Witness:
     """θ = ½ atan2(k2, k1): θ̇ (by mpmath.diff along the field) against the printed θ̇ = −M3,
     along a trajectory on the class III level (x = 1)."""
     thd = numeric.mp_function(f["thetad"], list(PHASE))
-    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
 
     def theta(yv):
         m1, m2, _m3, G1, G2, _G3 = yv
