@@ -285,6 +285,35 @@ def _md_claim(e: dict) -> list[str]:
     return out + [""]
 
 
+def coverage_markdown(cov: dict) -> list[str]:
+    """The coverage table (``Coverage.to_dict()``) as Markdown lines."""
+    out: list[str] = []
+    out += ["## Coverage of the seed", "",
+            "| formula | kind | section | line | claims / reason |", "|---|---|---|---|---|"]
+    for e in cov["entries"]:
+        if e["kind"] in ("figure", "section"):
+            continue
+        what = (", ".join(f"`{c}`" for c in e["claims"]) if e["claims"] else
+                (e["reason"] + (" (via " + ", ".join(f"`{v}`" for v in e["via"]) + ")"
+                                if e["via"] else "")) if e["reason"] else "**no claim yet**")
+        out.append(f"| {_md_code(e['key'])} | {e['kind']} | {e['section']} | {e['line'] or ''} "
+                   f"| {_md_inline(what)} |")
+    figs = [e["key"] for e in cov["entries"] if e["kind"] == "figure"]
+    secs = [e["key"] for e in cov["entries"] if e["kind"] == "section"]
+    out += ["", (f"Not checkable: figure captions ({', '.join(figs)}); section labels "
+                f"({', '.join(secs)}).")]
+    if cov["missing"]:
+        out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
+    if cov.get("not_verbatim"):
+        out += ["", "Claims whose printed LaTeX is not found verbatim in the seed (a formula the "
+                    "paper does not print, or a transcription to review): "
+                + ", ".join(f"`{i}`" for i in cov["not_verbatim"]) + "."]
+    for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
+        if cov.get(k):
+            out += ["", f"**{title}:**", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
+    return out
+
+
 def to_markdown(report: dict) -> str:
     s = report["summary"]
     g = report["generator"]
@@ -317,31 +346,8 @@ def to_markdown(report: dict) -> str:
         out += [f"{hashes} {sec['number']} {sec['title'].replace('--', '–')}", ""]
         for e in sec["claims"]:
             out += _md_claim(e)
-    cov = report.get("coverage")
-    if cov:
-        out += ["## Coverage of the seed", "",
-                "| formula | kind | section | line | claims / reason |", "|---|---|---|---|---|"]
-        for e in cov["entries"]:
-            if e["kind"] in ("figure", "section"):
-                continue
-            what = (", ".join(f"`{c}`" for c in e["claims"]) if e["claims"] else
-                    (e["reason"] + (" (via " + ", ".join(f"`{v}`" for v in e["via"]) + ")"
-                                    if e["via"] else "")) if e["reason"] else "**no claim yet**")
-            out.append(f"| {_md_code(e['key'])} | {e['kind']} | {e['section']} | {e['line'] or ''} "
-                       f"| {_md_inline(what)} |")
-        figs = [e["key"] for e in cov["entries"] if e["kind"] == "figure"]
-        secs = [e["key"] for e in cov["entries"] if e["kind"] == "section"]
-        out += ["", (f"Not checkable: figure captions ({', '.join(figs)}); section labels "
-                    f"({', '.join(secs)}).")]
-        if cov["missing"]:
-            out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
-        if cov.get("not_verbatim"):
-            out += ["", "Claims whose printed LaTeX is not found verbatim in the seed (a formula the "
-                        "paper does not print, or a transcription to review): "
-                    + ", ".join(f"`{i}`" for i in cov["not_verbatim"]) + "."]
-        for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
-            if cov.get(k):
-                out += ["", f"**{title}:**", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
+    if report.get("coverage"):
+        out += coverage_markdown(report["coverage"])
     return "\n".join(out).rstrip() + "\n"
 
 

@@ -2,6 +2,7 @@
 
     symtop report [--latex out.tex] [--markdown out.md] [--json out.json] [--pdf]
                   [--no-witness] [--no-recheck] [--no-times] [ID …]
+    symtop report --coverage          # the coverage table only, without running claims
 
 With no file option the Markdown is printed.  Every file is written atomically,
 and only after every claim has been run and every output rendered (and, with
@@ -31,6 +32,8 @@ def register(sub) -> None:
     p.add_argument("--no-recheck", action="store_true", help="do not re-check the certificates")
     p.add_argument("--no-times", action="store_true",
                    help="omit timings (a byte-stable report for diffs)")
+    p.add_argument("--coverage", action="store_true",
+                   help="only the coverage table (no claim is run); exit 1 if a formula lacks a claim")
     p.set_defaults(fn=cmd_report)
 
 
@@ -72,8 +75,17 @@ def cmd_report(args) -> int:
     from .claims import run
     from .cli import UsageError, _write_atomic
     from .coverage import SeedNotFound, coverage
-    from .report import build, to_json, to_latex, to_markdown
+    from .report import build, coverage_markdown, to_json, to_latex, to_markdown
 
+    if args.coverage:
+        if args.ids or args.latex or args.markdown or args.json or args.pdf:
+            raise UsageError("--coverage takes no ids and no output files")
+        try:
+            cov = coverage(registry.all_claims())
+        except SeedNotFound as exc:
+            raise UsageError(str(exc)) from None
+        sys.stdout.write("\n".join(coverage_markdown(cov.to_dict())) + "\n")
+        return 0 if not cov.missing() and not cov.problems else 1
     outs = [f for f in (args.latex, args.markdown, args.json) if f]
     if len(set(map(os.path.abspath, outs))) != len(outs):
         raise UsageError("the same file is named for two outputs")

@@ -317,3 +317,12 @@ def test_cli_report_pdf(tmp_path):
     assert cli.main(["report", "Def8", "--no-witness", "--latex", str(tex), "--pdf"]) == 0
     assert (tmp_path / "r.pdf").read_bytes()[:4] == b"%PDF"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.pdf", "r.tex"]  # no temporaries left
+
+
+def test_cli_report_coverage_only(capsys):
+    rc = cli.main(["report", "--coverage"])
+    out = capsys.readouterr().out
+    assert out.startswith("## Coverage of the seed") and "`Def1`" in out
+    missing = coverage(registry.all_claims()).missing()
+    assert rc == (1 if missing else 0)
+    assert cli.main(["report", "--coverage", "Def8"]) == 2
