@@ -103,8 +103,6 @@ def _group(text: str, i: int) -> tuple[str, int]:
     depth = 0
     for j in range(i, len(text)):
         ch = text[j]
-        if ch == "\\":
-            continue
         if ch == "{" and text[j - 1] != "\\":
             depth += 1
         elif ch == "}" and text[j - 1] != "\\":
@@ -158,7 +156,6 @@ def seed_labels(text: str | None = None) -> tuple[SeedLabel, ...]:
     heads = headings(text)
     head_labels = {h.label for h in heads if h.label}
     found: list[tuple[int, SeedLabel]] = []
-    eq_spans: list[tuple[int, int]] = []
     for m in _EQ.finditer(body):
         content, _end = _group(body, m.end() - 1)
         found.append((m.start(), SeedLabel(m.group(2).strip(), "equation", m.group(1),
@@ -174,7 +171,6 @@ def seed_labels(text: str | None = None) -> tuple[SeedLabel, ...]:
             inner = _END_EQ.sub("", _BEGIN_EQ.sub("", _LABEL.sub("", inner))).strip()
             found.append((pos, SeedLabel(lab, "equation", "equation", _line(text, pos),
                                          _section_at(heads, pos), inner)))
-            eq_spans.append(env)
         elif lab in head_labels:
             found.append((pos, SeedLabel(lab, "section", "label", _line(text, pos),
                                          _section_at(heads, pos))))
