@@ -1066,3 +1066,54 @@ def chaplygin_integrals(state, x_val=1):
     m1, m2, m3, q1, _, q3 = (mp.mpmathify(q) for q in state)
     xv = mp.mpmathify(x_val)
     return (m1**2 + m2**2 + 4 * m3**2) / 2 - xv * q1, m3 * (m1**2 + m2**2) + xv * m1 * q3
+
+
+# --- the R-ansatz: Kovalevskaya's level relation with undetermined coefficients --------------
+
+def solve_R_ansatz():
+    """Undetermined coefficients for ż1² = ρ(z1) − λ ξ1 (z1 − z2)² on every level h = H, c = (M, γ),
+    k² = F3 of |γ| = 1 (x = 1), with ρ(z) = Σ r_m z^j h^a c^b k^(2d) over weight j + 2a + b + 4d ≤ 4
+    of even parity, λ and the r_m unknown rationals.
+
+    Every term is reduced modulo (iu² + 1, |γ|² − 1) (normal forms are unique), coefficients of all
+    monomials set to 0, exact row reduction.  Returns ``(rho, lam, rank, unknowns)`` with ``rho`` the
+    quartic ρ(z) as a sympy expression in ``z`` (None if inconsistent or not unique).  The diagonal
+    R(z, z) of g2p4f1 must be this ρ (Kovalevskaya's construction: R(z1, z2) is the biquadratic
+    polarization of ρ, s1,2 the roots of the quadratic built from it).
+    """
+    ctx = _ctx(_LNAMES)
+    G = {n: ctx.gen(i) for i, n in enumerate(_LNAMES)}
+    I_, m1, m2, m3, q1, q2, q3 = (G[n] for n in ("iu", "M1", "M2", "M3", "g1", "g2", "g3"))
+    top = kovalevskaya(1)
+    X = [to_flint(p.as_expr(), ctx) for p in top.vector_field()]
+    H = to_flint(top.H.as_expr(), ctx)
+    F3 = to_flint(top.integrals["F3"].as_expr(), ctx)
+    F1 = m1 * q1 + m2 * q2 + m3 * q3
+    Z1, Z2 = m1 + I_ * m2, m1 - I_ * m2
+    dZ1 = X[0] + I_ * X[1]
+    X1 = Z1**2 / 2 + q1 + I_ * q2
+    basis = [I_**2 + 1, q1**2 + q2**2 + q3**2 - 1]
+    monos = [(j, a, b, d) for j in range(5) for a in range(3) for b in range(5) for d in range(2)
+             if j + 2 * a + b + 4 * d <= 4 and (j + 2 * a + b + 4 * d) % 2 == 0]
+    cols = [_reduce(Z1**j * H**a * F1**b * F3**d, basis)[1] for j, a, b, d in monos]
+    cols.append(_reduce(-X1 * (Z1 - Z2) ** 2, basis)[1])  # the λ column
+    rhs = _reduce(dZ1**2, basis)[1]
+    keys = sorted(set(rhs.monoms()).union(*[set(cl.monoms()) for cl in cols]))
+    index = {tuple(k): i for i, k in enumerate(keys)}
+    n = len(cols)
+    rows = [[flint.fmpq(0)] * (n + 1) for _ in keys]
+    for k, cl in enumerate(cols):
+        for m, cf in zip(cl.monoms(), cl.coeffs()):
+            rows[index[tuple(m)]][k] = cf
+    for m, cf in zip(rhs.monoms(), rhs.coeffs()):
+        rows[index[tuple(m)]][n] = cf
+    rref, rank = flint.fmpq_mat(rows).rref()
+    piv = []
+    for i in range(rank):
+        piv.append(next(k for k in range(n + 1) if rref[i, k] != 0))
+    if n in piv or rank < n:
+        return None, None, rank, n
+    zz = sp.Symbol("z")
+    sol = {k: sp.Rational(int(rref[i, n].p), int(rref[i, n].q)) for i, k in enumerate(piv)}
+    rho = sum((sol[k] * zz**j * h**a * c**b * k2**d for k, (j, a, b, d) in enumerate(monos)), sp.Integer(0))
+    return sp.expand(rho), sol[n - 1], rank, n

@@ -229,3 +229,18 @@ def test_chaplygin_api():
     assert sp.expand(sep.chaplygin_P1(u, h, f) - sep.P1_PRINTED.subs(sep.x, 1)) == 0
     assert sp.expand(sep.chaplygin_P2(v, h, f, 2) - sep.P2_PRINTED.subs(sep.x, 2)) == 0
     assert sep.chaplygin_time_factor() == 4
+
+
+def test_R_ansatz_finds_kovalevskaya_quartic():
+    rho, lam, rank, n = sep.solve_R_ansatz()
+    zz = sp.Symbol("z")
+    assert rank == n and lam == sp.Rational(1, 2)
+    assert sp.expand(rho - sep.R_corrected(zz, zz)) == 0
+    assert sp.expand(rho - sep.R_printed(zz, zz)) != 0
+
+
+def test_g2p4f1_R_claim():
+    cl = _claim(kv, "g2p4f1.R")
+    r = run(cl, with_witness=False)
+    assert r.status == "misprint" and r.certificate.recheck()
+    assert cl.decide(cl.perturb(cl.corrected)).holds is False

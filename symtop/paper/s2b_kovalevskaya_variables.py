@@ -18,7 +18,8 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from .. import numeric, separation as sep
+from .. import numeric
+from .. import separation as sep
 from ..algebra import certificates as cert
 from ..algebra.rings import poly_str, ring_of, to_poly
 from ..claims import Check, Claim, Formula, Witness
@@ -156,8 +157,8 @@ def abel_jacobi_witness(f: Formula, dps: int = numeric.DIGITS) -> Witness:
         for y in ys:
             X = rhs(0, y)
             s1, s2 = _state_s(f, y, hv, cv, kv)
-            d = [mp.diff(lambda e, i=i: mp.re(_state_s(f, [a + e * b for a, b in zip(y, X)], hv, cv, kv)[i]), 0)
-                 for i in (0, 1)]
+            d = [mp.diff(lambda e, i=i, y=y, X=X: mp.re(
+                _state_s(f, [a + e * b for a, b in zip(y, X)], hv, cv, kv)[i]), 0) for i in (0, 1)]
             for i, (si, sj) in enumerate(((s1, s2), (s2, s1))):
                 lhs = (d[i] * (si - sj)) ** 2
                 rhs_v = tau**2 * P(si, hv, cv, kv)
@@ -204,6 +205,21 @@ def decide_ansatz(f: Formula) -> Check:
                                        "exact decision of g2p4f2; shown: it minus the Formula's P is 0."))
 
 
+def decide_R_diagonal(f: Formula) -> Check:
+    """R(z, z) of the Formula equals the quartic ρ found by :func:`symtop.separation.solve_R_ansatz`."""
+    rho, lam, rank, n = sep.solve_R_ansatz()
+    zz = sp.Symbol("z")
+    base = (f"Ansatz ż1² = ρ(z1) − λ ξ1 (z1 − z2)² on every level of |γ| = 1 (x = 1), ρ with {n - 1} "
+            f"undetermined weighted coefficients and λ, reduced modulo (iu² + 1, |γ|² − 1), exact row "
+            f"reduction: rank {rank} of {n}; ")
+    if rho is None:
+        return Check(None, cert.undecided(base + "no unique solution."))
+    diag = sp.expand(sp.sympify(f["R"]).subs({z1: zz, z2: zz}, simultaneous=True))
+    p = to_poly(sp.expand(diag - rho), ring_of(("z", "h", "c", "k2")))
+    summary = base + f"unique solution ρ(z) = {sp.sstr(rho)}, λ = {lam}.  Shown: R(z, z) − ρ(z)"
+    return Check(p == 0, cert.identity(p, summary + (" = 0." if p == 0 else " is NOT zero:")))
+
+
 CLAIMS = [
     Claim(
         id="g2p4f1", label="g2p4f1", section="2.1",
@@ -214,6 +230,17 @@ CLAIMS = [
                   "((z1 − z2)² = −4M2², z1z2 = M1² + M2², R and R̃ real) and R1R2 = |R1|² ≥ 0, so s1, s2 "
                   "are real.  (Holds for the printed and for the corrected R alike.)",
         conventions=CONVENTIONS, method="exact division; identities in Q(z)[W]/(W² − R1R2) and Q[M][i]"),
+    Claim(
+        id="g2p4f1.R", label="g2p4f1", section="2.1",
+        title="The R of g2p4f1 is built on the quartic of Kovalevskaya's level relation (exact ansatz)",
+        printed_latex=LATEX_F1, printed=Formula(R=sep.R_printed(z1, z2)),
+        corrected=Formula(R=sep.R_corrected(z1, z2)), correction_note=sep.KOVALEVSKAYA_CORRECTION,
+        decide=decide_R_diagonal,
+        perturb=lambda f: f.replace(R=f["R"].subs(h, sp.Rational(2, 3) * h)),
+        statement="The diagonal R(z, z) equals the unique quartic ρ with ż1² = ρ(z1) − λξ1(z1 − z2)² on every "
+                  "level (found by undetermined coefficients: ρ = ¼z⁴ − hz² − 2cz + k² − 1, λ = ½).",
+        conventions=CONVENTIONS, hypotheses=("h = H", "c = (M, γ)", "k² = F3", "|γ| = 1"),
+        method="undetermined coefficients, exact linear algebra over Q", expected="misprint"),
     Claim(
         id="g2p4f1.level", label="g2p4f1", section="2.1",
         title="Kovalevskaya's level relations for ż1², ż1ż2, ż2² (the lemma the proof of g2p4f2 uses)",
