@@ -381,7 +381,7 @@ def _tex_claim(e: dict) -> list[str]:
     if e["corrected"] is not None:
         out += [r"\noindent\textbf{Corrected:}", e["corrected_tex"] or ""]
         if e["correction_note"]:
-            out += [r"\noindent\textbf{Change} (printed text): " + L.text(e["correction_note"]), ""]
+            out += [r"\noindent\textbf{Change} (printed text): " + L.tt(e["correction_note"], limit=600), ""]
         for ch in e["changes"]:
             out += [r"\noindent\textbf{Change} (computed, " + L.tt(ch["key"]) + "): "
                     + "; ".join(L.tt(d, limit=300) for d in ch["diff"]), ""]
