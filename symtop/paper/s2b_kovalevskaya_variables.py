@@ -30,14 +30,12 @@ z_1=M_1+iM_2, \q z_2=M_1-iM_2, \\
 R=R (z_1,\,z_2) = \frac 14 z_1^2z_2^2-\frac h2 (z_1^2+z_2^2) +c (z_1+z_2) +
 \frac {k^2} {4} -1, \\
 R_1=R (z_1, \, z_1), \qq R_2=R (z_2, \, z_2),"""
-LATEX_F2 = r"""\frac{ds_1}{\sqrt{P(s_1)}}=\frac{dt}{s_1-s_2},\qq
- \frac{ds_2}{\sqrt{P(s_2)}}=\frac{dt}{s_2-s_1},
-}
-where
-$$
- P(s)=\Bigl(\Bigl(2s+\frac{h}{2}\Bigr)^2-\frac{k^2}{16}\Bigr)
+LATEX_F2 = (r"""\frac{ds_1}{\sqrt{P(s_1)}}=\frac{dt}{s_1-s_2},\qq
+ \frac{ds_2}{\sqrt{P(s_2)}}=\frac{dt}{s_2-s_1},"""
+            + r""" \quad P(s)=\Bigl(\Bigl(2s+\frac{h}{2}\Bigr)^2-\frac{k^2}{16}\Bigr)
  \Bigl(4s^3+2hs^2+\Bigl(\frac{h^2}{4}-\frac{k^2}{16}+\frac 14\Bigr) s+
- \frac{c^2}{16}\Bigr)."""
+ \frac{c^2}{16}\Bigr).""")
+"""g2p4f2 and the display of P(s) after it, verbatim (joined by a quad space)."""
 
 CONVENTIONS = ("x = 1", "mu = 1", "|γ| = 1", "h = H", "c = (M, γ)", "k² = F3 (Def8)",
                "z1,2 = M1 ± i M2", "relations decided in squared form (ṡ_i (s1 − s2))² = τ² P(s_i)")

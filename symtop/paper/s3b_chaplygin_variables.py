@@ -14,7 +14,8 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from .. import numeric, separation as sep
+from .. import numeric
+from .. import separation as sep
 from ..algebra import certificates as cert
 from ..algebra.rings import PHASE, poly_str, ring_of, to_poly
 from ..claims import Check, Claim, Formula, Witness
@@ -25,15 +26,13 @@ CONVENTIONS = ("x symbolic", "mu = 1", "r = (x, 0, 0)", "H with −xγ1", "(M, �
                "h = H", "f = F", "relations decided in squared form")
 
 LATEX_F1 = r"M_1^2+M_2^2=4uv, \qq M_3=u-v"
-LATEX_F2 = r"""\frac{du}{\sqrt{P_1(u)}}-\frac{dv}{\sqrt{P_2(v)}} &= 0, \\
- \frac{2u\,du}{\sqrt{P_1(u)}}+\frac{2v\,dv}{\sqrt{P_2(v)}} & = dt,
-}
-$$
-  \alig {
-  P_1 (u) & = -\Bigl (u^3-\frac 12 (h-x) u-\frac 14 f\Bigr)
+LATEX_F2 = (r"""\frac{du}{\sqrt{P_1(u)}}-\frac{dv}{\sqrt{P_2(v)}} &= 0, \\
+ \frac{2u\,du}{\sqrt{P_1(u)}}+\frac{2v\,dv}{\sqrt{P_2(v)}} & = dt,"""
+            + r""" \\ P_1 (u) & = -\Bigl (u^3-\frac 12 (h-x) u-\frac 14 f\Bigr)
   \Bigl (u^3-\frac 12 (h+x) u-\frac 14 f\Bigr), \\
   P_2 (v) & = -\Bigl (v^3-\frac 12 (h-x) v +\frac 14 f\Bigr)
-  \Bigl (v^3-\frac 12 (h+x) v +\frac 14 f\Bigr), }"""
+  \Bigl (v^3-\frac 12 (h+x) v +\frac 14 f\Bigr),""")
+"""g2p5f2 and the display of P1, P2 after it, verbatim (the two aligned displays joined)."""
 
 # --- g2p5f1 -----------------------------------------------------------------------------
 
@@ -105,8 +104,8 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
         for y in ys:
             Xf = rhs(0, y)
             uu, vv = Uf(*y), Vf(*y)
-            du = mp.diff(lambda e: Uf(*[a + e * b for a, b in zip(y, Xf)]), 0)
-            dv = mp.diff(lambda e: Vf(*[a + e * b for a, b in zip(y, Xf)]), 0)
+            du = mp.diff(lambda e, y=y, Xf=Xf: Uf(*[a + e * b for a, b in zip(y, Xf)]), 0)
+            dv = mp.diff(lambda e, y=y, Xf=Xf: Vf(*[a + e * b for a, b in zip(y, Xf)]), 0)
             c_ = {k: fn(uu, vv) for k, fn in co.items()}
             det = c_["a1"] * c_["b2"] - c_["a2"] * c_["b1"]
             Xr = (c_["c1"] * c_["b2"] - c_["c2"] * c_["b1"]) / det
@@ -192,4 +191,4 @@ CLAIMS = [
         expected="misprint"),
 ]
 
-__all__ = ["CLAIMS", "chaplygin_witness", "time_factor_ansatz", "poly_str"]
+__all__ = ["CLAIMS", "chaplygin_witness", "poly_str", "time_factor_ansatz"]
