@@ -27,7 +27,7 @@ import sympy as sp
 from . import latex as L
 from .algebra.certificates import Certificate
 from .claims import Claim, Formula, Result
-from .coverage import Coverage, headings, seed_text
+from .coverage import Coverage, headings, seed_labels, seed_text
 
 TITLE = ("A. V. Borisov, I. S. Mamaev, Euler--Poisson equations and integrable cases "
          "(Regul. Chaotic Dyn. 6(3), 2001): the checked paper")
@@ -178,11 +178,42 @@ def build(claims: Sequence[Claim], results: Sequence[Result], coverage: Coverage
                 return ".".join(parts[:k])
         return sec
 
-    sections = [{"number": n, "title": t, "claims": [e for e in entries if home(e["section"]) == n]}
-                for n, t in heads]
+    # paper order: a claim sits at the line of its label (or of the display it checks) in the
+    # seed; a claim on running text stays after the claim that precedes it in the registry
+    lines: dict[str, int] = {}
+    if coverage is not None:
+        for ce in coverage.entries:
+            if ce.kind in ("equation", "display"):
+                for cid in ce.claims:
+                    lines.setdefault(cid, ce.line)
+    else:
+        try:
+            first = {}
+            for sl in seed_labels(seed_text()):
+                first.setdefault(sl.label, sl.line)
+        except FileNotFoundError:
+            first = {}
+        lines = {e["id"]: first[e["label"]] for e in entries if e["label"] in first}
+    pos, last = {}, 0
+    for i, e in enumerate(entries):
+        last = lines.get(e["id"], last)
+        pos[e["id"]] = (last, i)
+    entries.sort(key=lambda e: pos[e["id"]])
+    uncovered: dict[str, list[dict]] = {}
+    if coverage is not None:
+        for ce in coverage.entries:
+            if ce.kind in ("equation", "display") and not ce.covered:
+                uncovered.setdefault(home(ce.section), []).append(
+                    {"key": ce.key, "kind": ce.kind, "line": ce.line, "description": ce.description})
+
+    def section(n: str, t: str) -> dict:
+        return {"number": n, "title": t, "claims": [e for e in entries if home(e["section"]) == n],
+                "uncovered": uncovered.get(n, [])}
+
+    sections = [section(n, t) for n, t in heads]
     other = sorted({home(e["section"]) for e in entries} - known, key=_sec_key)
-    sections += [{"number": n, "title": f"Section {n}",
-                  "claims": [e for e in entries if home(e["section"]) == n]} for n in other]
+    sections += [section(n, f"Section {n}") for n in other]
+    entries = [e for sec in sections for e in sec["claims"]]
     statuses = sorted({e["status"] for e in entries})
     summary = {"total": len(entries), "as_expected": sum(e["ok"] for e in entries),
                    "by_status": {s: sum(e["status"] == s for e in entries) for s in statuses},
@@ -346,6 +377,10 @@ def to_markdown(report: dict) -> str:
         out += [f"{hashes} {sec['number']} {sec['title'].replace('--', '–')}", ""]
         for e in sec["claims"]:
             out += _md_claim(e)
+        if sec.get("uncovered"):
+            out += ["**Formulas of this section without a claim yet:** "
+                    + ", ".join(f"`{u['key']}` ({u['kind']}, line {u['line']})" for u in sec["uncovered"]),
+                    ""]
     if report.get("coverage"):
         out += coverage_markdown(report["coverage"])
     return "\n".join(out).rstrip() + "\n"
@@ -500,6 +535,10 @@ def to_latex(report: dict, seed: str | None = None) -> str:
                 ""]
         for e in sec["claims"]:
             out += _tex_claim(e)
+        if sec.get("uncovered"):
+            out += [r"\noindent\textbf{Formulas of this section without a claim yet:} "
+                    + ", ".join(f"\\texttt{{{L.text(u['key'])}}} ({u['kind']}, line {u['line']})"
+                                for u in sec["uncovered"]) + ".", ""]
     if report.get("coverage"):
         out += _tex_coverage(report["coverage"])
     out.append(r"\end{document}")
@@ -507,8 +546,8 @@ def to_latex(report: dict, seed: str | None = None) -> str:
 
 
 def _shown_sections(sections: list[dict]) -> set[str]:
-    """Sections with claims, and the parents of subsections with claims."""
-    out = {s["number"] for s in sections if s["claims"]}
+    """Sections with claims (or formulas lacking one), and the parents of such subsections."""
+    out = {s["number"] for s in sections if s["claims"] or s.get("uncovered")}
     return out | {n.split(".")[0] for n in out}
 
 
