@@ -326,3 +326,17 @@ def test_cli_report_coverage_only(capsys):
     missing = coverage(registry.all_claims()).missing()
     assert rc == (1 if missing else 0)
     assert cli.main(["report", "--coverage", "Def8"]) == 2
+
+
+def test_claims_follow_the_seed_and_sections_list_what_lacks_a_claim():
+    late = dataclasses.replace(FAKE[0], id="fake.f12", label="g2p4f12", section="2.2")
+    early = dataclasses.replace(FAKE[0], id="fake.f7", label="g2p4f7", section="2.2")
+    text = dataclasses.replace(FAKE[0], id="fake.text", label=None, section="2.2",
+                               printed_latex=r"\text{a remark}")
+    claims = [late, text, early]  # registry order; the paper has g2p4f7 (line 431) first
+    rep = report.build(claims, [run(c) for c in claims], coverage(claims))
+    sec = next(s for s in rep["sections"] if s["number"] == "2.2")
+    assert [e["id"] for e in sec["claims"]] == ["fake.f7", "fake.f12", "fake.text"]
+    keys = [u["key"] for u in sec["uncovered"]]
+    assert "g2p4f3" in keys and "g2p4f7" not in keys and "g2p4f12" not in keys
+    assert "without a claim yet" in report.to_markdown(rep)
