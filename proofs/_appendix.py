@@ -36,18 +36,20 @@ def main(prefix: str, argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=f"Section {prefix} of Borisov & Mamaev (2001), checked.")
     p.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
     p.add_argument("--only", metavar="SUBSECTION", help="one subsection, e.g. 2.2")
+    p.add_argument("--latex", metavar="FILE", help="also write the section's report as LaTeX")
     args = p.parse_args(argv)
     want = args.only or prefix
     titles = {h.number: " ".join(re.sub(r"\\f\s*", "–", h.title).split())
               for h in headings(seed_text())}
     claims = [c for c in registry.all_claims() if _in(c.section, want)]
     print(f"Section {want}: {titles.get(want, '')} — {len(claims)} claims\n")
-    bad, current = [], None
+    bad, current, results = [], None, []
     for i, c in enumerate(claims, 1):
         if c.section != current:
             current = c.section
             print(f"== {current} {titles.get(current, '')}\n")
         r = run(c, with_witness=not args.no_witness)
+        results.append(r)
         e = report.claim_entry(c, r)
         lab = f"({c.label})" if c.label else "(unlabelled)"
         print(f"[{i}] {c.id} {lab} — {c.title}")
@@ -82,6 +84,11 @@ def main(prefix: str, argv: list[str] | None = None) -> int:
         print()
         if not r.ok:
             bad.append(c.id)
+    if args.latex:
+        from symtop.cli import _write_atomic
+
+        _write_atomic(args.latex, report.to_latex(report.build(claims, results)))
+        print(f"wrote {args.latex}")
     print(f"{len(claims) - len(bad)}/{len(claims)} claims of section {want} have their expected status"
           + (": unexpected " + ", ".join(bad) if bad else "."))
     return 1 if bad else 0
