@@ -1,6 +1,6 @@
 """Section 1 of Borisov & Mamaev (2001): Euler–Poisson equations and integrable cases.
 
-Run: `python proofs/section1.py [--no-witness] [--only 1.x]` — walks through the section's
+Run: `python proofs/section1.py [--no-witness] [--only 1.x] [--latex FILE]` — walks through the section's
 claims in the order of the paper, printing each statement as LaTeX and its result.
 """
 
