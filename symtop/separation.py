@@ -8,22 +8,32 @@ g2p4f1 is kept, R is changed in two coefficients and P in two (see
 :data:`KOVALEVSKAYA_CORRECTED`).  Goryachev–Chaplygin: Section 3's H (with −xγ1)
 and F, on the level (M, γ) = 0, |γ| = 1, x symbolic.
 
-How the radical is handled (no floating point decides anything):
+How the radical and the complex variables are handled (no floating point decides anything):
 
-* **symmetric route** (Kovalevskaya, and Chaplygin with u, w = −v): the two
-  variables are the roots of ``s² − σ s + π`` with σ, π rational in the state
-  (computed exactly in Q(state)[W]/(W² − R1R2), the W-parts cancel).  Since
-  ``ṡ1 (s1 − s2) = s1 σ̇ − π̇`` and ``ṡ2 (s1 − s2) = π̇ − s2 σ̇``, both
-  Abel–Jacobi relations ``(ṡi (s1 − s2))² = τ² P(si)`` say exactly that
-  ``E(s) = (s σ̇ − π̇)² − τ² P(s)`` vanishes at both roots, i.e. (s1 ≠ s2) that
-  E ≡ 0 mod s² − σ s + π.  With s = S/δ everything is polynomial; E is reduced
-  by the quadratic, then h, c, k² → H, F1, F3 and the remainder by the level
-  ideal.  All in python-flint ``fmpq_mpoly`` (the sympy ring only for the
-  certificate's own re-check).
-* **direct route** (fallback, e.g. when s1 + s2 is not W-free, or P1(u), P2(v)
-  are unrelated): every quantity is an element a + bW of
-  Q(state)[W]/(W² − D), differentiated with Ẇ = Ḋ W/(2D); both parts must lie
-  in the level ideal.
+* **Vieta** (:func:`kovalevskaya_vieta_z`): s1 + s2 = A/δ and s1 s2 = B/δ² computed exactly in
+  Q(z1, z2, h, c, k²)[W]/(W² − R1R2) (the W-parts cancel); realness = invariance under z1 <-> z2.
+* **(z, ξ) route** (:func:`decide_kovalevskaya`, the certificate): Kovalevskaya's ξ1,2 = z1,2²/2 +
+  γ1 ± iγ2.  The lemma :data:`LEVEL_RELATIONS` (ż1², ż1ż2, ż2² as polynomials in z, ξ, h, c; the
+  relation Φ = 0; F3 = ξ1ξ2) is proven in Q[iu, M, γ]/(iu² + 1, |γ|² − 1) by
+  :func:`decide_level_relations`.  Since ṡ1(s1 − s2) = s1σ̇ − π̇ and ṡ2(s1 − s2) = π̇ − s2σ̇, the two
+  Abel–Jacobi relations (ṡi(s1 − s2))² = τ²P(si) say that E(s) = (sσ̇ − π̇)² − τ²P(s) vanishes at
+  both roots of s² − σs + π, i.e. (s1 ≠ s2) E ≡ 0 modulo it; with s = S/δ, σ̇ = σ_z1 ż1 + σ_z2 ż2
+  everything is a polynomial in (S, z1, z2, ξ1, ξ2, h, c) and E = Q·(S² − AS + B) + q·Φ is checked
+  in python-flint (a few ms).
+* **state route** (:func:`decide_kovalevskaya_state`, independent cross-check): the same E in the
+  state variables, h, c, k² → H, F1, F3, reduced by |γ|² = 1.
+* **direct route** (:func:`decide_kovalevskaya_direct`, fallback when s1 + s2 is not W-free, and for
+  Goryachev–Chaplygin :func:`decide_chaplygin`): every quantity an element a + bW of
+  Q(state)[W]/(W² − D), differentiated with Ẇ = Ḋ W/(2D); both parts must lie in the level ideal.
+* **ansätze**: :func:`solve_R_ansatz` (the quartic of ż1² = ρ(z1) − λξ1(z1 − z2)²),
+  :func:`solve_P_ansatz` (the quintic P for a given R; covers affine changes of s and rescalings
+  of t), :func:`chaplygin_factor_gcd` (the time factor of g2p5f2) — all exact linear algebra / gcd
+  over Q on unique normal forms.
+
+Public API for other modules (the bifurcation diagrams): :func:`kovalevskaya_P`,
+:data:`KOVALEVSKAYA_P_PRINTED`, :func:`kovalevskaya_R`, :func:`kovalevskaya_s`,
+:func:`chaplygin_P1`, :func:`chaplygin_P2`, :func:`chaplygin_uv`, :func:`chaplygin_time_factor` —
+taken from the proven Formulas (:func:`proven_kovalevskaya`, :func:`proven_chaplygin`).
 """
 
 from __future__ import annotations
@@ -1055,10 +1065,21 @@ def chaplygin_time_factor() -> sp.Expr:
 
 
 def chaplygin_uv(state):
-    """(u, v) of g2p5f1 for a state: u = (M3 + |M|)/2, v = (|M| − M3)/2 (both ≥ 0), mpmath."""
+    """(u, v) of the proven g2p5f1 for a state: u = (M3 + |M|)/2, v = (|M| − M3)/2 (both ≥ 0), mpmath."""
+    D, ue, ve = _uv_numeric()
     m1, m2, m3 = (mp.mpmathify(q) for q in state[:3])
-    n = mp.sqrt(m1**2 + m2**2 + m3**2)
-    return (m3 + n) / 2, (n - m3) / 2
+    w = mp.sqrt(D(m1, m2, m3))
+    cu, cv = (mp.mpf(int(r.p)) / int(r.q) for r in (ue[1], ve[1]))  # at the caller's precision
+    return ue[0](m1, m2, m3) + cu * w, ve[0](m1, m2, m3) + cv * w
+
+
+@lru_cache(maxsize=1)
+def _uv_numeric():
+    D, ue, ve = chaplygin_uv_exact(proven_chaplygin())
+    args = (M1, M2, M3)
+    fn = sp.lambdify(args, D, modules="mpmath")
+    return (fn, (sp.lambdify(args, ue[0], modules="mpmath"), sp.Rational(ue[1])),
+            (sp.lambdify(args, ve[0], modules="mpmath"), sp.Rational(ve[1])))
 
 
 def chaplygin_integrals(state, x_val=1):
