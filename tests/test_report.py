@@ -340,3 +340,20 @@ def test_claims_follow_the_seed_and_sections_list_what_lacks_a_claim():
     keys = [u["key"] for u in sec["uncovered"]]
     assert "g2p4f3" in keys and "g2p4f7" not in keys and "g2p4f12" not in keys
     assert "without a claim yet" in report.to_markdown(rep)
+
+
+def test_json_contract(fake):
+    js = json.loads(report.to_json(fake[2]))
+    assert set(js) == {"title", "generator", "summary", "sections", "misprints", "coverage"}
+    assert {"total", "as_expected", "all_as_expected", "by_status", "unexpected", "seconds"} <= set(
+        js["summary"])
+    e = next(e for s in js["sections"] for e in s["claims"] if e["id"] == "fake.misprint")
+    assert {"id", "label", "section", "printed_latex", "printed", "printed_tex", "corrected",
+            "corrected_tex", "changes", "status", "expected", "ok", "certificate",
+            "corrected_certificate", "witness", "seconds", "error"} <= set(e)
+    assert sp.parse_expr(e["printed"]) != sp.parse_expr(e["corrected"])  # SymPy reads them
+    assert {"label", "claim", "printed_latex", "corrected", "changes", "note", "proof"} <= set(
+        js["misprints"][0])
+    stable = report.build(FAKE, fake[1], None, times=False)
+    assert report.to_json(stable) == report.to_json(report.build(FAKE, fake[1], None, times=False))
+    assert "seconds\": 0." not in report.to_json(stable)
