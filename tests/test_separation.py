@@ -244,3 +244,10 @@ def test_g2p4f1_R_claim():
     r = run(cl, with_witness=False)
     assert r.status == "misprint" and r.certificate.recheck()
     assert cl.decide(cl.perturb(cl.corrected)).holds is False
+
+
+@pytest.mark.parametrize("name,R", [("only k²/4 -> k²", sep.R_corrected(z1, z2).subs(c, -c)),
+                                    ("only +c -> -c", sep.R_printed(z1, z2).subs(c, -c))])
+def test_both_changes_of_R_are_needed(name, R):
+    """Neither change of R alone admits any quintic P of the ansatz class."""
+    assert sep.solve_P_ansatz(R).verdict == "inconsistent", name
