@@ -327,7 +327,8 @@ def coverage_markdown(cov: dict) -> list[str]:
         what = (", ".join(f"`{c}`" for c in e["claims"]) if e["claims"] else
                 (e["reason"] + (" (via " + ", ".join(f"`{v}`" for v in e["via"]) + ")"
                                 if e["via"] else "")) if e["reason"] else "**no claim yet**")
-        out.append(f"| {_md_code(e['key'])} | {e['kind']} | {e['section']} | {e['line'] or ''} "
+        desc = f" — {_md_inline(e['description'])}" if e["kind"] in ("display", "text") else ""
+        out.append(f"| {_md_code(e['key'])}{desc} | {e['kind']} | {e['section']} | {e['line'] or ''} "
                    f"| {_md_inline(what)} |")
     figs = [e["key"] for e in cov["entries"] if e["kind"] == "figure"]
     secs = [e["key"] for e in cov["entries"] if e["kind"] == "section"]
@@ -474,8 +475,8 @@ def _tex_coverage(cov: dict) -> list[str]:
     out = [r"\section*{Coverage of the seed}", r"\addcontentsline{toc}{section}{Coverage of the seed}",
            ("Every labelled equation and every unlabelled display of the seed, and the claims that "
            "check it (derived from the registry and the seed)."), "",
-           (r"\begin{longtable}{>{\raggedright}p{0.2\linewidth}p{0.1\linewidth}p{0.08\linewidth}"
-           r">{\raggedright\arraybackslash}p{0.52\linewidth}}"),
+           (r"\begin{longtable}{>{\raggedright}p{0.34\linewidth}p{0.08\linewidth}p{0.06\linewidth}"
+           r">{\raggedright\arraybackslash}p{0.42\linewidth}}"),
            r"formula & kind & section & claims / reason \\ \hline\endhead"]
     for e in cov["entries"]:
         if e["kind"] in ("figure", "section"):
@@ -484,7 +485,8 @@ def _tex_coverage(cov: dict) -> list[str]:
                 L.text(e["reason"]) + (" (via " + ", ".join(r"\texttt{" + L.text(v) + "}"
                                                             for v in e["via"]) + ")" if e["via"] else "")
                 if e["reason"] else r"\textbf{no claim yet}")
-        out.append(f"\\texttt{{{L.text(e['key'])}}} & {e['kind']} & {L.text(e['section'])} & {what} \\\\")
+        desc = f" {L.text(e['description'])}" if e["kind"] in ("display", "text") else ""
+        out.append(f"\\texttt{{{L.text(e['key'])}}}{desc} & {e['kind']} & {L.text(e['section'])} & {what} \\\\")
     out += [r"\end{longtable}", ""]
     figs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "figure"]
     secs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "section"]
