@@ -46,3 +46,21 @@ def test_unknown_symbol_and_non_polynomial():
     with pytest.raises(FormulaError, match="not a polynomial"):
         parse_polynomial("1/M1", R)
     assert parse_polynomial("M1^2 - x*g1", R) == R.gens[0] ** 2 - R.gens[6] * R.gens[3]
+
+
+def test_parse_in_ring_roundtrip_of_a_large_polynomial():
+    from symtop.algebra.parse import parse_in_ring
+    from symtop.algebra.rings import poly_str
+    from symtop.tops import kovalevskaya
+
+    top = kovalevskaya()
+    big = (top.H + top.integrals["F3"]) ** 3  # a few hundred terms, a long left-deep sum
+    assert parse_in_ring(poly_str(big), top.ring) == big
+    with pytest.raises(FormulaError):
+        parse_in_ring("__import__('os')", top.ring)
+    with pytest.raises(FormulaError):
+        parse_in_ring("sqrt(M1)", top.ring)
+    with pytest.raises(FormulaError):
+        parse_in_ring("M1**M2", top.ring)
+    with pytest.raises(FormulaError, match="unknown symbol"):
+        parse_in_ring("q*M1", top.ring)

@@ -19,8 +19,8 @@ from dataclasses import asdict, dataclass, field
 
 import sympy as sp
 
-from .parse import parse_formula
-from .rings import expr_str, poly_str, ring_of, to_poly
+from .parse import parse_formula, parse_in_ring
+from .rings import expr_str, field_of, poly_str, ring_of
 
 _SHOW = 400  # characters of a long polynomial shown in human output
 
@@ -54,46 +54,36 @@ class Certificate:
     def recheck(self) -> bool:
         """Redo the certified computation from the stored strings.
 
-        Returns True when the certificate holds as stated (for ``nonzero``:
-        when the residue really is nonzero, and nonzero at ``point`` if given).
+        The strings are parsed straight into a fresh ring Q[variables] (or its fraction
+        field for an identity of rational functions) by the restricted parser — no code
+        of the module that issued the certificate is used.  Returns True when the
+        certificate holds as stated (for ``nonzero``: when the residue really is nonzero,
+        and nonzero at ``point`` if given).
         """
-        R = ring_of(self.variables) if self.variables else None
-
-        def P(text):
-            e = parse_formula(text, self.variables or None)
-            if isinstance(e, sp.Equality):
-                e = e.lhs - e.rhs
-            return to_poly(e, R) if R is not None else sp.expand(e)
-
+        names = self.variables or ("_t",)
         if self.kind == "identity":
-            return _vanishes(parse_formula(self.target, self.variables or None), self.variables)
+            K = field_of(names)
+            val = parse_in_ring(self.target, K)
+            parts = val if isinstance(val, tuple) else (val,)
+            return all(p == 0 for p in parts)
+        R = ring_of(names)
         if self.kind == "ideal":
             if len(self.generators) != len(self.cofactors):
                 return False
-            lhs = P(self.target) ** self.power
-            rhs = sum((P(c) * P(g) for c, g in zip(self.cofactors, self.generators)), 0 * lhs)
+            lhs = parse_in_ring(self.target, R) ** self.power
+            rhs = R.zero
+            for c, g in zip(self.cofactors, self.generators):
+                rhs += parse_in_ring(c, R) * parse_in_ring(g, R)
             return lhs == rhs
         if self.kind == "nonzero":
-            r = P(self.residue)
+            r = parse_in_ring(self.residue, field_of(names))
             if r == 0:
                 return False
             if self.point:
                 pt = {sp.Symbol(k): parse_formula(v) for k, v in self.point}
-                return sp.sympify(r.as_expr() if R is not None else r).subs(pt) != 0
+                return sp.sympify(r.as_expr()).subs(pt) != 0
             return True
         return False
-
-
-def _vanishes(e, names) -> bool:
-    """Each component of ``e`` (an expression, an Eq, or a Tuple of them) is the zero rational function."""
-    from sympy.polys.domains import QQ
-    from sympy.polys.fields import FracField
-
-    parts = list(e) if isinstance(e, sp.Tuple) else [e]
-    parts = [p.lhs - p.rhs if isinstance(p, sp.Equality) else p for p in parts]
-    names = tuple(names) or tuple(sorted({s.name for p in parts for s in p.free_symbols})) or ("_t",)
-    K = FracField(names, QQ)
-    return all(K.from_expr(p).numer == 0 for p in parts)
 
 
 def identity(p, summary: str) -> Certificate:

@@ -58,6 +58,7 @@ def parse_formula(
     text: str,
     symbols: Iterable[str] | None = None,
     functions: Mapping[str, object] | None = None,
+    max_length: int = MAX_LENGTH,
 ) -> sp.Expr:
     """Parse ``text`` into a SymPy object without evaluating it as code.
 
@@ -65,20 +66,34 @@ def parse_formula(
     identifier made of letters and digits that is not a Python keyword).  With an
     explicit list, any other name is an error.
     """
-    if not isinstance(text, str):
-        raise FormulaError(f"expected a string, got {type(text).__name__}")
-    if len(text) > MAX_LENGTH:
-        raise FormulaError(f"formula longer than {MAX_LENGTH} characters")
     allowed = None if symbols is None else {ALIASES.get(s, s) for s in symbols}
     funcs = dict(FUNCTIONS)
     if functions:
         funcs.update(functions)
+    return _Walker(allowed, funcs).visit(_tree(text, max_length))
+
+
+def _tree(text, max_length):
+    if not isinstance(text, str):
+        raise FormulaError(f"expected a string, got {type(text).__name__}")
+    if len(text) > max_length:
+        raise FormulaError(f"formula longer than {max_length} characters")
     try:
         # '^' is power, as in LaTeX (Python's '^' has the wrong precedence)
-        tree = ast.parse(text.strip().replace("^", "**"), mode="eval")
-    except SyntaxError as exc:
-        raise FormulaError(f"cannot parse {text!r}: {exc.msg}") from None
-    return _Walker(allowed, funcs).visit(tree.body)
+        return ast.parse(text.strip().replace("^", "**"), mode="eval").body
+    except (SyntaxError, RecursionError, MemoryError) as exc:
+        raise FormulaError(f"cannot parse {text[:80]!r}: {getattr(exc, 'msg', type(exc).__name__)}") from None
+
+
+def parse_in_ring(text: str, ring, max_length: int = 50_000_000):
+    """Parse ``text`` straight into an element of a sympy ``PolyRing`` or ``FracField``.
+
+    For certificates: no expression tree is built, so re-checking a polynomial of
+    thousands of terms takes milliseconds.  Only numbers, the ring's generator names
+    (also as ``Symbol('name')``), ``Rational(p, q)``, ``+ - * / **``, ``Eq`` and ``Tuple``
+    are accepted; ``Eq(a, b)`` gives ``a - b`` and ``Tuple(…)`` a Python tuple.
+    """
+    return _RingWalker(ring).visit(_tree(text, max_length))
 
 
 class _Walker:
@@ -127,12 +142,26 @@ class _Walker:
         op = type(node.op)
         if op not in _BINOPS:
             raise FormulaError(f"operator {op.__name__} is not allowed")
+        if op in (ast.Add, ast.Sub):
+            # walk the left spine of a long sum iteratively (no recursion limit on big polynomials)
+            terms = []
+            while isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub)):
+                terms.append((isinstance(node.op, ast.Sub), node.right))
+                node = node.left
+            acc = self.visit(node)
+            for neg, t in reversed(terms):
+                v = self.visit(t)
+                acc = acc - v if neg else acc + v
+            return acc
         a, b = self.visit(node.left), self.visit(node.right)
         if op is ast.Pow:
-            if b.is_Number and abs(b) > MAX_EXPONENT:
-                raise FormulaError(f"exponent {b} larger than {MAX_EXPONENT}")
-            return a**b
+            return self.power(a, b)
         return _BINOPS[op](a, b)
+
+    def power(self, a, b):
+        if b.is_Number and abs(b) > MAX_EXPONENT:
+            raise FormulaError(f"exponent {b} larger than {MAX_EXPONENT}")
+        return a**b
 
     def v_Call(self, node):
         if not isinstance(node.func, ast.Name):
@@ -151,6 +180,49 @@ class _Walker:
             raise FormulaError("keyword arguments are not allowed")
         args = [self.visit(a) for a in node.args]
         return self.funcs[name](*args)
+
+
+class _RingWalker(_Walker):
+    def __init__(self, ring):
+        super().__init__({str(g) for g in ring.symbols}, {})
+        self.ring = ring
+        self.gen = {str(g): x for g, x in zip(ring.symbols, ring.gens)}
+
+    def v_Constant(self, node):
+        return self.ring(super().v_Constant(node))
+
+    def v_Name(self, node):
+        name = ALIASES.get(node.id, node.id)
+        if name not in self.gen:
+            raise FormulaError(f"unknown symbol {node.id!r}; the ring has {', '.join(self.gen)}")
+        return self.gen[name]
+
+    def power(self, a, b):
+        num = getattr(b, "numer", b)  # FracElement → its numerator (the exponent is a constant)
+        if not num.is_ground or not getattr(b, "denom", num.ring.one).is_ground:
+            raise FormulaError("exponent must be a number")
+        e = num.LC / getattr(b, "denom", num.ring.one).LC
+        if getattr(e, "denominator", 1) != 1 or abs(e) > 10_000:
+            raise FormulaError(f"exponent {e} is not a small integer")
+        e = int(e)
+        if e < 0:
+            return self.ring.one / a ** (-e)
+        return a**e
+
+    def v_Call(self, node):
+        name = node.func.id if isinstance(node.func, ast.Name) else None
+        if name == "Symbol":
+            return super().v_Call(node)
+        if node.keywords:
+            raise FormulaError("keyword arguments are not allowed")
+        args = [self.visit(a) for a in node.args]
+        if name == "Rational" and len(args) == 2:
+            return args[0] / args[1]
+        if name == "Eq" and len(args) == 2:
+            return args[0] - args[1]
+        if name == "Tuple":
+            return tuple(args)
+        raise FormulaError(f"{name!r} is not allowed in a ring element")
 
 
 def parse_polynomial(text: str, ring):

@@ -27,6 +27,18 @@ def _ring(names: tuple[str, ...]) -> PolyRing:
     return PolyRing(names, QQ, "lex")
 
 
+@lru_cache(maxsize=None)
+def _field(names: tuple[str, ...]):
+    from sympy.polys.fields import FracField
+
+    return FracField(names, QQ, "lex")
+
+
+def field_of(names):
+    """Q(names), the fraction field (cached)."""
+    return _field(tuple(str(n) for n in names))
+
+
 def phase_ring(*params: str) -> PolyRing:
     """Q[M1, M2, M3, g1, g2, g3, *params] (cached: the same names give the same ring)."""
     dup = set(params) & set(PHASE)
@@ -96,5 +108,29 @@ def expr_str(e) -> str:
 
 
 def poly_str(p) -> str:
-    """A string that ``sympy.parse_expr`` (and symtop's safe parser) reads back."""
-    return expr_str(p.as_expr() if isinstance(p, PolyElement) else p)
+    """A string that ``sympy.parse_expr`` (and symtop's safe parser) reads back.
+
+    Ring elements are printed term by term (fast, no expression tree)."""
+    if isinstance(p, PolyElement):
+        return _ring_str(p)
+    return expr_str(p)
+
+
+def _ring_str(p: PolyElement) -> str:
+    if p == 0:
+        return "0"
+    names = [n if _safe_name(n) else f"Symbol('{n}')" for n in map(str, p.ring.symbols)]
+    out = []
+    for mon, c in p.terms():
+        factors = [n if e == 1 else f"{n}**{e}" for n, e in zip(names, mon) if e]
+        num, den = int(c.numerator), int(c.denominator)
+        sign = "-" if num < 0 else "+"
+        num = abs(num)
+        coeff = f"{num}/{den}" if den != 1 else str(num)
+        if factors:
+            body = "*".join(factors) if (num, den) == (1, 1) else coeff + "*" + "*".join(factors)
+        else:
+            body = coeff
+        out.append((sign, body))
+    s = ("-" if out[0][0] == "-" else "") + out[0][1]
+    return s + "".join(f" {sg} {b}" for sg, b in out[1:])
