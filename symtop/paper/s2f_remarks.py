@@ -9,6 +9,7 @@ relations is the zero polynomial.
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 
 import mpmath as mp
 import sympy as sp
@@ -104,6 +105,41 @@ def decide_K(f: Formula) -> Check:
     return Check(ok, ce)
 
 
+def decide_andoyer(f: Formula) -> Check:
+    """K in Andoyer–Deprit variables, M = (ρ sin l, ρ cos l, L), ρ = √(G² − L²) > 0:
+    L' = K3 and G'² = |K|² must be the formula's L', G'², and l' (sin l' = K1/ρ', cos l' = K2/ρ',
+    ρ' = √(G'² − L'²)) must be m·l + const, i.e. e^{il'}·e^{−iml} is a constant (i² = −1)."""
+    names = ("L", "G", "rho", "i", "S", "C")
+    K = FracField(names, QQ)
+    R = PolyRing(names, QQ, "lex")
+    Lv, Gv, r, I, S_, C_ = K.gens
+    tw = Tower.of(R, {"rho": R.gens[1] ** 2 - R.gens[0] ** 2, "i": R(-1), "C": 1 - R.gens[4] ** 2})
+    m1, m2, m3 = r * S_, r * C_, Lv
+    rt = r  # √(M1² + M2²) = ρ (ρ > 0)
+    k1, k2, k3 = (m1**2 - m2**2) / (2 * rt), m1 * m2 / rt, m3 / 2
+    sym = {sp.Symbol("L"): Lv, sp.Symbol("G"): Gv}
+    Lp, Gp2 = evaluate(f["Lp"], sym, K), evaluate(f["Gp"], sym, K) ** 2
+    mult = int(f["l_factor"])
+    rp = r / 2  # ρ' = √(G'² − L'²), checked below through (2ρ')² = 4(G'² − L'²) = ρ²
+    e_lp = (k2 + I * k1) / rp  # cos l' + i sin l'
+    ratio = e_lp * (C_ - I * S_) ** mult  # e^{il'} e^{−iml}, |e^{il}| = 1
+    parts = [("L' - K3", R((Lp - k3).numer.as_expr())),
+             ("G'^2 - |K|^2", R((Gp2 - (k1**2 + k2**2 + k3**2)).numer.as_expr())),
+             ("(2 rho')^2 - 4(G'^2 - L'^2)", R(((2 * rp) ** 2 - 4 * (Gp2 - Lp**2)).numer.as_expr()))]
+    ok, ce = stacked(parts, tw, "K in Andoyer–Deprit variables; numerators modulo ρ² = G² − L², i² = −1, "
+                                "cos²l = 1 − sin²l;")
+    num, den = ratio.numer, ratio.denom
+    nf, _ = tw.reduce(R(num.as_expr()))
+    const = all(mon[4] == 0 and mon[5] == 0 and mon[0] == 0 and mon[1] == 0 and mon[2] == 0
+                for mon, _c in nf.terms()) and den == K.one.numer
+    if ok and const:
+        return Check(True, replace(ce, summary=ce.summary + f" And e^{{il'}}·e^{{−i{mult}l}} = {sp.sstr(nf.as_expr())} "
+                                   "(a constant): l' = " + f"{mult}l + const."))
+    if ok:
+        return Check(False, cert.nonzero(nf, f"e^{{il'}}·e^{{−i{mult}l}} is not constant:"))
+    return Check(False, ce)
+
+
 def _witness_squares(f: Formula) -> Witness:
     defined = {sp.Symbol(n): f[n] for n in f if n.startswith("S")}
     F = f["F"].subs(defined)
@@ -164,6 +200,8 @@ POLAR_CORRECTED = POLAR_PRINTED.replace(G2=M1**2 + M2**2)
 KMAP = Formula(K1=(M1**2 - M2**2) / (2 * sp.sqrt(M1**2 + M2**2)), K2=M1 * M2 / sp.sqrt(M1**2 + M2**2),
                K3=M3 / 2)
 
+ANDOYER = Formula(Lp=sp.Symbol("L") / 2, l_factor=2, Gp=sp.Symbol("G") / 2)
+
 CLAIMS = [
     Claim(
         id="sec2.3.squares", label=None, section="2.3", title="Kovalevskaya's integral with S1, S2",
@@ -197,3 +235,14 @@ CLAIMS = [
         conventions=("{M_i, M_j} = −ε_ijk M_k (Def3)", "M1² + M2² ≠ 0"),
         method="brackets through the chain rule; identity modulo ρ² = M1² + M2²"),
 ]
+
+CLAIMS.append(Claim(
+    id="sec2.3.K.andoyer", label=None, section="2.3", title="K in Andoyer–Deprit variables: (L, l) ↦ (L/2, 2l)",
+    printed_latex=r"\text{the transformation corresponds to the canonical transformation of the type}",
+    printed=ANDOYER, decide=decide_andoyer, perturb=lambda f: f.replace(l_factor=1),
+    statement="With M = (√(G² − L²) sin l, √(G² − L²) cos l, L): K3 = L/2, |K| = G/2, and l' = 2l − π/2 "
+              "(e^{il'} = −i e^{2il}): the map is (L, l, G) ↦ (L/2, 2l − π/2, G/2), of the printed type "
+              "(L, l) ↦ (L/2, 2l) up to a constant shift of l (dL'∧dl' = dL∧dl); G ↦ G/2 is not printed.",
+    conventions=("Andoyer–Deprit: M1 = √(G² − L²) sin l, M2 = √(G² − L²) cos l, M3 = L",
+                 "'of the type' read as: up to a constant shift of the angle"),
+    method="identity modulo ρ² = G² − L², i² = −1, sin² + cos² = 1"))
