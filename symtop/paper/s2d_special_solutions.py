@@ -431,17 +431,15 @@ def decide_theta(f: Formula) -> Check:
     diff = evaluate(f["rho2"], symf, Kf) - evaluate(f["rho2_rhs"], symf, Kf)
     cpart = Rk(diff.numer.as_expr())
     Hk = Rk(top.H.as_expr()) - kk
-    q, r = cpart.div([Hk])
-    parts = [("(a) theta' = -M3", a), ("(b) energy", b)]
-    ok_ab = a == 0 and b == 0
-    if ok_ab and r == 0:
-        msg = ("(a) 2θ̇(k1² + k2²) − (k1 k̇2 − k2 k̇1) = 0 and (b) M1² + M3² − k1 − H = 0 in "
-               "Q[M, γ, x]; (c) ρ² − 2k cos²θ = q·(H − k) with the cofactor q (exact division).")
-        return Check(True, cert.membership(cpart, [Hk], [q[0]], msg))
-    bad = next((p for _, p in parts if p != 0), None)
-    if bad is not None:
-        return Check(False, cert.nonzero(bad, "A θ-identity fails; residue:"))
-    return Check(False, cert.nonzero(r, "(c) ρ² − 2k cos²θ is not a multiple of H − k; remainder:"))
+
+    def red(p):
+        q, r = p.div([Hk])
+        return r, [q[0] if q else Rk.zero]
+    parts = [("(a) 2 theta' k^2 - (k1 k2' - k2 k1')", Rk(a.as_expr())), ("(b) energy", Rk(b.as_expr())),
+             ("(c) rho^2 - 2k cos^2 theta (numerator)", cpart)]
+    ok, ce = stacked(parts, ([Hk], red), "(a), (b) in Q[M, γ, x] and (c) on H = k, modulo H − k "
+                                         "(exact division by one generator);")
+    return Check(ok, ce)
 
 
 def decide_u(f: Formula) -> Check:
@@ -531,10 +529,8 @@ def decide_row(f: Formula) -> Check:
                           dn(a_expr * t, m_expr): D_}, K)
         R = PolyRing(K.symbols, QQ, "lex")
         tower = jacobi_tower(R, R.gens[1])
-    X = evaluate(sol[x], {A: K.gens[0], Mm: K.gens[1] if kind != "cosh" else None}, K) \
-        if kind != "cosh" else evaluate(sol[x], {A: K.gens[0]}, K)
-    Kk = evaluate(sol[k], {A: K.gens[0], Mm: K.gens[1]}, K) if kind != "cosh" else \
-        evaluate(sol[k], {A: K.gens[0]}, K)
+    params = {A: K.gens[0]} if kind == "cosh" else {A: K.gens[0], Mm: K.gens[1]}
+    X, Kk = evaluate(sol[x], params, K), evaluate(sol[k], params, K)
     res = _zeta_ode(zv, d(zv), X, Kk, int(f["ode_power"]))
     ok, ce = tower.certificate(res, f"2ζ̇^{f['ode_power']} − (1 − ζ²)(x − k + (x + k)ζ²) for ζ = {sp.sstr(z)}, "
                                     f"with x = {sp.sstr(sol[x])}, k = {sp.sstr(sol[k])} in terms of "
