@@ -76,3 +76,14 @@ def test_in_new_variables_reads_k2_as_F3():
     K = dk.phase_field()
     image = dk.map_in_field(dk.printed_map(), K)
     assert dk.in_new_variables(sp.Symbol("k2"), image) == dk.integrals_in_field()["F3"]
+
+
+def test_s2_correction_found_by_ansatz_is_unique_and_proven():
+    known = -2 * mod.L3 * mod.s1
+    corr = mod.find_line_correction("s2", known)
+    assert sp.expand(corr - 4 * (mod.k2 - mod.x**2) * mod.s3 * mod.L1) == 0
+    c = CLAIMS["g2p4f17.s2"]
+    assert c.decide(c.printed.replace(rhs=known + corr)).holds is True
+    # the same ansatz on the s1 line returns the printed term
+    corr1 = mod.find_line_correction("s1", 2 * mod.L3 * mod.s2)
+    assert sp.expand(corr1 + 4 * (mod.k2 - mod.x**2) * mod.s3 * mod.L2) == 0

@@ -112,6 +112,42 @@ def _witness_line(f: Formula) -> Witness:
                                   what=f"d{f['component']}/dt (mpmath.diff along Def1) − rhs, 3 random states")
 
 
+def find_line_correction(name: str, known, seed: int = 3) -> sp.Expr:
+    """The ansatz that found the g2p4f17 correction: d(name)/dt − known = (k² − x²)·Q(L, s) with Q a
+    general quadratic form (21 unknown coefficients), solved exactly (Gauss–Jordan over Q) from
+    rational points of |γ| = 1 (stereographic) with rational M, x.  Returns (k² − x²)·Q; raises
+    if the solution is not unique.  The result is then *proven* by :func:`decide_line`."""
+    import itertools
+
+    K = dk.phase_field()
+    image = dk.map_in_field(dk.printed_map(), K)
+    lhs = dk.flow()(image[dk.NEW.index(name)]) - dk.in_new_variables(known, image)
+    F3 = dk.integrals_in_field()["F3"]
+
+    def ev(f, pt):
+        gn, gd = f.numer.ring.gens, f.denom.ring.gens
+        return f.numer.evaluate(list(zip(gn, pt))) / f.denom.evaluate(list(zip(gd, pt)))
+
+    mons = list(itertools.combinations_with_replacement(range(6), 2))
+    rng = random.Random(seed)
+    rows, rhs = [], []
+    for _ in range(len(mons) + 8):
+        a, b = QQ(rng.randint(-9, 9), 7), QQ(rng.randint(-9, 9), 5)
+        n = 1 + a * a + b * b
+        pt = [QQ(rng.randint(-9, 9), 4) for _ in range(3)] + [2 * a / n, 2 * b / n, (1 - a * a - b * b) / n,
+                                                              QQ(rng.randint(1, 9), 3)]
+        vals = [ev(f, pt) for f in image]
+        kk = ev(F3, pt) - pt[6] ** 2
+        rows.append([kk * vals[i] * vals[j] for i, j in mons])
+        rhs.append(ev(lhs, pt))
+    sol, free = sp.Matrix(rows).gauss_jordan_solve(sp.Matrix(rhs))
+    if free.shape[0]:
+        raise ArithmeticError("the ansatz has no unique solution")
+    syms = sp.symbols(dk.NEW)
+    Q = sum(v * syms[i] * syms[j] for (i, j), v in zip(mons, sol))
+    return (k2 - x**2) * Q
+
+
 def _line(name: str, printed_rhs, latex: str, corrected=None, note: str = "") -> Claim:
     pf = Formula(component=name, rhs=printed_rhs)
     return Claim(
@@ -132,7 +168,9 @@ LINES = [
     _line("s1", 2 * L3 * s2 - 4 * (k2 - x**2) * s3 * L2, r"\dot s_1&=2L_3s_2-4(k^2-x^2)s_3L_2"),
     _line("s2", -2 * L3 * s1 + 4 * (k2 - x**2) * s1 * L3, r"\dot s_2&=-2L_3s_1+4(k^2-x^2)s_1L_3",
           corrected=-2 * L3 * s1 + 4 * (k2 - x**2) * s3 * L1,
-          note=r"4(k^2-x^2)s_1L_3 \to 4(k^2-x^2)s_3L_1 (two swapped letters; the sign is +)"),
+          note=r"4(k^2-x^2)s_1L_3 \to 4(k^2-x^2)s_3L_1 (two swapped letters; the sign is +); found by "
+               "find_line_correction: a general quadratic form in (L, s) times (k^2 - x^2), 21 coefficients "
+               "solved exactly, unique solution 4 s3 L1"),
     _line("s3", s1 * L2 - s2 * L1, r"\dot s_3&=s_1L_2-s_2L_1"),
 ]
 
