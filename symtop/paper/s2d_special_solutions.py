@@ -591,6 +591,48 @@ def decide_f6(f: Formula) -> Check:
     return Check(ok, ce)
 
 
+def decide_f6_full(f: Formula) -> Check:
+    """The lower sign of g2p4f6 completed to a full Euler–Poisson solution: with v = u/2,
+    ch u = 1 + 2 sh²v, √x = s, √2 = r (r² = 2), y = y₋(ch u), M1 = √(2x) y and
+
+        M2 = −2s sh v/(ch²v + 1),  M3 = 2√2 s ch v/(ch²v + 1)   (M2² = −2xy(1+y), M3² = 2x(1 − y²)),
+        γ1 = −y − 2y²,  γ2 = −M1M2/x,  γ3 = √(2x)(1 − y²)/M3     (the Delone relations, c = √(2x)),
+
+    all six equations of the flow (x = s²) hold, and (M, γ) = √(2x), |γ| = 1, H = 2x, F3 = 0.
+    d/dt = (σ s/2)·d/dv for u = σ√x t (σ from the formula's scale)."""
+    sig = sp.expand(f["scale"] / sp.sqrt(x))
+    if sig.free_symbols or not sig.is_Rational:
+        return Check(None, cert.undecided("the time scale is not a rational multiple of √x"))
+    K = FracField(("s", "r", "sh", "ch"), QQ)
+    s_, r, S_, C_ = K.gens
+    X = s_**2
+    sg = K(QQ(int(sig.p), int(sig.q)))
+    d = Derivation.of(K, {"sh": sg * s_ * C_ / 2, "ch": sg * s_ * S_ / 2})
+    chu = 1 + 2 * S_**2
+    yv = evaluate(f["y_minus"], {ch: chu}, K)
+    m1 = r * s_ * yv
+    m2 = -2 * s_ * S_ / (C_**2 + 1)
+    m3 = 2 * r * s_ * C_ / (C_**2 + 1)
+    G1 = -yv - 2 * yv**2
+    G2 = -m1 * m2 / X
+    G3 = r * s_ * (1 - yv**2) / m3
+    state = [m1, m2, m3, G1, G2, G3]
+    top = kovalevskaya("x")
+    at = {sp.Symbol(n): v for n, v in zip((*PHASE, "x"), [*state, X])}
+    R = PolyRing(K.symbols, QQ, "lex")
+    tw = Tower.of(R, {"r": R(2), "ch": 1 + R.gens[2] ** 2})
+    parts = [(f"d{n}/dt - flow", R((d(v) - evaluate(w.as_expr(), at, K)).numer.as_expr()))
+             for n, v, w in zip(PHASE, state, top.vector_field())]
+    extra = [("(M, g) - sqrt(2x)", m1 * G1 + m2 * G2 + m3 * G3 - r * s_),
+             ("|g|^2 - 1", G1**2 + G2**2 + G3**2 - 1),
+             ("H - 2x", evaluate(top.H.as_expr(), at, K) - 2 * X),
+             ("F3", evaluate(top.integrals["F3"].as_expr(), at, K))]
+    parts += [(n, R(e.numer.as_expr())) for n, e in extra]
+    ok, ce = stacked(parts, tw, "The completed state substituted into the six equations of motion and the "
+                                "levels, numerators modulo √2² = 2, ch² = 1 + sh² (half-angle v = u/2);")
+    return Check(ok, ce)
+
+
 # --------------------------------------------------------------------------- witnesses
 
 
@@ -817,6 +859,16 @@ CLAIMS = [
                   "at ch u = 3 (it solves the ODE but not the motion).",
         conventions=("y = M1/√(2x)", "c = +√(2x) (for c = −√(2x) replace M1 by −M1)", "x > 0"),
         method="substitution; exact reduction modulo ch² = 1 + sh²"),
+    Claim(
+        id="g2p4f6.full", label="g2p4f6", section="2.2",
+        title="Staude asymptote: the lower sign is a solution of the full Euler–Poisson equations",
+        printed_latex=r"M_1=\sqrt {2x} \frac {3 +\ch^2u\pm 4\ch u} {9-\ch^2 u}, \q u=2\sqrt {x} t.",
+        printed=F6, decide=decide_f6_full, perturb=lambda f: f.replace(scale=sp.sqrt(x)),
+        statement="M1 of g2p4f6 with the lower sign, completed by the Delone relations (M2, M3 and γ in the "
+                  "half-angle v = u/2, see the decider), satisfies all six Euler–Poisson equations of the "
+                  "Kovalevskaya top exactly, on the level c = √(2x), h = 2x, k² = 0, |γ| = 1.",
+        conventions=("x symbolic (√x = s)", "c = +√(2x)", "lower sign (the real motion)"),
+        method="substitution; reduction modulo √2² = 2, ch² = 1 + sh²"),
     Claim(
         id="g2p4f9", label="g2p4f9", section="2.2", title="Class III: the parametrisation by φ, θ",
         printed_latex=r"M_1 =\sqrt {M_1^2+M_3^2} \sin\vfi, \q M_3 =\sqrt {M_1^2+M_3^2} \cos\vfi \\ "
