@@ -726,16 +726,6 @@ def _witness_theta(f: Formula) -> Witness:
     return _class3_trajectory_witness(res, "θ̇ − (−M3), θ = atan2(k2, k1)/2")
 
 
-def _witness_remark(f: Formula) -> Witness:
-    fn = numeric.mp_function(f["phid2"] - f["rhs"], ["phid", "cosphi", "k", "c", "x"])
-    cval = mp.mpf(3) / 10
-
-    def res(yv, hv, dy):
-        pd, cph, _ = _phi_parts(yv, dy)
-        return fn(pd, cph, hv - cval**2, cval, 1)
-    return _class3_trajectory_witness(res, "remark's equation at c = 3/10 (φ of g2p4f9)", cval=cval)
-
-
 def _witness_row(f: Formula) -> Witness:
     """ODE residual of the row at random times, x = 1 and k as in the row (40 digits)."""
     z = f["zeta"]
