@@ -16,6 +16,7 @@ import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.fields import FracField
+from sympy.polys.orderings import grevlex
 from sympy.polys.rings import PolyRing
 
 from .. import dokshevich as dk
@@ -317,6 +318,45 @@ def _second_derivative(ep, y, F):
     return mp.diff(lambda tau: first([p + tau * q for p, q in zip(y, v)]), 0)
 
 
+def decide_bs_c0(f: Formula) -> Check:
+    """Bobylev–Steklov at c = 0 (x = 1): the set {M1 = 0, M2 = 0, γ3 = 0} is invariant (Ṁ1, Ṁ2, γ̇3 in
+    its ideal), F3 = 1 = x² there (class IV), and Ṁ3² = 1 − (h − M3²)² on it with H = h, |γ| = 1."""
+    from .s2d_special_solutions import tracked_groebner
+
+    R = PolyRing(PHASE + ("h",), QQ, grevlex)
+    m1, m2, m3, G1, G2, G3, H_ = R.gens
+    top = kovalevskaya(1)
+    V = [R(v.as_expr()) for v in top.vector_field()]
+    sym = {sp.Symbol(n): R.gens[i] for i, n in enumerate(PHASE + ("h",))}
+    rel = [m1 - evaluate(f["M1"], sym, R), m2, G3 - evaluate(f["g3"], sym, R)]
+    H = (m1**2 + m2**2 + 2 * m3**2) / 2 - G1
+    F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
+    gens = rel + [H - H_, G1**2 + G2**2 + G3**2 - 1]
+    _, red = tracked_groebner(gens)
+    parts = [("M1' (invariance)", V[0]), ("M2' (invariance)", V[1]), ("g3' (invariance)", V[5]),
+             ("F3 - 1", F3 - 1), ("M3'^2 - rhs", V[2] ** 2 - evaluate(f["M3dot_sq"], sym, R))]
+    ok, ce = stacked(parts, (gens, red), "Ideal (M1, M2, γ3, H − h, |γ|² − 1) at x = 1 (M2 = 0 is the "
+                                         "Bobylev–Steklov relation that always holds);")
+    return Check(ok, ce)
+
+
+def _witness_bs_c0(f: Formula) -> Witness:
+    """Def1 trajectory (x = 1) from M = (0, 0, 7/10), γ = (3/5, −4/5, 0)."""
+    rhs_f = numeric.mp_function(f["M3dot_sq"], ["M3", "h"])
+    ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    with mp.workdps(numeric.DIGITS):
+        y0 = [mp.mpf(0), mp.mpf(0), mp.mpf(7) / 10, mp.mpf(3) / 5, -mp.mpf(4) / 5, mp.mpf(0)]
+        hv = y0[2] ** 2 - y0[3]
+        ys = numeric.trajectory(ep, y0, [mp.mpf(1) / 4, mp.mpf(1) / 2])
+        worst = mp.mpf(0)
+        for y in [y0] + ys:
+            d = ep(0, y)
+            worst = max(worst, abs(d[2] ** 2 - rhs_f(y[2], hv)), abs(y[0]), abs(y[1]), abs(y[5]))
+        tol = mp.mpf(10) ** (-(numeric.DIGITS - 10))
+    return Witness("trajectory", numeric.DIGITS, mp.nstr(worst, 5), mp.nstr(tol, 3), bool(worst <= tol),
+                   "Ṁ3² − (1 − (h − M3²)²) and M1, M2, γ3 along a Def1 trajectory, t ∈ {0, 1/4, 1/2}")
+
+
 CONV15 = ("x symbolic", "g2p4f15: k² = x², c = 0 (and h > 0)", "|γ| = 1", "M1² + M2² ≠ 0")
 
 CLAIMS = [
@@ -374,6 +414,16 @@ CLAIMS = [
                   "for h = x.", conventions=CONV15,
         hypotheses=("H = h", "F3 = x²", "(M, γ) = 0", "|γ| = 1"), method="ideal membership with cofactors",
         expected="misprint"),
+    Claim(
+        id="sec2.2.BS.c0.pendulum", label=None, section="2.2", title="Bobylev–Steklov at c = 0: the equatorial pendulum",
+        printed_latex=r"M_1=m=0, \q \gam_3=0, \q \dot M_3 =- (1- (h-M_3^2)^2)^{1/2}.",
+        printed=Formula(M1=sp.Integer(0), g3=sp.Integer(0), M3dot_sq=1 - (h - M3**2) ** 2),
+        decide=decide_bs_c0, witness=_witness_bs_c0, perturb=lambda f: f.replace(M3dot_sq=1 - (h - 2 * M3**2) ** 2),
+        statement="On M1 = M2 = γ3 = 0 (invariant), F3 = 1 (= x², class IV) and Ṁ3² = 1 − (h − M3²)²; "
+                  "the printed sign of the root is that of Ṁ3 = γ2 (γ2 ≤ 0 on that half of the orbit).",
+        conventions=("x = 1 (as printed)", "M2 = 0 (Bobylev–Steklov)", "|γ| = 1",
+                     "the root read as Ṁ3² = radicand"),
+        hypotheses=("M1 = M2 = γ3 = 0", "H = h", "|γ| = 1"), method="ideal membership with cofactors"),
     Claim(
         id="sec2.2.BS.elementary", label=None, section="2.2",
         title="The elementary solution at h = x (asymptotic to the upper equilibrium)",
