@@ -78,11 +78,18 @@ def invert(expr: sp.Expr) -> sp.Expr:
 def polynomialize(rel) -> sp.Expr:
     """The polynomial form of a printed relation ``lhs = rhs``.
 
-    A single square root ``√D`` (the relation linear in it: rhs − lhs = A + B√D) is
+    A cube root (rational exponent p/3) is removed by cubing both sides (lhs³ = rhs³, an
+    equivalence over the reals).  A single square root ``√D`` (the relation linear in it: rhs − lhs = A + B√D) is
     removed by ``A² − B²D`` — this loses the sign choice of the root, which is stated in
     the claims.  Denominators in c, m, h become the inverse symbols (see :func:`invert`).
     """
-    e = rel.lhs - rel.rhs if isinstance(rel, sp.Equality) else sp.sympify(rel)
+    if isinstance(rel, sp.Equality):
+        cubic = [p for p in (rel.lhs - rel.rhs).atoms(sp.Pow)
+                 if p.exp.is_Rational and p.exp.q == 3]
+        # a cube root (M1^{2/3}): cube both sides, an equivalence over the reals
+        e = sp.expand(rel.lhs**3 - rel.rhs**3) if cubic else rel.lhs - rel.rhs
+    else:
+        e = sp.sympify(rel)
     e = sp.expand(e)
     roots = sorted({p for p in e.atoms(sp.Pow) if p.exp == sp.Rational(1, 2)}, key=sp.default_sort_key)
     if len(roots) > 1:
@@ -259,3 +266,55 @@ def perturb_rhs(key: str, delta) -> Callable[[Formula], Formula]:
         return formula.replace(**{key: sp.Eq(rel.lhs, rel.rhs + delta, evaluate=False)})
 
     return f
+
+
+# --- corrections found by ansatz ---------------------------------------------------------------
+
+
+def _coefficient_equations(p, n_phase: int = 6) -> list[sp.Expr]:
+    """The coefficients of a polynomial in the phase variables (the rest are unknowns/parameters)."""
+    coeffs: dict[tuple, sp.Expr] = {}
+    syms = p.ring.symbols
+    for mon, cf in p.terms():
+        key = mon[:n_phase]
+        rest = sp.Mul(*[s**e for s, e in zip(syms[n_phase:], mon[n_phase:])])
+        coeffs[key] = coeffs.get(key, 0) + sp.Rational(cf) * rest
+    return [sp.expand(v) for v in coeffs.values()]
+
+
+def bobylev_steklov_ansatz() -> list[dict]:
+    """Solve for (a3, β) such that {M2 = 0, M1 = m, γ3 = β m M3} is invariant for
+    A = diag(1, a2, a3), x = 1, with m ≠ 0: d/dt of each relation, reduced by substituting the
+    relations, must vanish identically.  Returns the exact solutions (a2 stays free)."""
+    a2, a3, beta, m = sp.symbols("a2 a3 beta m")
+    body = Body((1, a2, a3), 1)
+    rels = [M2, M1 - m, g3 - beta * m * M3]
+    R, field, _H = setting(body, rels, extra=("beta", "m", "a2", "a3"))
+    from .algebra.ideals import Reducer as _Red
+
+    fr = [to_poly(r, R) for r in rels]
+    red = _Red(fr, prefer=())
+    eqs: list[sp.Expr] = []
+    for f in fr:
+        _cof, rem = red.reduce(time_derivative(f, field))
+        eqs += _coefficient_equations(rem)
+    # m ≠ 0: divide out powers of m
+    eqs = [sp.factor(e) for e in eqs if e != 0]
+    eqs = [sp.Mul(*[fa for fa in sp.Mul.make_args(e) if not fa.has(m) or fa.free_symbols - {m}])
+           for e in eqs]
+    return sp.solve(eqs, [a3, beta], dict=True)
+
+
+def classII_alpha() -> list:
+    """Solve for α such that d/dt(M1² + M2² + αM1/c) vanishes on M3 = cγ3 (x = 1, c ≠ 0)."""
+    alpha, c = sp.symbols("alpha c")
+    rel = M1**2 + M2**2 + alpha * M1 / c
+    R, field, _H = setting(KOVALEVSKAYA, [invert(rel), M3 - c * g3], extra=("alpha", "ci"))
+    from .algebra.ideals import Reducer as _Red
+
+    red = _Red([to_poly(M3 - c * g3, R)], prefer=("M3",))
+    _cof, rem = red.reduce(time_derivative(to_poly(invert(rel), R), field))
+    eqs = [e for e in _coefficient_equations(rem) if e != 0]
+    ci = sp.Symbol("ci")
+    eqs = [sp.factor(e.subs(ci, 1 / c)) for e in eqs]
+    return sp.solve(eqs, [alpha], dict=True)
