@@ -203,7 +203,7 @@ def decide_on_set(relations: Sequence, on: Sequence, body: Body, levels: Sequenc
     """Each printed relation (polynomialized) holds on the set {on = 0} ∩ levels."""
     rels = [polynomialize(r) for r in relations]
     ons = [polynomialize(r) for r in on]
-    R, _field, H = setting(body, [*rels, *ons, *[invert(lv) for lv in levels]])
+    R, _field, _H = setting(body, [*rels, *ons, *[invert(lv) for lv in levels]])
     gens = [to_poly(r, R) for r in ons] + level_polys(R, levels)
     targets = [to_poly(r, R) for r in rels]
     return decide_targets(targets, gens, summary or "Each relation (polynomial form) in the ideal of "

@@ -7,8 +7,14 @@ from hypothesis import strategies as st
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyRing
 
-from symtop.algebra.ideals import (Reducer, bundle, extended_groebner, invariant, membership,
-                                   time_derivative)
+from symtop.algebra.ideals import (
+    Reducer,
+    bundle,
+    extended_groebner,
+    invariant,
+    membership,
+    time_derivative,
+)
 from symtop.algebra.rings import phase_ring, ring_of
 from symtop.brackets import LiePoisson
 
@@ -79,7 +85,7 @@ def test_random_combinations_are_members(cs):
 
 def test_invariant_and_bundle_on_kovalevskaya_delone():
     P = phase_ring("x")
-    M1, M2, M3, g1, g2, g3, X = P.gens
+    M1, M2, M3, g1, g2, _g3, X = P.gens
     H = (M1**2 + M2**2 + 2 * M3**2) / 2 - X * g1
     vf = LiePoisson(P).vector_field(H)
     xi1, xi2 = (M1**2 - M2**2) / 2 + X * g1, M1 * M2 + X * g2
@@ -105,7 +111,7 @@ def test_bundle_recheck_detects_tampering():
 
 def test_time_derivative_matches_bracket():
     P = phase_ring()
-    M1, M2, M3, g1, g2, g3 = P.gens
+    M1, M2, M3, g1, g2, _g3 = P.gens
     H = (M1**2 + 2 * M2**2 + 3 * M3**2) / 2 - g1
     LP = LiePoisson(P)
     f = M1 * g2 + M3**2

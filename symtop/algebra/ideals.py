@@ -41,8 +41,17 @@ from sympy.polys.rings import PolyElement, PolyRing
 from . import certificates as cert
 from .certificates import Certificate
 
-__all__ = ["Membership", "Invariance", "membership", "invariant", "extended_groebner",
-           "time_derivative", "bundle", "GroebnerTooLarge", "Reducer"]
+__all__ = [
+    "GroebnerTooLarge",
+    "Invariance",
+    "Membership",
+    "Reducer",
+    "bundle",
+    "extended_groebner",
+    "invariant",
+    "membership",
+    "time_derivative",
+]
 
 
 class GroebnerTooLarge(RuntimeError):
@@ -398,7 +407,7 @@ def bundle(results: Sequence[Membership], summary: str) -> Certificate:
     names = [str(s) for s in R.symbols]
     tags = [f"e{i + 1}" for i in range(len(results))]
     while set(tags) & set(names):
-        tags = ["_" + t if False else t + "_" for t in tags]
+        tags = [t + "_" for t in tags]
     S = PolyRing(tuple(names) + tuple(tags), QQ, R.order)
     E = S.gens[len(names):]
     gens = [g.set_ring(S) for g in results[0].generators]

@@ -16,8 +16,17 @@ import mpmath as mp
 import sympy as sp
 
 from ..algebra.rings import PHASE
-from ..appelrot import (AREA, GAMMA2, KOVALEVSKAYA, Body, decide_invariant, decide_on_set,
-                        kovalevskaya_F3, perturb_rhs, trajectory_witness)
+from ..appelrot import (
+    AREA,
+    GAMMA2,
+    KOVALEVSKAYA,
+    Body,
+    decide_invariant,
+    decide_on_set,
+    kovalevskaya_F3,
+    perturb_rhs,
+    trajectory_witness,
+)
 from ..claims import Check, Claim, Formula
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
@@ -242,7 +251,7 @@ def decide_bs_on_set(f: Formula) -> Check:
 def witness_bs_on_set(f: Formula):
     y0, mm, cc = bs_point()
     with mp.workdps(DPS):
-        m1, m2, m3, G1, G2, G3 = y0
+        m1, m2, m3, G1, G2, _G3 = y0
         H = (m1**2 + m2**2 + 2 * m3**2) / 2 - G1
         F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
     return trajectory_witness(_rels(f), KOVALEVSKAYA, y0, params={"m": mm, "c": cc, "h": H, "k2": F3},
@@ -264,7 +273,7 @@ def decide_g2p4f14(f: Formula) -> Check:
 def witness_g2p4f14(f: Formula):
     y0, mm, cc = bs_point()
     with mp.workdps(DPS):
-        m1, m2, m3, G1, G2, G3 = y0
+        m1, m2, _m3, G1, G2, _G3 = y0
         F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
     rel = f["dM3"]
     e = Eq(g2, rel.rhs)  # Ṁ3 = γ2 along Def1 (x = 1)
@@ -289,6 +298,8 @@ CLAIMS = [
         id="g2p4f3.k2", label="g2p4f3", section="2.2", title="Delone: k² = 0 on the relations",
         printed_latex=r"\text{Here } k^2=0", printed=Formula(k2=Eq(kovalevskaya_F3(x), 0)),
         decide=decide_g2p4f3_k2, perturb=lambda f: Formula(k2=Eq(kovalevskaya_F3(x) + M3**2, 0)),
+        witness=lambda f: trajectory_witness(_rels(f), KOVALEVSKAYA, delone_point(), params={"x": 1},
+                                             what="F3 along a Delone solution (x = 1)"),
         statement="F3 = ξ1² + ξ2² lies in the ideal of g2p4f3, so k² = 0 on the Delone set.",
         conventions=("x symbolic",), method="ideal membership"),
     g4claim("g2p4f4.M2", "Delone quadrature: M2² = 2z − M1²", r"M_2^2=2z-M_1^2",

@@ -13,8 +13,17 @@ import mpmath as mp
 import sympy as sp
 
 from ..algebra.rings import PHASE
-from ..appelrot import AREA, GAMMA2, GORYACHEV_CHAPLYGIN, Body, decide_invariant, decide_on_set, gc_F, \
-    perturb_rhs, trajectory_witness
+from ..appelrot import (
+    AREA,
+    GAMMA2,
+    GORYACHEV_CHAPLYGIN,
+    Body,
+    decide_invariant,
+    decide_on_set,
+    gc_F,
+    perturb_rhs,
+    trajectory_witness,
+)
 from ..claims import Check, Claim, Formula
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
@@ -142,8 +151,8 @@ CLAIMS = [
                   "γ² = 1 (x = 1). The derivative of the first relation is in the radical, not the "
                   "ideal: its square is in the ideal (M1·Ṗ is already in (P, f)); f is invariant "
                   "with plain membership.",
-        conventions=("x = 1 (as printed)", "M1^{2/3} = real cube root of M1²: the relation is "
-                     "used as (M1² + M2²)³ = b³M1², equivalent over the reals"),
+        conventions=("x = 1 (as printed)", ("M1^{2/3} = real cube root of M1²: the relation is "
+                     "used as (M1² + M2²)³ = b³M1², equivalent over the reals")),
         hypotheses=("(M, γ) = 0", "|γ| = 1", "b > 0"),
         method="radical ideal membership with cofactors"),
 ]
