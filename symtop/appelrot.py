@@ -164,23 +164,32 @@ def decide_targets(targets: Sequence, gens: Sequence, summary: str, max_power: i
         for t, lab in zip(targets, labels):
             m = red.decide(t, max_power)
             if not m.holds:
+                if not red.is_groebner():
+                    raise ArithmeticError("internal: the basis is not a Gröbner basis")
                 where = ", ".join(f"{k} = {v}" for k, v in refute_at.items())
                 return Check(False, cert.nonzero(
                     m.remainder, summary + f" FAILS for {lab}: not in the ideal even at {where} "
-                    f"(powers 1..{max_power}); normal form:"))
+                    f"(powers 1..{max_power}); normal form modulo a Gröbner basis (re-checked: all "
+                    f"S-polynomials reduce to 0):"))
     red = Reducer(list(gens), prefer)
     res = []
     for t, lab in zip(targets, labels):
         m = red.decide(t, max_power)
         if not m.holds:
+            if not red.is_groebner():
+                raise ArithmeticError("internal: the basis is not a Gröbner basis")
             return Check(False, cert.nonzero(
                 m.remainder, summary + f" FAILS for {lab}: normal form modulo a Gröbner basis "
-                f"(powers 1..{max_power} tried):"))
+                f"(re-checked: all S-polynomials reduce to 0; powers 1..{max_power} tried):"))
         res.append(m)
     from .algebra.ideals import bundle
 
+    # guard against a vacuous truth: the ideal must be proper (1 ∉ I, so the complex set is
+    # nonempty; the trajectory witnesses start on a real point of it)
+    if red.decide(R.one).holds:
+        return Check(None, cert.undecided(summary + " VACUOUS: 1 lies in the ideal (empty set)."))
     powers = ", ".join(f"{lab}: {m.power}" for lab, m in zip(labels, res))
-    return Check(True, bundle(res, summary + f" Powers: {powers}."))
+    return Check(True, bundle(res, summary + f" Powers: {powers}. The ideal is proper (1 ∉ I)."))
 
 
 def decide_invariant(relations: Sequence, body: Body, levels: Sequence = (), max_power: int = 1,

@@ -119,3 +119,10 @@ def test_printed_classII_witness_disagrees():
 
 def test_kovalevskaya_F3_on_delone_vanishes():
     assert sp.expand(kovalevskaya_F3(x).subs({g1: -(M1**2 - M2**2) / (2 * x), g2: -M1 * M2 / x})) == 0
+
+
+def test_vacuous_ideal_is_not_a_proof():
+    from symtop.appelrot import decide_on_set
+
+    chk = decide_on_set([S2.Eq(M1, 5)], [S2.Eq(M1, 0), S2.Eq(M1, 1)], KOVALEVSKAYA)
+    assert chk.holds is None and "VACUOUS" in chk.certificate.summary

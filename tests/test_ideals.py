@@ -129,3 +129,17 @@ def test_membership_refuses_wrong_cofactors():
 
     with pytest.raises(ArithmeticError):
         cert.membership(x, [x], [R(2)], "wrong")
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.lists(st.integers(-2, 2), min_size=6, max_size=6))
+def test_extended_groebner_passes_the_s_polynomial_test(cs):
+    from sympy.polys.groebnertools import is_groebner
+
+    Rg = PolyRing(("x", "y", "z"), QQ, "grevlex")
+    X, Y, Z = Rg.gens
+    gens = [X**2 + cs[0] * Y * Z + cs[1], X * Y + cs[2] * Z**2 + cs[3] * X, Y**2 + cs[4] * X * Z + cs[5]]
+    G, T = extended_groebner(gens)
+    assert is_groebner(G, Rg)
+    for g, rep in zip(G, T):
+        assert g == sum((r * f for r, f in zip(rep, gens)), Rg.zero)

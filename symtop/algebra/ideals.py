@@ -297,6 +297,14 @@ class Reducer:
         else:
             self.G, self.T = [], []
 
+    def is_groebner(self) -> bool:
+        """Re-check, independently of the criteria used to build it, that the basis is a
+        Gröbner basis (every S-polynomial reduces to zero).  A nonzero normal form proves
+        non-membership only for a Gröbner basis, so failures are confirmed with this."""
+        from sympy.polys.groebnertools import is_groebner
+
+        return not self.G or is_groebner(self.G, self._Rg)
+
     def reduce(self, t: PolyElement):
         """(cofactors, remainder) with t == Σ cofactors_i·generators_i + remainder."""
         R = self.ring
