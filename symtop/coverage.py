@@ -227,6 +227,14 @@ def normalize_tex(s: str) -> str:
     return s.strip(" ,.;")
 
 
+def loose_tex(s: str) -> str:
+    """:func:`normalize_tex` without layout: environments, ``\\alig``/``\\arr`` wrappers and
+    all braces dropped (for "this claim quotes that display" tests)."""
+    s = normalize_tex(s)
+    s = re.sub(r"\\(?:begin|end)\{[^}]*\}(?:\{[^}]*\})?|\\arr\[[^\]]*\]|\\alig(?![a-zA-Z])", "", s)
+    return s.replace("{", "").replace("}", "").strip(",.; ")
+
+
 def tex_matches(part: str, whole: str, ratio: float = 0.85) -> bool:
     """``part`` is (after normalisation) contained in ``whole``, or nearly equal to it."""
     a, b = normalize_tex(part), normalize_tex(whole)
@@ -417,7 +425,7 @@ def coverage(claims: Sequence[Claim], text: str | None = None,
         auto = [c.id for c in claims
                 if d is not None and c.id not in u.claims and (
                     (not c.label and tex_matches(c.printed_latex, d.latex))
-                    or (c.label and normalize_tex(d.latex) in normalize_tex(c.printed_latex)))]
+                    or (c.label and loose_tex(d.latex) in loose_tex(c.printed_latex)))]
         cl = tuple(cid for cid in u.claims if cid in ids) + tuple(auto)
         matched.update(cl)
         entries.append(Entry(u.key, "display", d.section if d else "?", d.line if d else 0,
@@ -482,6 +490,7 @@ __all__ = [
     "displays",
     "equation_labels",
     "headings",
+    "loose_tex",
     "normalize_tex",
     "seed_labels",
     "seed_path",

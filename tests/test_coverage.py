@@ -134,3 +134,15 @@ def test_every_labelled_equation_has_a_claim(cov):
 def test_every_display_has_a_claim_or_reason(cov):
     missing = [e.key for e in cov.missing(("display",))]
     assert not missing, f"unlabelled displays without a claim or a reason: {missing}"
+
+
+def test_labelled_claim_quoting_a_display_covers_it():
+    """g2p5f2 quotes P1, P2 (printed in an \\alig display after it): the display is covered."""
+    d = next(d for d in cv.displays() if "P_1 (u)" in d.latex)
+    body = d.latex.replace(r"\alig {", "", 1).rsplit("}", 1)[0]
+    c = dataclasses.replace(registry.get("Def8"), id="x.quote", label="g2p5f2",
+                            printed_latex=r"\frac{du}{\sqrt{P_1(u)}}=0, \\ " + body)
+    e = {e.key: e for e in cv.coverage([c]).entries}
+    assert "x.quote" in e["GC.P1P2"].claims
+    other = dataclasses.replace(c, printed_latex=body.replace("h-x", "h+2x"))
+    assert "x.quote" not in {e.key: e for e in cv.coverage([other]).entries}["GC.P1P2"].claims
