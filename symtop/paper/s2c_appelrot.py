@@ -345,8 +345,9 @@ CLAIMS = [
         corrected=Formula(r1=Eq(M3, c * g3), r2=Eq((M1**2 + M2**2) / 2 + M1 / c, k)),
         correction_note=r"M_1^2+M_2^2 +\frac{M_1}{c}=k \to \frac12(M_1^2+M_2^2)+\frac{M_1}{c}=k "
                         r"(a lost factor ½; equivalently M_1^2+M_2^2+2M_1/c = 2k). Found by the "
-                        r"ansatz M_1^2+M_2^2+\alpha M_1/c=\beta k: d/dt gives \alpha = 2, and the "
-                        r"level H = h with k = c^2 - h gives \beta = 2.",
+                        r"ansatz M_1^2+M_2^2+\alpha M_1/c=\beta k: d/dt gives \alpha = 2 "
+                        r"(symtop.appelrot.classII_alpha); \beta = 2 is fixed on the class II component "
+                        r"(claim g2p4f7.component), invariance alone does not fix it.",
         decide=decide_g2p4f7, witness=witness_g2p4f7, perturb=perturb_rhs("r1", c * g3),
         statement="On the lower branch k = c² − h of the parabola (h − c²)² = k² (x = 1, c ≠ 0), "
                   "{M3 = cγ3, ½(M1² + M2²) + M1/c = k} is invariant on the level γ² = 1, "
@@ -436,3 +437,61 @@ CLAIMS = [
         conventions=("x = 1", "t = m", "a symbolic"), hypotheses=("sec2.2.BS.invariant",),
         method="ideal membership"),
 ]
+
+
+# --- class II: the component through which the family passes -------------------------------
+
+II_COMPONENT = [Eq(M3, c * g3), Eq(c * M2 * g1, (1 + c * M1) * g2)]
+Q_OFF_AXIS = g1**2 + g2**2  # the component is taken off γ = ±e3 (saturation by γ1² + γ2²)
+
+
+def decide_g2p4f7_component(f: Formula) -> Check:
+    """q·d/dt(component relations), q·(F3 − k²) and q·(printed second relation, k := c² − h)
+    in the ideal of the component + γ² = 1, (M, γ) = c, H = h, with q = γ1² + γ2²."""
+    from ..algebra.ideals import time_derivative
+    from ..algebra.rings import to_poly
+    from ..appelrot import decide_targets, invert, level_polys, polynomialize, setting
+
+    Hs = (M1**2 + M2**2 + 2 * M3**2) / 2 - g1
+    levels = (GAMMA2 - 1, AREA - c, Hs - h)
+    rel = polynomialize(f["r2"]).subs(k, c**2 - h)
+    comp = [polynomialize(r) for r in II_COMPONENT]
+    R, field, _H = setting(KOVALEVSKAYA, [rel, *comp, *[invert(lv) for lv in levels]])
+    gens = [to_poly(r, R) for r in comp] + level_polys(R, levels)
+    q = to_poly(Q_OFF_AXIS, R)
+    targets = [q * time_derivative(to_poly(r, R), field) for r in comp]
+    targets.append(q * to_poly(sp.expand(kovalevskaya_F3(1) - (c**2 - h) ** 2), R))
+    targets.append(q * to_poly(rel, R))
+    return decide_targets(targets, gens, (
+        "x = 1, c ≠ 0, q = γ1² + γ2²: q·d/dt of both component relations, q·(F3 − (c² − h)²) and "
+        "q·(the second relation of g2p4f7 with k = c² − h) lie in the ideal of the component "
+        "M3 = cγ3, cM2γ1 = (1 + cM1)γ2 and the levels γ² = 1, (M, γ) = c, H = h. So off γ = ±e3 the "
+        "component is invariant, lies on the lower branch k = c² − h, and carries the relation."),
+        prefer=("h",), labels=["q·d/dt(M3 − cγ3)", "q·d/dt(cM2γ1 − (1 + cM1)γ2)", "q·(F3 − k²)",
+                               "q·(relation)"])
+
+
+def witness_g2p4f7_component(f: Formula):
+    y0, cc = classII_point()
+    with mp.workdps(DPS):
+        kk = cc**2 - _levels_of(y0)["h"]
+    return trajectory_witness([*II_COMPONENT, f["r2"]], KOVALEVSKAYA, y0, params={"c": cc, "k": kk},
+                              what="the class II component and the relation (c = 7/10, k = c² − h)")
+
+
+CLAIMS.append(Claim(
+    id="g2p4f7.component", label="g2p4f7", section="2.2",
+    title="Class II (c ≠ 0): the invariant component and the constant k = c² − h",
+    printed_latex=r"M_1^2+M_2^2 +\frac {M_1} {c} =k \quad\text{(on the lower branch of } (h-c^2)^2=k^2)",
+    printed=Formula(r2=Eq(M1**2 + M2**2 + M1 / c, k)),
+    corrected=Formula(r2=Eq((M1**2 + M2**2) / 2 + M1 / c, k)),
+    correction_note=r"M_1^2+M_2^2 \to \frac12(M_1^2+M_2^2) (as in g2p4f7)",
+    decide=decide_g2p4f7_component, witness=witness_g2p4f7_component,
+    perturb=perturb_rhs("r2", M1 / c),
+    statement="Invariance of g2p4f7 alone does not fix the constant (M1² + M2² + 2M1/c = k is also "
+              "'invariant', on a degenerate set). The class II family lies on the component "
+              "M3 = cγ3, cM2γ1 = (1 + cM1)γ2 (γ1² + γ2² ≠ 0), which is invariant, lies on the lower "
+              "branch F3 = (c² − h)², and on which ½(M1² + M2²) + M1/c = c² − h = k exactly.",
+    conventions=("x = 1", "c ≠ 0 (ci = 1/c)", "k = c² − h", "off γ = ±e3 (saturation by γ1² + γ2²)"),
+    hypotheses=("|γ| = 1", "(M, γ) = c", "H = h"),
+    method="ideal membership with cofactors after multiplying by q = γ1² + γ2²", expected="misprint"))
