@@ -352,7 +352,9 @@ CLAIMS = [
         statement="On the lower branch k = c² − h of the parabola (h − c²)² = k² (x = 1, c ≠ 0), "
                   "{M3 = cγ3, ½(M1² + M2²) + M1/c = k} is invariant on the level γ² = 1, "
                   "(M, γ) = c, H = h, F3 = k²: d/dt(M3 − cγ3) lies in the radical (its square is "
-                  "in the ideal, itself is not), d/dt of the second relation in the ideal.",
+                  "in the ideal, itself is not), d/dt of the second relation in the ideal. Invariance alone "
+                  "does not fix the constant (M1² + M2² + 2M1/c = k is also invariant, on a degenerate "
+                  "set); the constant is pinned by g2p4f7.component.",
         conventions=("x = 1", "c ≠ 0 (ci = 1/c)", "k = c² − h (lower branch)"),
         hypotheses=("|γ| = 1", "(M, γ) = c", "H = h", "F3 = k²", "k = c² − h"),
         method="radical ideal membership (power 2) with cofactors", expected="misprint"),
