@@ -378,6 +378,12 @@ class Invariance:
     def powers(self) -> tuple[int, ...]:
         return tuple(m.power for m in self.results)
 
+    def check(self, summary: str):
+        """The decision as a :class:`symtop.claims.Check` (holds, bundled certificate)."""
+        from ..claims import Check
+
+        return Check(self.holds, self.certificate(summary))
+
     def certificate(self, summary: str) -> Certificate:
         if self.holds:
             return bundle(self.results, summary)
