@@ -11,7 +11,8 @@ Conventions (stated once, here):
 * H = ½(A M, M) − μ(r, γ) (Def4), A = I⁻¹ = diag(a1, a2, a3);
 * Kovalevskaya: a = (1, 1, 2), r = (x, 0, 0), μ = 1 (Def8);
 * Goryachev–Chaplygin: a = (1, 1, 4), r = (x, 0, 0), μ = 1 (Section 3); the
-  paper prints "−xγ" in H and means −xγ₁.
+  paper prints "−xγ" in H and means −xγ₁;
+* Bobylev–Steklov: a = (1, a, 2) (the paper's "I = diag(1, a, 2)" read as A).
 """
 
 from __future__ import annotations
@@ -125,19 +126,20 @@ def goryachev_chaplygin(x: object = "x") -> Top:
 
 
 def bobylev_steklov(a: object = "a", x: object = 1) -> Top:
-    """The Bobylev–Steklov body I = diag(1, a, 2), i.e. A = diag(1, 1/a, 1/2), r = (x, 0, 0).
+    """The Bobylev–Steklov body: A = I⁻¹ = diag(1, a, 2), r = (x, 0, 0), μ = 1.
 
-    The parameter is carried as ``b = 1/a`` so that H stays polynomial: with the
-    default names the ring has generators ``b`` (= 1/a) and, if symbolic, ``x``.
+    The paper prints "the tensor of inertia I = diag(1, a, 2)"; the Kovalevskaya body is
+    a = 1 only when the diagonal is read as A = I⁻¹ (H = ½(M1² + aM2² + 2M3²) − xγ1), and
+    the solution M2 = 0, M1 = m exists for that reading (claim sec2.2.BS.invariant).
     """
-    params = (("b",) if isinstance(a, str) else ()) + ((x,) if isinstance(x, str) else ())
+    params = ((a,) if isinstance(a, str) else ()) + ((x,) if isinstance(x, str) else ())
     R = phase_ring(*params)
     M1, M2, M3, g1, g2, g3 = R.gens[:6]
-    B = R.gens[6] if isinstance(a, str) else R(1 / sp.Rational(a))
+    A = R.gens[6] if isinstance(a, str) else R(sp.Rational(a))
     X = R.gens[len(params) - 1 + 6] if isinstance(x, str) else R(sp.Rational(x))
-    H = (M1**2 + B * M2**2 + M3**2 / 2) / 2 - X * g1
+    H = (M1**2 + A * M2**2 + 2 * M3**2) / 2 - X * g1
     return Top("bobylev-steklov", R, H, {}, params, 0,
-               ("I = diag(1, a, 2)", "b = 1/a", f"r = ({x}, 0, 0)", "mu = 1"))
+               ("A = I^-1 = diag(1, a, 2)", f"r = ({x}, 0, 0)", "mu = 1"))
 
 
 TOPS = {
