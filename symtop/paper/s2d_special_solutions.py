@@ -11,7 +11,7 @@ Conventions used throughout (stated again in each claim):
 
 Invariant-set statements are ideal memberships in ``I_III`` (or its analogue),
 certified with cofactors by a Buchberger run that tracks cofactors
-(:func:`tracked_groebner`, local here; it belongs next to ``symtop.algebra.ideals``).
+(:class:`symtop.algebra.ideals.Reducer`, through :func:`tracked_groebner`).
 """
 
 from __future__ import annotations
@@ -43,6 +43,7 @@ from ..algebra.elliptic import (
     sn,
     stacked,
 )
+from ..algebra.ideals import Reducer
 from ..algebra.rings import PHASE
 from ..claims import Check, Claim, Formula, Witness
 from ..tops import kovalevskaya
@@ -57,79 +58,16 @@ k1s, k2s, thetad, cos2th, sin2th, costh = sp.symbols("k1 k2 thetad cos2theta sin
 
 
 def tracked_groebner(gens: Sequence[PolyElement]):
-    """Buchberger with the Gebauer–Möller criteria (as sympy's ``_buchberger``), tracking
-    cofactors: returns ``(basis, reduce)`` with ``reduce(p) -> (nf, q)``, ``p = nf + Σ q_i gens_i``.
-    """
-    R = gens[0].ring
-    order = R.order
-    mmul, mdiv, mlcm = R.monomial_mul, R.monomial_div, R.monomial_lcm
-    n = len(gens)
-    f: list = []
-    cof: list = []
-    for i, g in enumerate(gens):
-        if g:
-            lc = g.LC
-            f.append(g.quo_ground(lc))
-            v = [R.zero] * n
-            v[i] = R.one.quo_ground(lc)
-            cof.append(v)
+    """The ideal of ``gens`` prepared by :class:`symtop.algebra.ideals.Reducer` (substitution of
+    linear generators, then a Gröbner basis with cofactor tracking).  Returns ``(basis,
+    reduce)`` with ``reduce(p) -> (nf, q)`` and ``p = nf + Σ q_i gens_i``."""
+    red = Reducer(list(gens))
 
-    def reduce_by(p, J):
-        J = list(J)
-        if not J:
-            return p, [R.zero] * n
-        qs, r = p.div([f[j] for j in J])
-        q = [R.zero] * n
-        for qi, j in zip(qs, J):
-            if qi:
-                for kk in range(n):
-                    if cof[j][kk]:
-                        q[kk] += qi * cof[j][kk]
-        return r, q
+    def reduce(p):
+        cof, rem = red.reduce(p)
+        return rem, cof
 
-    def update(G, B, ih):
-        mh = f[ih].LM
-        C = set(G)
-        D: set = set()
-        while C:
-            ig = C.pop()
-            L = mlcm(mh, f[ig].LM)
-
-            def divides(ip, L=L):
-                return mdiv(L, mlcm(mh, f[ip].LM))
-
-            if mmul(mh, f[ig].LM) == L or (not any(divides(i) for i in C)
-                                           and not any(divides(p[1]) for p in D)):
-                D.add((ih, ig))
-        E = {(a, b) for a, b in D if mmul(mh, f[b].LM) != mlcm(mh, f[b].LM)}
-        Bn = set()
-        for a, b in B:
-            L = mlcm(f[a].LM, f[b].LM)
-            if not mdiv(L, mh) or mlcm(f[a].LM, mh) == L or mlcm(f[b].LM, mh) == L:
-                Bn.add((a, b))
-        Gn = {g for g in G if not mdiv(f[g].LM, mh)}
-        Gn.add(ih)
-        return Gn, Bn | E
-
-    G: set = set()
-    CP: set = set()
-    for ih in sorted(range(len(f)), key=lambda i: order(f[i].LM)):
-        G, CP = update(G, CP, ih)
-    while CP:
-        a, b = min(CP, key=lambda p: (order(mlcm(f[p[0]].LM, f[p[1]].LM)), p))
-        CP.remove((a, b))
-        L = mlcm(f[a].LM, f[b].LM)
-        ma, mb = R({mdiv(L, f[a].LM): 1}), R({mdiv(L, f[b].LM): 1})
-        s = ma * f[a] - mb * f[b]
-        sc = [ma * p - mb * q for p, q in zip(cof[a], cof[b])]
-        r, q = reduce_by(s, sorted(G, key=lambda g: order(f[g].LM)))
-        if r:
-            lc = r.LC
-            f.append(r.quo_ground(lc))
-            cof.append([(p - w).quo_ground(lc) for p, w in zip(sc, q)])
-            G, CP = update(G, CP, len(f) - 1)
-    Gs = sorted(G, key=lambda g: order(f[g].LM))
-    return [f[g] for g in Gs], lambda p: reduce_by(p, Gs)
+    return red.G, reduce
 
 
 @dataclass(frozen=True)
