@@ -116,6 +116,9 @@ def default_perturb(f: Formula) -> Formula:
     string form is doubled (a coefficient 1 becomes 2, a sign is kept)."""
     for k in f:
         v = f[k]
+        if isinstance(v, sp.Equality):  # perturb the right-hand side of an equation
+            rhs = default_perturb(Formula(rhs=v.rhs if v.rhs != 0 else v.lhs))["rhs"]
+            return f.replace(**{k: sp.Eq(v.lhs, rhs) if v.rhs != 0 else sp.Eq(rhs, 0)})
         if isinstance(v, str) or not isinstance(v, sp.Expr):
             continue
         e = sp.expand(v)
