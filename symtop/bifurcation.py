@@ -519,7 +519,7 @@ def _reduce_circle(e: sp.Expr, a, b) -> sp.Expr:
     return red(n) / red(d)
 
 
-def _solve_lambda(H, F3, pt) -> sp.Expr:
+def _solve_lambda(H, F3, pt, after: dict | None = None) -> sp.Expr:
     """λ with d(H + λF3) ∈ span(dF1, dF2) at pt (least-structure exact linear solve)."""
     F1 = M1 * g1 + M2 * g2 + M3 * g3
     F2 = g1**2 + g2**2 + g3**2
@@ -527,6 +527,8 @@ def _solve_lambda(H, F3, pt) -> sp.Expr:
     eqs = [sp.together(sp.diff(H + lam * F3 + mu * F1 + nu * F2, x_).subs(pt)) for x_ in X6]
     a, b = sp.Symbol("a"), sp.Symbol("b")
     eqs = [sp.numer(sp.together(_reduce_circle(e, a, b))) for e in eqs]
+    if after:
+        eqs = [sp.numer(sp.together(sp.expand(e).subs(after))) for e in eqs]
     sol = sp.solve([e for e in eqs if e != 0], [lam, mu, nu], dict=True)
     if not sol:
         raise ArithmeticError("no multipliers: the point is not critical")
@@ -645,3 +647,43 @@ def count_intervals(cval) -> tuple[int, list]:
 def _as_fraction(q) -> Fraction:
     q = sp.Rational(q)
     return Fraction(int(q.p), int(q.q))
+
+
+# --- Goryachev–Chaplygin stability ---------------------------------------------------------------
+
+@lru_cache(maxsize=None)
+def chaplygin_families() -> dict:
+    """GC critical families on S, level (M, γ) = 0: (M1, M3) = ρ(−γ3, γ1), γ = (a, 0, b), with
+    a solved from the factor of Φ; K = H + λF with X_K = 0; β² = tr(J²)/2."""
+    top = goryachev_chaplygin(1)
+    H, F = top.H.as_expr(), top.integrals["F"].as_expr()
+    rho = sp.Symbol("rho")
+    fams = {"II": (1 + rho**2) / (3 * rho**2 - 1), "III": (1 - rho**2) / (3 * rho**2 + 1)}
+    T = trace_J2(H + lam * F)
+    out = {}
+    for name, A in fams.items():
+        pt = {M1: -rho * b_, M2: 0, M3: rho * a_, g1: a_, g2: 0, g3: b_}
+        lam_v = _gc_lambda(H, F, pt, A)
+        beta2 = sp.factor(_mod_circle(sp.together(T.subs(pt).subs(lam, lam_v) / 2)))
+        beta2_rho = sp.factor(sp.together(beta2.subs(a_, A)))
+        out[name] = dict(point=pt, a=A, lam=lam_v, beta2=beta2, beta2_rho=beta2_rho,
+                         lam_rho=sp.factor(sp.together(sp.sympify(lam_v).subs(a_, A))))
+    return out
+
+
+def _gc_lambda(H, F, pt, A) -> sp.Expr:
+    """λ with ∇(H + λF) + μ∇F1 + ν∇F2 = 0 at the GC family point (rows M1, γ1, γ3 solved,
+    the row M3 checked to vanish modulo the circle)."""
+    F1 = M1 * g1 + M2 * g2 + M3 * g3
+    F2 = g1**2 + g2**2 + g3**2
+    Jm = _jacobian((H, F, F1, F2), X6).subs(pt)
+    rows = [X6.index(M1), X6.index(g1), X6.index(g3)]
+    Asys = Jm.extract(rows, [1, 2, 3])
+    rhs = -Jm.extract(rows, [0])
+    sol = Asys.LUsolve(rhs)
+    lam_v = _mod_circle(sp.together(sol[0]))
+    check = Jm[X6.index(M3), 0] + sum(Jm[X6.index(M3), j + 1] * sol[j] for j in range(3))
+    chk = sp.together(_mod_circle(sp.together(check)).subs(a_, A))
+    if sp.expand(sp.numer(chk)) != 0:
+        raise ArithmeticError("the GC family point is not critical")
+    return sp.factor(lam_v)
