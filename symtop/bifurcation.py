@@ -557,91 +557,85 @@ def iv_implicit() -> sp.Poly:
     return _prim(r, (h, c, k2))
 
 
-def _exact_sign_at_root(poly: sp.Poly, interval: tuple, g) -> int:
-    """Sign of g (a function of one variable, exact rational arithmetic) at the root of the
-    square-free ``poly`` isolated in ``interval``: refine until g has one sign on it."""
-    a, b = interval
-    x_ = poly.gens[0]
-    G = sp.Poly(g, x_)
-    for _ in range(60):
-        lo, hi = _poly_interval(G, sp.Rational(a), sp.Rational(b))
-        if lo > 0:
-            return 1
-        if hi < 0:
-            return -1
-        if a == b:
-            return 0
-        a, b = poly.refine_root(a, b, eps=(sp.Rational(b) - sp.Rational(a)) / 16)
-    if G.rem(poly).is_zero:
-        return 0
-    raise ArithmeticError("sign undecided")
+def iv_physical(tv, cv) -> bool:
+    """Is the class-IV point with parameter t realised by a real critical state (route-2 families)?
+
+    On S'' (M2 = M3 = γ3 = 0, M1 = t): γ1 = c/t, needs |c| ≤ |t|.  On S (γ3 = −M1M3, M1 = t,
+    γ2 = 0): γ1 is a root of q(a) = a² + t²a − (1 + ct) in [−1, 1]; q(±1) and the vertex
+    a = −t²/2 (q = −k²) decide it exactly.
+    """
+    tv, cv = sp.nsimplify(tv), sp.nsimplify(cv)
+    if tv == 0:
+        return False
+    if abs(cv) <= abs(tv):
+        return True
+    q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)  # noqa: E731
+    if q(-1) * q(1) <= 0:
+        return True
+    vert = -tv**2 / 2
+    return bool(-1 <= vert <= 1 and q(vert) <= 0 and (q(-1) >= 0 or q(1) >= 0))
 
 
-def _poly_interval(G: sp.Poly, a, b):
-    """Exact bounds of G on [a, b] (interval Horner)."""
-    lo = hi = sp.Integer(0)
-    for co in G.all_coeffs():
-        cands = [lo * a, lo * b, hi * a, hi * b]
-        lo, hi = min(cands) + co, max(cands) + co
-    return lo, hi
-
-
-def real_roots_exact(p: sp.Expr, var) -> list:
-    """Isolating intervals (rational) of the distinct real roots of p (exact)."""
-    P = sp.Poly(p, var)
-    if P.degree() <= 0:
-        return []
-    P = sp.Poly(sp.quo(P, sp.gcd(P, P.diff(var))), var)
-    return [(P, iv) for iv, _m in P.intervals()]
-
-
-def kovalevskaya_special_energies(cval: sp.Rational) -> list:
-    """The energies (exact real algebraic numbers, as (poly, isolating interval, what)) at which
-    the line h = const meets a special point of the physical diagram for the given c ≠ 0:
-    the lower end of class II, the vertex h = c², the upper end of class III (the III–IV
-    tangency), the IV–II/III crossings, the cusp of IV, and the IV ∩ Delone points (k² = 0)."""
-    cv = sp.Rational(cval)
-    hv = sp.Symbol("h")
+def special_energies(cval) -> list[tuple]:
+    """The energies where the line h = const meets a special point of the physical diagram
+    (exact numbers, each with what it is): branch ends, the vertex, the III–IV tangency, the
+    crossings of IV with the parabola and with k² = 0, the cusp of IV, IV self-crossings.
+    For c = 0 the class-IV locus is the line k² = 1 (h ≥ −1) and the curve h² = k² − 1 (h ≥ 0)."""
+    cv = sp.nsimplify(cval)
     out = []
-
-    def add(p, what, phys):
-        for P, iv in real_roots_exact(p, hv):
-            if phys(P, iv):
-                out.append((P, iv, what))
-    add(hv - (cv**2 / 2 - 1), "II lower end (= IV end t = c)", lambda P, iv: True)
-    add(hv - cv**2, "vertex h = c² (II/III/I)", lambda P, iv: True)
-    add(hv - (cv**2 + 1 / (2 * cv**2)), "III upper end: III–IV tangency", lambda P, iv: True)
-    # IV crosses the parabola at k = c²/2 − 1, h = c²/2 + 1 (physical: on the S or S'' family)
-    add(hv - (cv**2 / 2 + 1), "IV crosses the parabola (k = c²/2 − 1)", lambda P, iv: True)
-    # cusp of IV: t = −c^{1/3}: h = (3/2) c^{2/3}  ⇔  (2h/3)³ = c²
-    add(sp.expand((2 * hv / 3) ** 3 - cv**2), "cusp of IV (t³ = −c)", lambda P, iv: True)
-    # IV ∩ {k² = 0}: IV(h, c, 0) = 0, physical iff the IV point is realised (t < 0 side)
-    ivp = iv_implicit().as_expr().subs({c: cv, k2: 0})
-    add(ivp, "IV meets the Delone line k² = 0", lambda P, iv: True)
+    if cv == 0:
+        # parabola h² = k² (II: −1 ≤ h ≤ 0, III: h ≥ 0), k² = 1 (h ≥ −1), h² = k² − 1 (h ≥ 0), k² = 0 (h ≥ 0)
+        out.append((sp.Integer(-1), "II lower end (γ1 = 1) = start of k² = 1"))
+        out.append((sp.Integer(0), "vertex h = c² = 0; k² = 1 meets h² = k² − 1"))
+        for hv in sp.solve([h**2 - k2, k2 - 1], [h, k2], dict=True):
+            out.append((hv[h], "k² = 1 crosses the parabola"))
+        for hv in sp.solve([h**2 - k2 + 1, k2], [h, k2], dict=True):
+            if hv[h].is_real:
+                out.append((hv[h], "h² = k² − 1 meets k² = 0"))
+        for hv in sp.solve([h**2 - k2 + 1, h**2 - k2], [h, k2], dict=True):
+            out.append((hv[h], "h² = k² − 1 meets the parabola"))
+    else:
+        kmax = 1 / (2 * cv**2)
+        out.append((cv**2 / 2 - 1, "II lower end = IV end (t = c)"))
+        out.append((cv**2, "vertex h = c²"))
+        out.append((cv**2 + kmax, "III upper end = III–IV tangency (t = −1/c)"))
+        # IV crosses the parabola at k = c²/2 − 1 (h = c²/2 + 1): physical if on II/III's range
+        kk = cv**2 / 2 - 1
+        if -kmax <= kk <= cv**2 / 2 + 1:
+            for tv in sp.Poly(t * (cv**2 / 2 + 1) - t**3 / 2 + cv, t).ground_roots():
+                if tv.is_real and iv_physical(tv, cv) and sp.expand(1 + tv * cv + tv**4 / 4 - kk**2) == 0:
+                    out.append((cv**2 / 2 + 1, "IV crosses the parabola"))
+                    break
+        # cusp: t³ = −c; physical iff k² ≥ 0 there
+        tc = -sp.root(cv, 3) if cv > 0 else sp.root(-cv, 3)
+        if 1 + cv * tc + tc**4 / 4 >= 0 and iv_physical(tc, cv):
+            out.append((sp.nsimplify(tc**2 / 2 - cv / tc), "cusp of IV (t³ = −c)"))
+        # IV ∩ {k² = 0}: real t with 1 + ct + t⁴/4 = 0, physical
+        for tv in sp.real_roots(sp.Poly(4 + 4 * cv * t + t**4, t)):
+            if iv_physical(tv, cv):
+                out.append((tv**2 / 2 - cv / tv, "IV meets the Delone line k² = 0"))
+        # IV self-crossings: t1 ≠ t2 with equal (h, k²)
+        t1, t2 = sp.symbols("t1 t2")
+        e1 = sp.cancel((IV_H.subs(t, t1) - IV_H.subs(t, t2)) * t1 * t2 / (t1 - t2)).subs(c, cv)
+        e2 = sp.cancel((IV_K2.subs(t, t1) - IV_K2.subs(t, t2)) / (t1 - t2)).subs(c, cv)
+        r = sp.resultant(sp.numer(sp.together(e1)), sp.numer(sp.together(e2)), t2)
+        for tv in sp.real_roots(sp.Poly(r, t1)) if sp.Poly(r, t1).degree() > 0 else []:
+            on_diag = sp.simplify(e1.subs({t1: tv, t2: tv})) == 0 and sp.simplify(e2.subs({t1: tv, t2: tv})) == 0
+            if not on_diag and iv_physical(tv, cv):  # t2 ≠ t1: a genuine double point of the curve
+                out.append((IV_H.subs({t: tv, c: cv}), "IV self-crossing"))
     return out
 
 
 def count_intervals(cval) -> tuple[int, list]:
-    """Number of energy intervals (h > h_min) separated by the special energies, c given.
-    For c = 0 the special energies are −1, 0, 1 (h_min = −1)."""
-    cv = sp.Rational(cval)
-    if cv == 0:
-        pts = sorted({sp.Integer(-1), sp.Integer(0), sp.Integer(1)})
-        return len(pts), [str(p) for p in pts]
-    sp_list = kovalevskaya_special_energies(cv)
-    # distinct values (exact: compare by gcd of the defining polys and interval overlap)
-    vals = []
-    for P, iv, what in sp_list:
-        dup = False
-        for Q_, iv2, _w in vals:
-            if sp.gcd(P, Q_).degree() > 0 and not (iv[1] < iv2[0] or iv2[1] < iv[0]):
-                g = sp.gcd(P, Q_)
-                if g.count_roots(min(iv[0], iv2[0]), max(iv[1], iv2[1])) >= 1:
-                    dup = True
-                    break
-        if not dup:
-            vals.append((P, iv, what))
-    return len(vals), [(float(sum(iv) / 2), w) for _P, iv, w in vals]
+    """The number of energy intervals above the minimum energy separated by the special energies
+    (distinct values; exact comparison of algebraic numbers by sympy)."""
+    pts = special_energies(cval)
+    vals: list = []
+    for v, w in pts:
+        if not any(sp.simplify(v - u) == 0 for u, _ in vals):
+            vals.append((v, w))
+    vals.sort(key=lambda p: sp.N(p[0], 30))
+    return len(vals), [(str(v), w) for v, w in vals]
 
 
 def _as_fraction(q) -> Fraction:
