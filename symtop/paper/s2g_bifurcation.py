@@ -21,8 +21,11 @@ GENS = ("h", "c", "k2")
 
 
 def _poly_cert(expr, summary):
-    R = ring_of(GENS + ("t", "a"))
-    return cert.identity(R.from_expr(sp.expand(expr)) if expr != 0 else R.zero, summary)
+    """Identity certificate of ``expr`` (0: the identity holds) in the ring of its symbols."""
+    e = sp.expand(expr)
+    names = tuple(sorted({str(x_) for x_ in e.free_symbols} | set(GENS)))
+    R = ring_of(names)
+    return cert.identity(R.from_expr(e) if e != 0 else R.zero, summary)
 
 
 def _route2_polys():

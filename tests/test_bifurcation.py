@@ -1,0 +1,127 @@
+"""Tests for symtop.bifurcation (Figures k1, gb1; Sections 2.2, 2.3, 3.2)."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+import sympy as sp
+
+from symtop import bifurcation as B
+from symtop.claims import perturbed, run
+from symtop.cli import main
+from symtop.paper import s2g_bifurcation as K
+from symtop.paper import s3d_gc_bifurcation as G
+
+CLAIMS = K.CLAIMS + G.CLAIMS
+h, c, k2, f, s = B.h, B.c, B.k2, B.f, B.s
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda cl: cl.id)
+def test_expected_status(claim):
+    r = run(claim, with_witness=False)
+    assert r.status == claim.expected, (r.status, r.error, r.check and r.check.certificate.summary)
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda cl: cl.id)
+def test_perturbation_rejected(claim):
+    _, chk = perturbed(claim)
+    assert chk.holds is False
+
+
+def test_routes_agree_kovalevskaya():
+    r1 = B.kovalevskaya_route1()
+    r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
+    ag = B.agreement(r1.polys(), r2)
+    assert ag["agree"] and set(r1.branches) == {"I", "II+III", "IV"}
+    assert B.kovalevskaya_route2()["unmatched"] == []
+    for sl in B.kovalevskaya_route2()["slices"].values():
+        assert sl["rows_vanish"]
+    assert all(cp.on_component and cp.image_dim == 2 for cp in B.kovalevskaya_route2()["components"])
+
+
+def test_route1_printed_P_disagrees():
+    from symtop.separation import KOVALEVSKAYA_P_PRINTED
+    r1 = B.kovalevskaya_route1(KOVALEVSKAYA_P_PRINTED)
+    r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
+    assert not B.agreement(r1.polys(), r2)["agree"]
+
+
+def test_perturbed_P_changes_diagram():
+    from symtop.separation import kovalevskaya_P
+    P = sp.expand(kovalevskaya_P(h, c, k2))
+    Pp = sp.expand(P + s**2 * k2 / 8)  # one coefficient changed
+    r1 = B.kovalevskaya_route1(Pp)
+    r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
+    assert r1.polys() != B.kovalevskaya_route1(P).polys()
+    assert not B.agreement(r1.polys(), r2)["agree"]
+
+
+def test_routes_agree_chaplygin():
+    r1 = B.chaplygin_route1()
+    r2 = [cp.image for cp in B.chaplygin_route2()["components"]]
+    assert B.agreement(r1.polys(), r2)["agree"]
+    assert B.chaplygin_route2()["rows_vanish"]
+
+
+def test_special_values_exact():
+    iv = B.iv_implicit().as_expr()
+    disc = sp.factor(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
+    assert sp.Poly(disc, c).rem(sp.Poly(27 * c**4 - 64, c)).is_zero
+    assert not sp.Poly(disc, c).rem(sp.Poly(64 * c**4 - 27, c)).is_zero
+    assert sp.factor(iv.subs({h: c**2, k2: 0})) in (sp.factor(-(c**2 - 2) * (c**2 + 2)),
+                                                    sp.factor((c**2 - 2) * (c**2 + 2)))
+
+
+def test_interval_counts():
+    assert B.count_intervals(0)[0] == 3
+    assert B.count_intervals(sp.Rational(23, 20))[0] == 5
+
+
+def test_iv_physical():
+    cv = sp.Rational(23, 20)
+    assert B.iv_physical(2, cv) and not B.iv_physical(sp.Rational(1, 2), cv)
+    assert B.iv_physical(-1, cv)
+
+
+def _png_ok(path):
+    with open(path, "rb") as fh:
+        head = fh.read(8)
+    return head == b"\x89PNG\r\n\x1a\n" and os.path.getsize(path) > 5000
+
+
+def test_diagram_commands(tmp_path):
+    p1 = tmp_path / "k1c.png"
+    p2 = tmp_path / "gb1.png"
+    assert main(["diagram", "kovalevskaya", "--c", "1.15", "-o", str(p1)]) == 0
+    assert main(["diagram", "goryachev-chaplygin", "-o", str(p2)]) == 0
+    assert _png_ok(p1) and _png_ok(p2)
+
+
+def test_diagram_bad_input_writes_nothing(tmp_path):
+    p = tmp_path / "x.png"
+    assert main(["diagram", "kovalevskaya", "--c", "abc", "-o", str(p)]) == 2
+    assert main(["diagram", "kovalevskaya", "-o", str(p)]) == 2
+    assert main(["diagram", "goryachev-chaplygin", "--c", "1", "-o", str(p)]) == 2
+    assert main(["diagram", "kovalevskaya", "--c", "1", "-o", str(tmp_path / "no" / "x.png")]) == 2
+    assert not p.exists() and os.listdir(tmp_path) == []
+
+
+def test_sampled_points_on_exact_branches():
+    from symtop.bifurcation_cli import chaplygin_curves, kovalevskaya_curves
+    r1 = B.kovalevskaya_route1()
+    cv = 1.15
+    polys = {n: sp.lambdify((h, c, k2), q.as_expr()) for n, q in r1.branches.items()}
+    key = {"I": "I", "II": "II+III", "III": "II+III", "IV": "IV"}
+    for cv_ in (cv, 0.0):
+        curves = kovalevskaya_curves(cv_)
+        assert {cu["cls"] for cu in curves} == {"I", "II", "III", "IV"}
+        for cu in curves:
+            for i in range(0, len(cu["h"]), max(1, len(cu["h"]) // 5)):
+                val = polys[key[cu["cls"]]](cu["h"][i], cv_, cu["k2"][i])
+                scale = 1 + abs(cu["h"][i]) ** 4 + abs(cu["k2"][i]) ** 3
+                assert abs(val) < 1e-8 * scale, (cu["cls"], cu["h"][i], cu["k2"][i], val)
+    g1 = {n: sp.lambdify((h, f), q.as_expr()) for n, q in B.chaplygin_route1().branches.items()}
+    for cu in chaplygin_curves():
+        for i in range(0, len(cu["h"]), 50):
+            assert abs(g1[cu["cls"]](cu["h"][i], cu["f"][i])) < 1e-8 * (1 + abs(cu["h"][i]) ** 3)
