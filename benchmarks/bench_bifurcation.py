@@ -1,0 +1,55 @@
+"""Time of each route of the bifurcation diagrams, per value of c (target: one c in ≤ 5 s).
+
+    python benchmarks/bench_bifurcation.py
+
+Route 1: multiple-root locus of the proven P(s) at the given c (exact, c substituted).
+Route 2: rank drop on the reversor slices (symbolic in c: computed once, valid for every c).
+Also: the special energies / interval count and the PNG for that c.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+
+import sympy as sp
+
+from symtop import bifurcation as B
+from symtop.bifurcation_cli import draw_chaplygin, draw_kovalevskaya
+from symtop.separation import kovalevskaya_P
+
+
+def timed(fn, *a):
+    t0 = time.perf_counter()
+    out = fn(*a)
+    return out, time.perf_counter() - t0
+
+
+def main() -> None:
+    h, c, k2 = B.h, B.c, B.k2
+    B.kovalevskaya_route2.cache_clear()
+    r2, t_r2 = timed(B.kovalevskaya_route2)
+    r1s, t_r1s = timed(B.kovalevskaya_route1)
+    print(f"symbolic in c: route 1 {t_r1s:.3f} s, route 2 {t_r2:.3f} s "
+          f"(agree: {B.agreement(r1s.polys(), B.route2_locus(r2['components']))['agree']})")
+    print(f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} {'png [s]':>8} {'total':>7}")
+    d = tempfile.mkdtemp()
+    for cv in ("0", "1/2", "23/20", "13/10", "3/2", "2"):
+        cq = sp.Rational(cv)
+        P = kovalevskaya_P(h, cq, k2)
+        _, t1 = timed(lambda: B.multiple_root_factors(P, B.s, (h, k2)))
+        B.kovalevskaya_route2.cache_clear()
+        _, t2 = timed(B.kovalevskaya_route2)
+        (n, _pts), ti = timed(B.count_intervals, cq)
+        _, tp = timed(draw_kovalevskaya, float(cq), os.path.join(d, "k.png"))
+        print(f"{cv:>8} {t1:11.3f} {t2:11.3f} {ti:10.3f} {n:3d} {tp:8.3f} {t1 + t2 + ti + tp:7.2f}")
+    B.chaplygin_route2.cache_clear()
+    _, g1 = timed(B.chaplygin_route1)
+    _, g2 = timed(B.chaplygin_route2)
+    _, gp = timed(draw_chaplygin, os.path.join(d, "g.png"))
+    print(f"Goryachev–Chaplygin: route 1 {g1:.3f} s, route 2 {g2:.3f} s, png {gp:.3f} s")
+
+
+if __name__ == "__main__":
+    main()
