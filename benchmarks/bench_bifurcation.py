@@ -27,7 +27,7 @@ def timed(fn, *a):
 
 
 def main() -> None:
-    h, c, k2 = B.h, B.c, B.k2
+    h, _c, k2 = B.h, B.c, B.k2
     B.kovalevskaya_route2.cache_clear()
     r2, t_r2 = timed(B.kovalevskaya_route2)
     r1s, t_r1s = timed(B.kovalevskaya_route1)
@@ -38,7 +38,7 @@ def main() -> None:
     for cv in ("0", "1/2", "23/20", "13/10", "3/2", "2"):
         cq = sp.Rational(cv)
         P = kovalevskaya_P(h, cq, k2)
-        _, t1 = timed(lambda: B.multiple_root_factors(P, B.s, (h, k2)))
+        _, t1 = timed(B.multiple_root_factors, P, B.s, (h, k2))
         B.kovalevskaya_route2.cache_clear()
         _, t2 = timed(B.kovalevskaya_route2)
         (n, _pts), ti = timed(B.count_intervals, cq)

@@ -28,8 +28,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from fractions import Fraction
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 
@@ -286,7 +285,7 @@ def _component(slice_name, comp, zero, par, params, values_full, gens, samples, 
 _mod_circle_frac = _mod_circle
 
 
-@lru_cache(maxsize=None)
+@cache
 def kovalevskaya_route2() -> dict:
     """Rank drop of Kovalevskaya's (H, F3, F1, F2) on the reversor slices S and S''.
 
@@ -333,12 +332,10 @@ def _kovalevskaya_component(name, comp, zero, circ, values, gens):
            t: q(-7, 3)}, {c: q(1, 3), a_: q(8, 17), b_: q(15, 17), t: q(2, 5)}]
     if name == "S":
         if _prim(e, X6) == _prim(M1**2 + 2 * g1, X6):  # 2k1 = 0 (then F3 = k1² = 0)
-            par = {g1: -M1**2 / 2, M3: M3, g3: b_}
             sm = [{M1: q(1, 2), M3: q(2, 3), b_: q(3, 7)}, {M1: q(-1, 3), M3: q(1, 5), b_: q(1, 9)}]
             comp_ = _component(name, comp, zero, {g1: -M1**2 / 2, g3: b_}, (M1, M3, b_), values, gens,
                                sm, "I: k1 = 0 on S, so F3 = k1² = 0 (Delone)",
                                extra=[sp.expand(M1**4 / 4 + b_**2 - 1)])
-            del par
             return comp_
         if _prim(e, X6) == _prim(M1 * M3 + g3, X6):  # γ3 = −M1 M3 (Bobylev–Steklov), M1 = t
             return _component(name, comp, zero, {M1: t, M3: -b_ / t, g1: a_, g3: b_}, (t, a_, b_),
@@ -371,7 +368,7 @@ def route2_locus(components) -> list[sp.Poly]:
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def chaplygin_route2() -> dict:
     """Rank drop of (H, F, F1, F2) for Goryachev–Chaplygin on S = {M2 = γ2 = 0}, level F1 = 0."""
     t0 = time.perf_counter()
@@ -453,12 +450,10 @@ def to_k2(p: sp.Poly) -> sp.Poly:
 
 def _vector_field_exprs(K: sp.Expr) -> list:
     """ẋ = {x, K} for the e(3) bracket of symtop.brackets (sign irrelevant for tr(J²))."""
-    top = kovalevskaya(1)
     from .algebra.rings import phase_ring, to_poly
     from .brackets import LiePoisson
     names = sorted({str(sy) for sy in K.free_symbols} - set(PHASE))
     R = phase_ring(*names)
-    del top
     field_ = LiePoisson(R, 0).vector_field(to_poly(K, R))
     return [p.as_expr() for p in field_]
 
@@ -470,7 +465,7 @@ def trace_J2(K: sp.Expr) -> sp.Expr:
     return sp.expand(sum(J[i, j] * J[j, i] for i in range(6) for j in range(6)))
 
 
-@lru_cache(maxsize=None)
+@cache
 def kovalevskaya_families() -> dict:
     """Explicit real critical families (from the components of route 2), with multipliers.
 
@@ -482,28 +477,31 @@ def kovalevskaya_families() -> dict:
     b = sp.Symbol("b")  # γ3 (resp. γ2) with a² + b² = 1
     fams = {
         # S, factor M3 g1 − M1 g3: M = c γ (in the (1,3)-plane); K = H + F3/(2 k1)
-        "II+III (S)": dict(point={M1: c * a, M2: 0, M3: c * b, g1: a, g2: 0, g3: b},
-                           l0=1, lam=1 / (2 * (c**2 * a**2 / 2 + a)), params=(c, a, b)),
+        "II+III (S)": {"point": {M1: c * a, M2: 0, M3: c * b, g1: a, g2: 0, g3: b},
+                           "l0": 1, "lam": 1 / (2 * (c**2 * a**2 / 2 + a)), "params": (c, a, b)},
         # S'', factor Ψ = cp − γ2 with z = w(c + ip): M1 = c a − p b, M2 = c b + p a, p = b/c
-        "II+III (S'')": dict(point={M1: c * a - b**2 / c, M2: c * b + a * b / c, M3: 0, g1: a,
-                                    g2: b, g3: 0}, l0=None, lam=None, params=(c, a, b)),
+        "II+III (S'')": {"point": {M1: c * a - b**2 / c, M2: c * b + a * b / c, M3: 0, g1: a,
+                                    g2: b, g3: 0}, "l0": None, "lam": None, "params": (c, a, b)},
         # S, factor M1 M3 + γ3 (Bobylev–Steklov, M1 = t): K = H − F3/t²
-        "IV (S)": dict(point={M1: t, M2: 0, M3: -b / t, g1: a, g2: 0, g3: b}, l0=1, lam=-1 / t**2,
-                       params=(t, a, b)),
+        "IV (S)": {"point": {M1: t, M2: 0, M3: -b / t, g1: a, g2: 0, g3: b}, "l0": 1, "lam": -1 / t**2,
+                       "params": (t, a, b)},
         # S'', factor M2 (M2 = M3 = γ3 = 0, M1 = t): K = H − F3/t²
-        "IV (S'')": dict(point={M1: t, M2: 0, M3: 0, g1: a, g2: b, g3: 0}, l0=1, lam=-1 / t**2,
-                         params=(t, a, b)),
+        "IV (S'')": {"point": {M1: t, M2: 0, M3: 0, g1: a, g2: b, g3: 0}, "l0": 1, "lam": -1 / t**2,
+                         "params": (t, a, b)},
     }
     T = trace_J2(H + lam * F3)
     T0 = trace_J2(F3)
+    XK = _vector_field_exprs(H + lam * F3)  # X_K must vanish at every family point
     out = {}
     for name, d in fams.items():
         pt = d["point"]
         lam_v = d["lam"] if d["lam"] is not None else _solve_lambda(H, F3, pt)
         circle = {b**2: 1 - a**2}
         beta2 = sp.factor(_reduce_circle(sp.together(T.subs(pt).subs(lam, lam_v) / 2), a, b))
-        out[name] = dict(point=pt, lam=lam_v, beta2=beta2, params=d["params"], circle=circle)
-    out["I (k1 = k2 = 0)"] = dict(point=None, lam=None, beta2=None, T0=T0, params=())
+        crit = all(_mod_circle(sp.together(X.subs(pt).subs(lam, lam_v))) == 0 for X in XK)
+        out[name] = {"point": pt, "lam": lam_v, "beta2": beta2, "params": d["params"],
+                     "circle": circle, "critical": crit}
+    out["I (k1 = k2 = 0)"] = {"point": None, "lam": None, "beta2": None, "T0": T0, "params": ()}
     return out
 
 
@@ -535,20 +533,6 @@ def _solve_lambda(H, F3, pt, after: dict | None = None) -> sp.Expr:
     return sp.factor(_reduce_circle(sol[0][lam], a, b))
 
 
-def lagrange_residual(H, F3, pt, lam_v) -> list:
-    """The Lagrange equations' residuals after eliminating μ, ν (exact): must all vanish."""
-    F1 = M1 * g1 + M2 * g2 + M3 * g3
-    F2 = g1**2 + g2**2 + g3**2
-    Jm = _jacobian((H + lam * F3, F1, F2), X6).subs(pt).subs(lam, lam_v)
-    a, b = sp.Symbol("a"), sp.Symbol("b")
-    minors = []
-    for rows in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3), (0, 3, 5), (2, 4, 5), (1, 4, 5), (0, 4, 5),
-                 (3, 4, 5), (0, 1, 4), (2, 3, 4), (1, 3, 5), (0, 2, 5), (1, 2, 5)):
-        m = Jm.extract(list(rows), [0, 1, 2]).det()
-        minors.append(sp.factor(_reduce_circle(sp.together(m), a, b)))
-    return minors
-
-
 # --- special values, ranges, energy intervals ------------------------------------------------------
 
 def iv_implicit() -> sp.Poly:
@@ -569,7 +553,7 @@ def iv_physical(tv, cv) -> bool:
         return False
     if abs(cv) <= abs(tv):
         return True
-    q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)  # noqa: E731
+    q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)
     if q(-1) * q(1) <= 0:
         return True
     vert = -tv**2 / 2
@@ -638,14 +622,9 @@ def count_intervals(cval) -> tuple[int, list]:
     return len(vals), [(str(v), w) for v, w in vals]
 
 
-def _as_fraction(q) -> Fraction:
-    q = sp.Rational(q)
-    return Fraction(int(q.p), int(q.q))
-
-
 # --- Goryachev–Chaplygin stability ---------------------------------------------------------------
 
-@lru_cache(maxsize=None)
+@cache
 def chaplygin_families() -> dict:
     """GC critical families on S, level (M, γ) = 0: (M1, M3) = ρ(−γ3, γ1), γ = (a, 0, b), with
     a solved from the factor of Φ; K = H + λF with X_K = 0; β² = tr(J²)/2."""
@@ -660,8 +639,12 @@ def chaplygin_families() -> dict:
         lam_v = _gc_lambda(H, F, pt, A)
         beta2 = sp.factor(_mod_circle(sp.together(T.subs(pt).subs(lam, lam_v) / 2)))
         beta2_rho = sp.factor(sp.together(beta2.subs(a_, A)))
-        out[name] = dict(point=pt, a=A, lam=lam_v, beta2=beta2, beta2_rho=beta2_rho,
-                         lam_rho=sp.factor(sp.together(sp.sympify(lam_v).subs(a_, A))))
+        XK = _vector_field_exprs(H + lam * F)
+        crit = all(sp.expand(sp.numer(sp.together(
+            _mod_circle(sp.together(X.subs(pt).subs(lam, lam_v))).subs(a_, A)))) == 0 for X in XK)
+        out[name] = {"point": pt, "a": A, "lam": lam_v, "beta2": beta2, "beta2_rho": beta2_rho,
+                         "lam_rho": sp.factor(sp.together(sp.sympify(lam_v).subs(a_, A))),
+                         "critical": crit}
     return out
 
 

@@ -41,21 +41,21 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
     hmax = hmax if hmax is not None else c * c + TOP_H
     out = []
     # I: k² = 0, h ≥ c² (Delone)
-    out.append(dict(cls="I", latex=r"$k^2=0$", stable=True, k2=[0.0, 0.0], h=[c * c, hmax]))
+    out.append({"cls": "I", "latex": r"$k^2=0$", "stable": True, "k2": [0.0, 0.0], "h": [c * c, hmax]})
     # II: h = c² − k, 0 ≤ k ≤ c²/2 + 1
     ks = [i * (c * c / 2 + 1) / n for i in range(n + 1)]
-    out.append(dict(cls="II", latex=r"$h=c^2-k$", stable=True, k2=[k * k for k in ks],
-                    h=[c * c - k for k in ks]))
+    out.append({"cls": "II", "latex": r"$h=c^2-k$", "stable": True, "k2": [k * k for k in ks],
+                    "h": [c * c - k for k in ks]})
     # III: h = c² + k, 0 ≤ k ≤ 1/(2c²) (c ≠ 0), unbounded for c = 0
     kmax = 1 / (2 * c * c) if c != 0 else hmax
     kmax = min(kmax, hmax - c * c)
     ks = [i * kmax / n for i in range(n + 1)]
-    out.append(dict(cls="III", latex=r"$h=c^2+k$", stable=False, k2=[k * k for k in ks],
-                    h=[c * c + k for k in ks]))
+    out.append({"cls": "III", "latex": r"$h=c^2+k$", "stable": False, "k2": [k * k for k in ks],
+                    "h": [c * c + k for k in ks]})
     if c == 0:
-        out.append(dict(cls="IV", latex=r"$k^2=1$", stable=None, k2=[1.0, 1.0], h=[-1.0, hmax]))
+        out.append({"cls": "IV", "latex": r"$k^2=1$", "stable": None, "k2": [1.0, 1.0], "h": [-1.0, hmax]})
         hs = [i * hmax / n for i in range(n + 1)]
-        out.append(dict(cls="IV", latex=r"$h^2=k^2-1$", stable=True, k2=[1 + x * x for x in hs], h=hs))
+        out.append({"cls": "IV", "latex": r"$h^2=k^2-1$", "stable": True, "k2": [1 + x * x for x in hs], "h": hs})
         return out
     # IV: g2p4f*, split where β² changes sign or the point is not physical
     ts = [-8 + 16 * i / (20 * n) for i in range(20 * n + 1)]
@@ -74,20 +74,20 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
         else:
             if seg is not None and len(seg["h"]) > 1:
                 out.append(seg)
-            seg = (dict(cls="IV", latex=r"$k^2=1+tc+\frac{t^4}{4},\ h=\frac{t^2}{2}-\frac{c}{t}$",
-                        stable=st, k2=[kv], h=[hv], t=[tv]) if ok else None)
+            seg = ({"cls": "IV", "latex": r"$k^2=1+tc+\frac{t^4}{4},\ h=\frac{t^2}{2}-\frac{c}{t}$",
+                        "stable": st, "k2": [kv], "h": [hv], "t": [tv]} if ok else None)
     if seg is not None and len(seg["h"]) > 1:
         out.append(seg)
     return out
 
 
 def chaplygin_curves(hmax: float = 4.0, n: int = 600) -> list[dict]:
-    out = [dict(cls="I", latex=r"$f=0,\ h>-1$", stable=None, f=[0.0, 0.0], h=[-1.0, hmax])]
+    out = [{"cls": "I", "latex": r"$f=0,\ h>-1$", "stable": None, "f": [0.0, 0.0], "h": [-1.0, hmax]}]
     for cls, sh, st in (("II", 1.0, False), ("III", -1.0, True)):
         tm = math.sqrt(max(hmax - sh, 0) * 2 / 3)
         ts = [-tm + 2 * tm * i / n for i in range(n + 1)]
-        out.append(dict(cls=cls, latex=r"$h=\frac{3}{2}t^2" + ("+" if sh > 0 else "-") + r"1,\ f=t^3$", stable=st,
-                        f=[x**3 for x in ts], h=[1.5 * x * x + sh for x in ts]))
+        out.append({"cls": cls, "latex": r"$h=\frac{3}{2}t^2" + ("+" if sh > 0 else "-") + r"1,\ f=t^3$", "stable": st,
+                        "f": [x**3 for x in ts], "h": [1.5 * x * x + sh for x in ts]})
     return out
 
 

@@ -127,7 +127,7 @@ def decide_f_star(fm: Formula) -> Check:
     if not iv:
         return Check(False, _poly_cert(1, "no class IV factor in route 2"))
     res = sp.numer(sp.together(iv[0].as_expr().subs({h: fm["h"], k2: fm["k2"]}, simultaneous=True)))
-    comp = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("IV: M2 = 0")][0]
+    comp = next(cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("IV: M2 = 0"))
     from ..tops import kovalevskaya
     top = kovalevskaya(1)
     vals = [B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t) for V in
@@ -142,7 +142,7 @@ def decide_f_star(fm: Formula) -> Check:
 
 def decide_c0_forms(fm: Formula) -> Check:
     """Every printed c = 0 equation is a component of the c = 0 class-IV locus IV(h, 0, k²)."""
-    iv = [q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV"][0]
+    iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
     comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
     ok = all(B._prim(fm[kk], (h, k2)) in comps for kk in fm)
     return Check(ok, _poly_cert(0 if ok else 1, f"IV(h, 0, k²) has the components {[str(q.as_expr()) for q in comps]}; "
@@ -151,7 +151,7 @@ def decide_c0_forms(fm: Formula) -> Check:
 
 def decide_meet(fm: Formula) -> Check:
     """The two c = 0 components k² = 1 and h² = k² − 1 meet exactly at the printed point."""
-    iv = [q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV"][0]
+    iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
     comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
     sols = sp.solve([q.as_expr() for q in comps], [h, k2], dict=True)
     ok = sols == [{h: fm["h"], k2: fm["k2"]}]
@@ -226,7 +226,8 @@ def decide_stability(fm: Formula) -> Check:
     ok1 = sp.expand(e1 + 2 * (c**2 * a + 1) ** 2) == 0
     ok2 = sp.expand(e2 - 2 * (a + c**2) ** 2) == 0
     sign_II, sign_III = fm["II"], fm["III"]  # printed: "stable" = -1 (β² < 0), "unstable" = +1
-    ok = ok1 and ok2 and sign_II == -1 and sign_III == 1
+    crit = fam["II+III (S)"]["critical"] and fam["II+III (S'')"]["critical"]  # X_K = 0 there
+    ok = crit and ok1 and ok2 and sign_II == -1 and sign_III == 1
     return Check(ok, _poly_cert(0 if ok else 1, f"β²·k1 = {e1} on S; β²·(h − c²) = {e2} on S''; "
                                 "II: k1 > 0, h < c² → β² < 0 (elliptic); III: β² > 0 (hyperbolic)."))
 
@@ -235,7 +236,11 @@ def decide_stability_iv(fm: Formula) -> Check:
     """β² on class IV (both slices give the same function of t): −4(1 + ct)(c + t³)/t⁵."""
     fam = B.kovalevskaya_families()
     b_s2 = sp.factor(fam["IV (S'')"]["beta2"].subs(a, c / t))
-    ok = sp.expand(sp.numer(sp.together(b_s2 - fm["beta2"]))) == 0
+    crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]  # X_K = 0 there
+    b_s = fam["IV (S)"]["beta2"]  # on S: γ1 = a with a² + t²a = 1 + ct; must give the same β²
+    same = sp.expand(sp.numer(sp.together(b_s * t**6 + 4 * (1 + c * t) * t * (c + t**3)))
+                     .subs(c, (a**2 + t**2 * a - 1) / t))
+    ok = crit and sp.expand(sp.numer(sp.together(b_s2 - fm["beta2"]))) == 0 and sp.expand(same) == 0
     return Check(ok, _poly_cert(0 if ok else 1, f"β² on IV (S'', γ1 = c/t) = {b_s2}; sign changes at the cusp "
                                 "t³ = −c and at t = −1/c (the III–IV tangency)."))
 

@@ -82,7 +82,8 @@ def decide_stability(fm: Formula) -> Check:
     fam = B.chaplygin_families()
     s2 = sp.sign(fam["II"]["beta2_rho"])
     s3 = sp.sign(fam["III"]["beta2_rho"])
-    ok = bool(s2 == fm["II"] and s3 == fm["III"])
+    crit = fam["II"]["critical"] and fam["III"]["critical"]  # X_K = 0 at the family points
+    ok = bool(crit and s2 == fm["II"] and s3 == fm["III"])
     return Check(ok, _cert(ok, f"β² = tr(J²)/2 on II: {fam['II']['beta2_rho']} (λ = {fam['II']['lam_rho']}); "
                          f"on III: {fam['III']['beta2_rho']} (λ = {fam['III']['lam_rho']}); β² > 0 hyperbolic "
                          "(unstable), β² < 0 elliptic (stable)."))
