@@ -429,6 +429,12 @@ def _gc_samples(comp, rho) -> list[dict]:
     return pts
 
 
+def branch_latex(locus: Locus) -> dict[str, str]:
+    """LaTeX of every branch equation of a route-1 locus (``name: poly = 0``)."""
+    ksym = sp.Symbol("k")
+    return {n: sp.latex(sp.Eq(q.as_expr().subs(k2, ksym**2), 0)) for n, q in locus.branches.items()}
+
+
 def agreement(route1: list[sp.Poly], route2: list[sp.Poly]) -> dict:
     """Which factors each route sees; equal sets = the two routes agree (polynomial identities)."""
     only1 = [q for q in route1 if q not in route2]

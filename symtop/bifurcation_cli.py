@@ -181,6 +181,10 @@ def cmd_diagram(args) -> int:
         raise
     os.replace(tmp, out)
     print(f"wrote {out}")
+    from . import bifurcation as B
+    loc = B.kovalevskaya_route1() if args.top == "kovalevskaya" else B.chaplygin_route1()
+    for name, tex in B.branch_latex(loc).items():
+        print(f"  {name}: ${tex}$")
     return 0
 
 

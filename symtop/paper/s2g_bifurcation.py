@@ -3,6 +3,23 @@
 Conventions: x = 1, |γ| = 1, c = (M, γ), k² = F3.  Route 1 = multiple roots of the proven P(s)
 (imported from symtop.separation); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
 S = {M2 = γ2 = 0}, S'' = {M3 = γ3 = 0} (see symtop.bifurcation).
+
+Closing note — disagreements with the paper found here (Kovalevskaya and, in s3d, GC):
+
+1. With the printed P(s) of g2p4f2 the multiple-root locus is *not* the diagram (its cubic factor
+   gives k² = 4 and h² = k²/4 − 1 at c = 0); with the proven P (k²/16 → k²/4 twice) route 1 and
+   route 2 agree exactly (diagram.routes, misprint).
+2. The Delone contact value is c = (4/3)^{3/4} (27c⁴ = 64), not (3/4)^{3/4} (diagram.delone).
+3. The c = 0 row "h² = k² + x²" of g2p4f* must read h² = k² − x² (diagram.g2p4f*.c0).
+4. For c < 0 the t-range of g2p4f* is (−∞, c) ∪ (0, ∞), not "R minus {0}" (diagram.g2p4f*.t).
+5. Class IV is not exactly "one stable and one unstable branch": β² = −4(1 + ct)(c + t³)/t⁵; the
+   t < 0 branch is elliptic on the arc between the cusp t³ = −c and the III–IV tangency t = −1/c
+   (diagram.stab4, recorded as a misprint of the text; the figure may show it).
+6. Not claims (observations): the printed c > 0 range (−∞, 0) ∪ (c, ∞) still contains non-physical
+   t: those with k² < 0 (c > (4/3)^{3/4}) and, for c² > 2, t ∈ (−c, −(2c)^{1/3}) where the
+   Bobylev–Steklov level is empty although k² > 0.
+   Class I's range is h ≥ c² (equality at the vertex), printed as h > c².
+   The interval count 5 also holds for c = 1/2 with the same special-energy criterion.
 """
 
 from __future__ import annotations
@@ -232,17 +249,35 @@ def decide_stability(fm: Formula) -> Check:
                                 "II: k1 > 0, h < c² → β² < 0 (elliptic); III: β² > 0 (hyperbolic)."))
 
 
-def decide_stability_iv(fm: Formula) -> Check:
-    """β² on class IV (both slices give the same function of t): −4(1 + ct)(c + t³)/t⁵."""
+def iv_beta2() -> sp.Expr:
+    """β² on class IV from route 2 (S'' family, γ1 = c/t), checked equal on the S family."""
     fam = B.kovalevskaya_families()
-    b_s2 = sp.factor(fam["IV (S'')"]["beta2"].subs(a, c / t))
-    crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]  # X_K = 0 there
-    b_s = fam["IV (S)"]["beta2"]  # on S: γ1 = a with a² + t²a = 1 + ct; must give the same β²
-    same = sp.expand(sp.numer(sp.together(b_s * t**6 + 4 * (1 + c * t) * t * (c + t**3)))
-                     .subs(c, (a**2 + t**2 * a - 1) / t))
-    ok = crit and sp.expand(sp.numer(sp.together(b_s2 - fm["beta2"]))) == 0 and sp.expand(same) == 0
-    return Check(ok, _poly_cert(0 if ok else 1, f"β² on IV (S'', γ1 = c/t) = {b_s2}; sign changes at the cusp "
-                                "t³ = −c and at t = −1/c (the III–IV tangency)."))
+    return sp.factor(fam["IV (S'')"]["beta2"].subs(a, c / t))
+
+
+def decide_stability_iv(fm: Formula) -> Check:
+    """For c > 0: β² < 0 (elliptic) on t > c; on t < 0, β² has the sign of (1 + ct)(c + t³), both
+    factors increasing in t, so β² < 0 exactly between their roots −1/c and −c^{1/3} (the
+    'arc') and β² > 0 elsewhere on t < 0.  The printed statement = the arc is empty."""
+    fam = B.kovalevskaya_families()
+    b2 = iv_beta2()
+    crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]
+    b_s = fam["IV (S)"]["beta2"]  # on S: c = (a² + t²a − 1)/t; must give the same β²
+    same = sp.expand(sp.numer(sp.together(b_s - b2.subs(c, (a**2 + t**2 * a - 1) / t)))) == 0
+    form = sp.expand(sp.numer(sp.together(b2 + 4 * (1 + c * t) * (c + t**3) / t**5))) == 0
+    C, w = sp.Symbol("C", positive=True), sp.Symbol("w", positive=True)
+    tpos = sp.factor(b2.subs({c: C}).subs(t, C * (1 + w))).is_negative  # t > c
+    # the real roots of the increasing factors 1 + Ct and C + t³ (each has exactly one)
+    ends = {-1 / C, -C ** sp.Rational(1, 3)}
+    roots_ok = all(sp.expand(fa.subs(t, e)) == 0
+                   for fa, e in zip((1 + C * t, C + t**3), (-1 / C, -C ** sp.Rational(1, 3))))
+    arc = sp.FiniteSet(*[e.subs(c, C) for e in fm["arc_ends"]]) if fm["arc_ends"] != sp.S.EmptySet \
+        else sp.S.EmptySet
+    ok_arc = arc == sp.FiniteSet(*ends) if ends else arc == sp.S.EmptySet
+    ok = bool(crit and same and form and tpos and ok_arc and roots_ok)
+    return Check(ok, _poly_cert(0 if ok else 1, f"β² = {b2} on g2p4f* (same on S: {same}); t > c: β² < 0: "
+                                f"{tpos}; t < 0: β² < 0 exactly between {sorted(map(str, ends))} (printed arc "
+                                f"ends: {fm['arc_ends']})."))
 
 
 def decide_stability_I(fm: Formula) -> Check:
@@ -348,11 +383,17 @@ def _claims():
         Claim(id="diagram.stab4", label=None, section="2.2", title="Class IV: one stable and one unstable branch",
               printed_latex=r"This class consists of two branches, one of which corresponds to stable periodic "
                             r"motions, and another --- to unstable motions and to separatrices",
-              printed=Formula(beta2=-4 * (1 + c * t) * (c + t**3) / t**5), decide=decide_stability_iv,
-              perturb=lambda fm: fm.replace(beta2=4 * (1 + c * t) * (c + t**3) / t**5), conventions=CONV,
-              statement="β² = −4(1 + ct)(c + t³)/t⁵ on g2p4f*: for c > 0 the branch t > c is elliptic; the "
-                        "branch t < 0 changes type at the cusp t³ = −c and at t = −1/c (tangency with III).",
-              method="linearisation, exact"),
+              printed=Formula(arc_ends=sp.S.EmptySet),
+              corrected=Formula(arc_ends=sp.FiniteSet(-1 / c, -c ** sp.Rational(1, 3))),
+              decide=decide_stability_iv,
+              perturb=lambda fm: fm.replace(arc_ends=sp.FiniteSet(-2 / c, -c ** sp.Rational(1, 3))),
+              conventions=CONV + ("c > 0 (c < 0 is the mirror t → −t)",),
+              statement="β² = −4(1 + ct)(c + t³)/t⁵ on g2p4f*: the branch t > c is elliptic (stable); the "
+                        "branch t < 0 is hyperbolic except on the arc between the cusp t = −c^{1/3} and the "
+                        "tangency with class III at t = −1/c, where it is elliptic.",
+              expected="misprint",
+              correction_note=r"the $t<0$ branch is unstable except the arc $t\in(-c^{1/3},-1/c)$ (or "
+                              r"$(-1/c,-c^{1/3})$), which is stable", method="linearisation, exact"),
         Claim(id="diagram.stab1", label=None, section="2.2", title="Class I (Delone): elliptic",
               printed_latex=r"\text{Delone solution}: k^2=0", printed=Formula(coef=-8), decide=decide_stability_I,
               perturb=lambda fm: fm.replace(coef=8), conventions=CONV,
@@ -362,3 +403,74 @@ def _claims():
 
 
 CLAIMS = _claims()
+
+
+# --- class I range and the t-gap of g2p4f* (added) --------------------------------------------------
+
+def decide_classI(fm: Formula) -> Check:
+    """On k1 = k2 = 0 (solved: γ1 = −(M1² − M2²)/2, γ2 = −M1M2) and |γ| = 1:
+    h − c² = (M1γ3 + M3(M1² + M2²)/2)² − H·(|γ|² − 1) (Lagrange's identity): h ≥ c²."""
+    from ..tops import kovalevskaya
+    top = kovalevskaya(1)
+    M1, M2, M3, g1, g2, g3 = B.X6
+    sub = {g1: -(M1**2 - M2**2) / 2, g2: -M1 * M2}
+    H = top.H.as_expr().subs(sub)
+    F1 = (M1 * g1 + M2 * g2 + M3 * g3).subs(sub)
+    F2 = (g1**2 + g2**2 + g3**2).subs(sub)
+    sq = (M1 * g3 + M3 * (M1**2 + M2**2) / 2) ** 2
+    d = sp.expand(H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1))
+    return Check(d == 0, _poly_cert(d, "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) on the "
+                                    "Delone set (k1 = k2 = 0 solved for γ1, γ2)."))
+
+
+def _gap_ok(gap, sign: int) -> tuple[bool, str]:
+    """Is ``gap`` (a sympy Interval in t, endpoints in c) exactly the non-physical parameter interval
+    adjacent to t = 0 on the class-IV families, for c of the given sign?"""
+    C = sp.Symbol("C", positive=True)
+    w = sp.Symbol("w", positive=True)
+    cv = sign * C
+    true_gap = sp.Interval.open(0, cv) if sign > 0 else sp.Interval.open(cv, 0)
+    given = gap.subs(c, cv) if gap != sp.S.EmptySet else sp.S.EmptySet
+    same = given == true_gap
+    # proof that true_gap is non-physical: t = c·s, s = 1/(1 + w) ∈ (0, 1): |t| < |c|, q(±1) < 0
+    tv = cv / (1 + w)
+    q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)
+    neg = all(sp.factor(q(e)).is_negative for e in (-1, 1))
+    # and the endpoints' outside neighbours are physical: t = c(1 + w) (|t| > |c|), and t = −c·w
+    # small: q(vertex) = −k² < 0 with q(−1), q(1) > 0 for w < 1
+    t2 = -cv * w / (1 + w)  # opposite side of 0, |t2| < |c|
+    q2 = lambda x_: x_**2 + t2**2 * x_ - (1 + cv * t2)
+    pos_side = all(sp.factor(q2(e)).is_positive for e in (-1, 1))
+    msg = (f"c {'>' if sign > 0 else '<'} 0: gap (0, c) or (c, 0) non-physical (q(±1) < 0: {neg}); "
+           f"printed gap {gap} vs {true_gap}: {same}; q(±1) > 0 on the other side: {pos_side}")
+    return bool(same and neg), msg
+
+
+def decide_t_ranges(fm: Formula) -> Check:
+    ok1, m1 = _gap_ok(fm["gap_pos"], 1)
+    ok2, m2 = _gap_ok(fm["gap_neg"], -1)
+    return Check(ok1 and ok2, _poly_cert(0 if ok1 and ok2 else 1,
+                                         m1 + "; " + m2 + ". Physical = a real state of the route-2 class-IV "
+                                         "families (S'': |t| ≥ |c|; S: a root of a² + t²a − (1 + ct) in [−1, 1])."))
+
+
+CLAIMS += [
+    Claim(id="diagram.classI", label="g2p4f3", section="2.2", title="Class I (Delone): k² = 0, h ≥ c²",
+          printed_latex=r"k^2=0, $h>c^2$", printed=Formula(lower=c**2), decide=decide_classI,
+          perturb=lambda fm: fm.replace(lower=2 * c**2), conventions=CONV,
+          statement="On the Delone set h − c² is a square (modulo |γ|² = 1): h ≥ c², equality where "
+                    "M1γ3 + M3(M1² + M2²)/2 = 0 (the vertex); the printed strict '>' excludes only that.",
+          method="identity after solving k1 = k2 = 0 for γ1, γ2"),
+    Claim(id="diagram.g2p4f*.t", label="g2p4f*", section="2.2", title="Class IV: the t-ranges",
+          printed_latex=r"t\in (-\infty,\,0) \cup (c,\,+\infty), \t{for} c>0,\quad "
+                        r"t\in (-\infty,\,+\infty) \setminus \{0 \}, \t{for} c < 0",
+          printed=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.S.EmptySet),
+          corrected=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.Interval.open(c, 0)),
+          decide=decide_t_ranges, perturb=lambda fm: fm.replace(gap_pos=sp.Interval.open(0, 2 * c)),
+          conventions=CONV, hypotheses=("physical: realised on the route-2 class-IV families",
+                                        "only the gap next to t = 0 is decided here"),
+          statement="For c > 0 the parameter interval (0, c) is not realised; for c < 0 (the mirror image "
+                    "t → −t, c → −c) the interval (c, 0) is not realised, so 'R \\ {0}' is wrong.",
+          expected="misprint",
+          correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0"),
+]
