@@ -235,6 +235,20 @@ def loose_tex(s: str) -> str:
     return s.replace("{", "").replace("}", "").strip(",.; ")
 
 
+def quotes(claim_latex: str, display_latex: str) -> bool:
+    """The claim's printed LaTeX contains the display, or quotes most of it: every
+    comma-separated piece of the claim occurs in the display and together they make at least
+    half of it (compared without layout, see :func:`loose_tex`).  A changed coefficient or
+    sign makes a piece differ, so a different formula is not taken for a quote."""
+    a, b = loose_tex(claim_latex), loose_tex(display_latex)
+    if not a or not b:
+        return False
+    if b in a:
+        return True
+    pieces = [p for p in re.split(r"[,;]", a) if p]
+    return bool(pieces) and all(p in b for p in pieces) and sum(map(len, pieces)) >= 0.5 * len(b)
+
+
 def tex_matches(part: str, whole: str, ratio: float = 0.85) -> bool:
     """``part`` is (after normalisation) contained in ``whole``, or nearly equal to it."""
     a, b = normalize_tex(part), normalize_tex(whole)
@@ -420,12 +434,12 @@ def coverage(claims: Sequence[Claim], text: str | None = None,
                 problems.append(f"display at line {d.line} is named by both {used[d.line]!r} and "
                                 f"{u.key!r}")
             used[d.line] = u.key
-        # claims whose printed LaTeX is this display or contains it (a labelled claim may quote
-        # the display that follows its equation, e.g. g2p4f2 with the quintic P(s))
+        # claims whose printed LaTeX is this display, most of it, or contains it (a labelled
+        # claim may quote the display that follows its equation, e.g. g2p4f2 the quintic P(s))
         auto = [c.id for c in claims
                 if d is not None and c.id not in u.claims and (
                     (not c.label and tex_matches(c.printed_latex, d.latex))
-                    or (c.label and loose_tex(d.latex) in loose_tex(c.printed_latex)))]
+                    or quotes(c.printed_latex, d.latex))]
         cl = tuple(cid for cid in u.claims if cid in ids) + tuple(auto)
         matched.update(cl)
         entries.append(Entry(u.key, "display", d.section if d else "?", d.line if d else 0,
@@ -492,6 +506,7 @@ __all__ = [
     "headings",
     "loose_tex",
     "normalize_tex",
+    "quotes",
     "seed_labels",
     "seed_path",
     "seed_text",

@@ -146,3 +146,12 @@ def test_labelled_claim_quoting_a_display_covers_it():
     assert "x.quote" in e["GC.P1P2"].claims
     other = dataclasses.replace(c, printed_latex=body.replace("h-x", "h+2x"))
     assert "x.quote" not in {e.key: e for e in cv.coverage([other]).entries}["GC.P1P2"].claims
+
+
+def test_quotes():
+    disp = r"\t {I}. & f=0, \q h > -1, & & \\[8pt] \t {II}. & h =\frac 32 t^2+1, & f=t^3, & t\in (-\infty, \, + \infty)"
+    assert cv.quotes(r"\t {I}. & f=0, \q h > -1, \\ \t {II}. & h =\frac 32 t^2+1, & f=t^3", disp)
+    assert not cv.quotes(r"\t {I}. & f=0, \q h > -1, \\ \t {II}. & h =\frac 32 t^2-1, & f=t^3", disp)
+    assert not cv.quotes(r"f=0", disp)  # a fragment is not a quote of the display
+    assert not cv.quotes(r"\dot\vfi^2=2 (x-k\cos\vfi) \cos\vfi, \q k > 0.",
+                         r"\dot\vfi^2=2 (x- (k+c^2) \cos\vfi) \cos\vfi.")
