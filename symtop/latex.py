@@ -310,6 +310,26 @@ def well_formed(latex: str) -> bool:
     return sorted(begins) == sorted(ends) and latex.count("$") % 2 == 0
 
 
+def _without_text_groups(s: str) -> str:
+    """``s`` without its ``\\text{…}`` / ``\\mbox{…}`` groups (where ``$`` is legitimate)."""
+    out, i = [], 0
+    while i < len(s):
+        m = re.match(r"\\(?:text|mbox|textrm|textit)\s*\{", s[i:])
+        if m:
+            depth, j = 0, i + m.end() - 1
+            while j < len(s):
+                if s[j] in "{}" and s[j - 1] != "\\":
+                    depth += 1 if s[j] == "{" else -1
+                    if depth == 0:
+                        break
+                j += 1
+            i = j + 1
+            continue
+        out.append(s[i])
+        i += 1
+    return "".join(out)
+
+
 def printed(latex: str) -> str:
     """A printed formula of the seed as a display (a prose ``\\text{…}`` as a quotation);
     LaTeX that cannot stand in a display is shown as source."""
@@ -318,6 +338,14 @@ def printed(latex: str) -> str:
         return ("\\begin{quote}\\small (not a well-formed formula; the source:) "
                 + tt(latex, limit=1500) + "\n\\end{quote}")
     prose = _prose(latex)
+    if prose is None and "$" in _without_text_groups(latex):
+        # running text with inline math ("For $c^2=2$, the branches …"): prose, unless math
+        # stands outside the dollars (then it can be neither text nor a display: show the source)
+        head = latex.split("$", 1)[0]
+        if re.search(r"[\^_]|\\(?:frac|sqrt|le|ge|cdot|times)(?![a-zA-Z])", head):
+            return ("\\begin{quote}\\small (text and formula mixed; the source:) "
+                    + tt(latex, limit=1500) + "\n\\end{quote}")
+        prose = latex
     if prose is not None:
         return "\\begin{quote}\\itshape " + unicode_to_latex(prose) + "\n\\end{quote}"
     body = unicode_to_latex(latex.strip(), math=True)

@@ -52,7 +52,8 @@ def compile_latex(tex: str, runs: int = 2, timeout: float = 120) -> bytes:
             fh.write(tex)
         for _ in range(runs):
             p = subprocess.run([exe, "-interaction=nonstopmode", "-halt-on-error", "report.tex"],
-                               cwd=d, capture_output=True, text=True, timeout=timeout, check=False)
+                               cwd=d, capture_output=True, text=True, encoding="utf-8", errors="replace",
+                               timeout=timeout, check=False)
             if p.returncode != 0:
                 lines = [ln for ln in p.stdout.splitlines() if ln.startswith("!")]
                 i = p.stdout.find("\n!")

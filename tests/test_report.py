@@ -212,6 +212,13 @@ def test_malformed_printed_latex_is_shown_as_source():
     assert "equation" not in out and "$$" not in out and r"\texttt{" in out
 
 
+def test_running_text_with_inline_math_is_prose():
+    assert L.printed(r"For $c^2=2$, the branches merge").startswith(r"\begin{quote}\itshape For $c^2=2$")
+    mixed = L.printed(r"k^2=0, $h>c^2$")  # neither text nor a display: shown as source
+    assert "equation" not in mixed and r"\texttt{" in mixed
+    assert L.printed(r"\text{For $c=0$, a} ; \text{b}").startswith(r"\begin{equation*}")
+
+
 def test_preamble_defines_the_seed_macros():
     pre = L.preamble("t", [r"\foo x + \bs M"])
     assert r"\let\bs=\boldsymbol" in pre and r"\let\vfi=\varphi" in pre  # read from the seed
