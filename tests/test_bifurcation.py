@@ -125,3 +125,11 @@ def test_sampled_points_on_exact_branches():
     for cu in chaplygin_curves():
         for i in range(0, len(cu["h"]), 50):
             assert abs(g1[cu["cls"]](cu["h"][i], cu["f"][i])) < 1e-8 * (1 + abs(cu["h"][i]) ** 3)
+
+
+def test_completeness_witness():
+    """Random critical points of the full (unsliced) Lagrange system lie on the route-1 locus."""
+    cl = next(c for c in K.CLAIMS if c.id == "diagram.routes")
+    w = cl.witness(cl.corrected)
+    assert w.agrees
+    assert not cl.witness(K._perturb_P(cl.corrected)).agrees

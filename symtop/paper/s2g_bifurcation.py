@@ -29,7 +29,7 @@ import sympy as sp
 from .. import bifurcation as B
 from ..algebra import certificates as cert
 from ..algebra.rings import ring_of
-from ..claims import Check, Claim, Formula
+from ..claims import Check, Claim, Formula, replace
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
 a = B.a_
@@ -105,7 +105,7 @@ def decide_f8(fm: Formula) -> Check:
     its root a0 lies in [−1, 1] on S for c² ≥ 1 and on S'' for c² ≤ 1 (so the sup is attained)."""
     par_ok = B._prim(fm["branch"], (h, c, k2)) in _route2_polys()
     comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    lines, ok = [], par_ok
+    lines, ok, roots = [], par_ok, []
     for cp in comps:
         D = sp.together(fm["upper"] - _h_on(cp))
         n, d = sp.fraction(D)
@@ -113,6 +113,17 @@ def decide_f8(fm: Formula) -> Check:
         disc = sp.factor(sp.discriminant(Pn)) if Pn.degree() == 2 else None
         lines.append(f"{cp.slice}: upper − h = ({sp.factor(n)})/({sp.factor(d)}), disc_a = {disc}")
         ok = ok and disc == 0 and sp.factor(Pn.LC() * d).could_extract_minus_sign() is False
+        if Pn.degree() == 2:
+            roots.append(-Pn.nth(1) / (2 * Pn.LC()))  # the double root a0
+    # attained: some a0 in [−1, 1] for every c ≠ 0 ⇐ the product of (1 − a0²) over the families ≤ 0
+    Cp = sp.Symbol("Cp", positive=True)
+    if len(roots) == 2:
+        prod = sp.factor(sp.together(((1 - roots[0] ** 2) * (1 - roots[1] ** 2)).subs(c, sp.sqrt(Cp))))
+        attained = bool(prod.is_nonpositive)
+    else:
+        prod, attained = None, False
+    lines.append(f"double roots a0 = {roots}; (1 − a0²)·(1 − a0'²) = {prod} ≤ 0: one a0 ∈ [−1, 1]")
+    ok = ok and attained
     return Check(bool(ok), _poly_cert(0 if ok else 1, "; ".join(lines) + f"; branch is a route-2 factor: {par_ok}"))
 
 
@@ -474,3 +485,66 @@ CLAIMS += [
           expected="misprint",
           correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0"),
 ]
+
+
+def witness_routes(fm: Formula):
+    """mpmath witness of completeness: random critical points of the *full* Lagrange system
+    d(H + λF3 + μF1 + νF2) = 0, |γ| = 1 (two random affine cuts make them isolated; Newton at
+    40 digits), off the slices S, S''; each must lie on one factor of the route-1 locus of fm["P"]."""
+    import random
+
+    import mpmath as mp
+
+    from ..claims import Witness
+    from ..tops import kovalevskaya
+
+    mp.mp.dps = 40
+    top = kovalevskaya(1)
+    X = B.X6
+    H, F3 = top.H.as_expr(), top.integrals["F3"].as_expr()
+    lam_, mu_, nu_ = sp.symbols("lam mu nu")
+    F1 = X[0] * X[3] + X[1] * X[4] + X[2] * X[5]
+    F2 = X[3] ** 2 + X[4] ** 2 + X[5] ** 2
+    K = H + lam_ * F3 + mu_ * F1 + nu_ * F2
+    vars_ = list(X) + [lam_, mu_, nu_]
+    eqs = [sp.diff(K, x_) for x_ in X] + [F2 - 1]
+    polys = [sp.lambdify((h, c, k2), q.as_expr(), "mpmath") for q in B.kovalevskaya_route1(fm["P"]).polys()]
+    HF = sp.lambdify(X, [H, F1, F3], "mpmath")
+    rng = random.Random(5)
+    worst, n, off = mp.mpf(0), 0, 0
+    f0 = sp.lambdify(vars_, eqs, "mpmath")
+    J0 = sp.lambdify(vars_, sp.Matrix(eqs).jacobian(vars_), "mpmath")
+    for _ in range(12):
+        w = [[mp.mpf(rng.uniform(-1, 1)) for _ in range(10)] for _ in range(2)]
+
+        def fun(*q, w=w):
+            return list(f0(*q)) + [sum(wi * qi for wi, qi in zip(ww[:9], q)) + ww[9] for ww in w]
+
+        def jac(*q, w=w):
+            return mp.matrix(J0(*q).tolist() + [ww[:9] for ww in w])
+        x0 = [mp.mpf(rng.uniform(-1.5, 1.5)) for _ in range(9)]
+        try:  # Newton at low precision, then refined at 40 digits (mpmath only witnesses)
+            with mp.workdps(15):
+                sol = mp.findroot(fun, x0, J=jac, tol=mp.mpf(10) ** -12, maxsteps=40)
+            sol = mp.findroot(fun, [mp.mpf(sol[i]) for i in range(9)], J=jac,
+                              tol=mp.mpf(10) ** -30, maxsteps=10)
+        except (ZeroDivisionError, ValueError):
+            continue
+        pt = [sol[i] for i in range(6)]
+        if any(abs(mp.im(v_)) > mp.mpf(10) ** -25 for v_ in pt):
+            continue
+        pt = [mp.re(v_) for v_ in pt]
+        hv, cv, kv = HF(*pt)
+        scale = 1 + abs(hv) ** 4 + abs(cv) ** 4 + abs(kv) ** 3
+        r = min(abs(p(hv, cv, kv)) for p in polys) / scale
+        worst = max(worst, r)
+        n += 1
+        off += not ((abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12) or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12))
+    tol = mp.mpf(10) ** -20
+    return Witness("random critical points of the full Lagrange system (Newton, 40 digits)", 40,
+                   mp.nstr(worst, 5), mp.nstr(tol, 3), bool(n >= 3 and worst < tol),
+                   f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
+                   "to the nearest route-1 factor (scaled) is max_residual")
+
+
+CLAIMS = [replace(cl, witness=witness_routes) if cl.id == "diagram.routes" else cl for cl in CLAIMS]
