@@ -403,7 +403,13 @@ def chaplygin_route2() -> dict:
         facs = _implicit(vals, (b_, a_, rho), gens, [comp, a_**2 + b_**2 - 1])
         samples = _gc_samples(comp, rho)
         img = _pick(facs, vals, (rho, a_, b_), gens, samples) if samples else None
-        components.append(Component("S, (M, γ) = 0", comp, par, (rho, a_, b_), True, img, 1,
+        # the factor is linear in a = γ1: a = A(ρ); h depends on (ρ, a) only (b² = 1 − a²)
+        Pa = sp.Poly(comp, a_)
+        dim = 0
+        if Pa.degree() == 1:
+            A = -Pa.nth(0) / Pa.LC()
+            dim = int(sp.simplify(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
+        components.append(Component("S, (M, γ) = 0", comp, par, (rho, a_, b_), True, img, dim,
                                     "II, III: the second factor of Φ", ))
         out_f = facs
     return {"phi": phi, "rows_vanish": zero_rows, "components": components, "phi_on_level": phi_r,

@@ -133,3 +133,14 @@ def test_completeness_witness():
     w = cl.witness(cl.corrected)
     assert w.agrees
     assert not cl.witness(K._perturb_P(cl.corrected)).agrees
+
+
+def test_branch_latex():
+    tex = B.branch_latex(B.kovalevskaya_route1())
+    assert tex["I"] == "k^{2} = 0" and "k^{2}" in tex["II+III"] and set(tex) == {"I", "II+III", "IV"}
+    assert set(B.branch_latex(B.chaplygin_route1())) == {"I", "II", "III"}
+
+
+def test_gc_route2_components_are_curves():
+    comps = B.chaplygin_route2()["components"]
+    assert len(comps) == 3 and all(cp.image is not None and cp.image_dim == 1 for cp in comps)
