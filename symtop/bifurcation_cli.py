@@ -55,7 +55,8 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
     if c == 0:
         out.append({"cls": "IV", "latex": r"$k^2=1$", "stable": None, "k2": [1.0, 1.0], "h": [-1.0, hmax]})
         hs = [i * hmax / n for i in range(n + 1)]
-        out.append({"cls": "IV", "latex": r"$h^2=k^2-1$", "stable": True, "k2": [1 + x * x for x in hs], "h": hs})
+        out.append({"cls": "IV", "latex": r"$h^2=k^2-1$", "stable": True,
+                    "k2": [1 + x * x for x in hs], "h": hs, "t": [1.0] * len(hs)})
         return out
     # IV: g2p4f*, split where β² changes sign or the point is not physical
     ts = [-8 + 16 * i / (20 * n) for i in range(20 * n + 1)]
