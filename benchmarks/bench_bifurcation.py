@@ -31,9 +31,13 @@ def main() -> None:
     B.kovalevskaya_route2.cache_clear()
     r2, t_r2 = timed(B.kovalevskaya_route2)
     r1s, t_r1s = timed(B.kovalevskaya_route1)
-    print(f"symbolic in c: route 1 {t_r1s:.3f} s, route 2 {t_r2:.3f} s "
-          f"(agree: {B.agreement(r1s.polys(), B.route2_locus(r2['components']))['agree']})")
-    print(f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} {'png [s]':>8} {'total':>7}")
+    print(
+        f"symbolic in c: route 1 {t_r1s:.3f} s, route 2 {t_r2:.3f} s "
+        f"(agree: {B.agreement(r1s.polys(), B.route2_locus(r2['components']))['agree']})"
+    )
+    print(
+        f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} {'png [s]':>8} {'total':>7}"
+    )
     d = tempfile.mkdtemp()
     for cv in ("0", "1/2", "23/20", "13/10", "3/2", "2"):
         cq = sp.Rational(cv)

@@ -74,6 +74,7 @@ def irreducible_factors(p: sp.Expr, gens) -> list[sp.Poly]:
 
 # --- Route 1: the discriminant locus ---------------------------------------------------------------
 
+
 @dataclass(frozen=True)
 class Locus:
     """A union of branches: class name -> normalised irreducible polynomial (in ``gens``)."""
@@ -103,7 +104,7 @@ def multiple_root_factors(P: sp.Expr, var: sp.Symbol, gens) -> tuple[list[sp.Pol
             for q in irreducible_factors(sp.discriminant(A.as_expr(), var), gens):
                 if q not in loci:
                     loci.append(q)
-        for B in parts[i + 1:]:
+        for B in parts[i + 1 :]:
             for q in irreducible_factors(sp.resultant(A.as_expr(), B.as_expr(), var), gens):
                 if q not in loci:
                     loci.append(q)
@@ -129,6 +130,7 @@ def kovalevskaya_route1(P: sp.Expr | None = None) -> Locus:
     t0 = time.perf_counter()
     if P is None:
         from .separation import kovalevskaya_P
+
         P = kovalevskaya_P(h, c, k2)
     gens = (h, c, k2)
     loci, detail = multiple_root_factors(P, s, gens)
@@ -158,6 +160,7 @@ def chaplygin_route1(P1: sp.Expr | None = None, P2: sp.Expr | None = None) -> Lo
     t0 = time.perf_counter()
     if P1 is None or P2 is None:
         from .separation import chaplygin_P1, chaplygin_P2
+
         P1 = chaplygin_P1(u, h, f, 1)
         P2 = chaplygin_P2(v, h, f, 1)
     gens = (h, f)
@@ -171,12 +174,22 @@ def chaplygin_route1(P1: sp.Expr | None = None, P2: sp.Expr | None = None) -> Lo
                 extra.append(q)
         else:
             br[name] = q
-    return Locus(gens, br, tuple(extra), time.perf_counter() - t0,
-                 {"P1": d1, "P2": d2, "P1 locus": [str(q.as_expr()) for q in l1],
-                  "P2 locus": [str(q.as_expr()) for q in l2]})
+    return Locus(
+        gens,
+        br,
+        tuple(extra),
+        time.perf_counter() - t0,
+        {
+            "P1": d1,
+            "P2": d2,
+            "P1 locus": [str(q.as_expr()) for q in l1],
+            "P2 locus": [str(q.as_expr()) for q in l2],
+        },
+    )
 
 
 # --- Route 2: rank drop of the Jacobian on the reversor slices ---------------------------------------
+
 
 @dataclass(frozen=True)
 class Component:
@@ -226,6 +239,7 @@ def _implicit(values: list, params: tuple, gens: tuple, extra: list = ()) -> lis
     import flint
 
     from .separation import flint_to_expr, to_flint
+
     ren = {x_: sp.Symbol(str(x_) + "_p") for x_ in params if x_ in gens}
     values = [sp.sympify(V).subs(ren) for V in values]
     extra = [sp.sympify(e).subs(ren) for e in extra]
@@ -268,8 +282,9 @@ def _dim(values, params, pt) -> int:
     return _jacobian(values, list(params)).subs(pt).rank()
 
 
-def _component(slice_name, comp, zero, par, params, values_full, gens, samples, what,
-               implicit=True, extra=()):
+def _component(
+    slice_name, comp, zero, par, params, values_full, gens, samples, what, implicit=True, extra=()
+):
     pt = {**zero, **par}
     on = _mod_circle(comp.subs(pt)) == 0
     vals = [_mod_circle_frac(V.subs(pt)) for V in values_full]
@@ -328,34 +343,84 @@ def _kovalevskaya_component(name, comp, zero, circ, values, gens):
     """Match the factor of Φ with a covering parametrisation of its zero set on the slice."""
     e = sp.expand(comp)
     q = Q
-    smp = [{c: q(3, 2), a_: q(3, 5), b_: q(4, 5), t: q(5, 4)}, {c: q(-2, 3), a_: q(-5, 13), b_: q(12, 13),
-           t: q(-7, 3)}, {c: q(1, 3), a_: q(8, 17), b_: q(15, 17), t: q(2, 5)}]
+    smp = [
+        {c: q(3, 2), a_: q(3, 5), b_: q(4, 5), t: q(5, 4)},
+        {c: q(-2, 3), a_: q(-5, 13), b_: q(12, 13), t: q(-7, 3)},
+        {c: q(1, 3), a_: q(8, 17), b_: q(15, 17), t: q(2, 5)},
+    ]
     if name == "S":
         if _prim(e, X6) == _prim(M1**2 + 2 * g1, X6):  # 2k1 = 0 (then F3 = k1² = 0)
             sm = [{M1: q(1, 2), M3: q(2, 3), b_: q(3, 7)}, {M1: q(-1, 3), M3: q(1, 5), b_: q(1, 9)}]
-            comp_ = _component(name, comp, zero, {g1: -M1**2 / 2, g3: b_}, (M1, M3, b_), values, gens,
-                               sm, "I: k1 = 0 on S, so F3 = k1² = 0 (Delone)",
-                               extra=[sp.expand(M1**4 / 4 + b_**2 - 1)])
+            comp_ = _component(
+                name,
+                comp,
+                zero,
+                {g1: -(M1**2) / 2, g3: b_},
+                (M1, M3, b_),
+                values,
+                gens,
+                sm,
+                "I: k1 = 0 on S, so F3 = k1² = 0 (Delone)",
+                extra=[sp.expand(M1**4 / 4 + b_**2 - 1)],
+            )
             return comp_
         if _prim(e, X6) == _prim(M1 * M3 + g3, X6):  # γ3 = −M1 M3 (Bobylev–Steklov), M1 = t
-            return _component(name, comp, zero, {M1: t, M3: -b_ / t, g1: a_, g3: b_}, (t, a_, b_),
-                              values, gens, smp, "IV: γ3 = −M1M3, M1 = t (Bobylev–Steklov)",
-                              extra=[a_**2 + b_**2 - 1])
+            return _component(
+                name,
+                comp,
+                zero,
+                {M1: t, M3: -b_ / t, g1: a_, g3: b_},
+                (t, a_, b_),
+                values,
+                gens,
+                smp,
+                "IV: γ3 = −M1M3, M1 = t (Bobylev–Steklov)",
+                extra=[a_**2 + b_**2 - 1],
+            )
         if _prim(e, X6) == _prim(M3 * g1 - M1 * g3, X6):  # (M1, M3) ∥ (γ1, γ3): M = c γ
-            return _component(name, comp, zero, {M1: c * a_, M3: c * b_, g1: a_, g3: b_}, (c, a_, b_),
-                              values, gens, smp, "II+III: M = cγ in the (1,3)-plane",
-                              extra=[a_**2 + b_**2 - 1])
+            return _component(
+                name,
+                comp,
+                zero,
+                {M1: c * a_, M3: c * b_, g1: a_, g3: b_},
+                (c, a_, b_),
+                values,
+                gens,
+                smp,
+                "II+III: M = cγ in the (1,3)-plane",
+                extra=[a_**2 + b_**2 - 1],
+            )
     if name == "S''":
         if _prim(e, X6) == _prim(M2, X6):  # M2 = M3 = γ3 = 0, M1 = t
-            return _component(name, comp, zero, {M1: t, M2: 0, g1: a_, g2: b_}, (t, a_, b_), values,
-                              gens, smp, "IV: M2 = 0 on S'' (M1 = t)", extra=[a_**2 + b_**2 - 1])
+            return _component(
+                name,
+                comp,
+                zero,
+                {M1: t, M2: 0, g1: a_, g2: b_},
+                (t, a_, b_),
+                values,
+                gens,
+                smp,
+                "IV: M2 = 0 on S'' (M1 = t)",
+                extra=[a_**2 + b_**2 - 1],
+            )
         # Ψ: with z = w(c + ip) (z = M1 + iM2, w = γ1 + iγ2, |w| = 1), Ψ ≡ cp − γ2 mod |w|² = 1
         par = {M1: c * a_ - p_ * b_, M2: c * b_ + p_ * a_, g1: a_, g2: b_}
         psi = _mod_circle(e.subs(par))
         if _prim(psi, (c, p_, a_, b_)) == _prim(c * p_ - b_, (c, p_, a_, b_)):
             par2 = {M1: c * a_ - b_**2 / c, M2: c * b_ + a_ * b_ / c, g1: a_, g2: b_}
-            return _component(name, comp, zero, par2, (c, a_, b_), values, gens, smp,
-                              "II+III: Ψ ≡ cp − γ2, p = γ2/c (c ≠ 0)", extra=[a_**2 + b_**2 - 1])
+            return _component(
+                name,
+                comp,
+                zero,
+                par2,
+                (c, a_, b_),
+                values,
+                gens,
+                smp,
+                "II+III: Ψ ≡ cp − γ2, p = γ2/c (c ≠ 0)",
+                extra=[a_**2 + b_**2 - 1],
+            )
     return None
 
 
@@ -394,9 +459,18 @@ def chaplygin_route2() -> dict:
             pt = {**par, b_: 0}
             vv = [sp.expand(V.subs({b_: 0, a_: sg})) for V in vals for sg in (1, -1)]
             img = _prim(f, gens) if vv[2] == 0 and vv[3] == 0 else None
-            components.append(Component("S, (M, γ) = 0", comp, pt, (rho, a_), True, img,
-                                        _jacobian(vv[:1], [rho]).subs({rho: Q(1, 2)}).rank(),
-                                        "I: γ3 = 0 (f = 0 along it)"))
+            components.append(
+                Component(
+                    "S, (M, γ) = 0",
+                    comp,
+                    pt,
+                    (rho, a_),
+                    True,
+                    img,
+                    _jacobian(vv[:1], [rho]).subs({rho: Q(1, 2)}).rank(),
+                    "I: γ3 = 0 (f = 0 along it)",
+                )
+            )
             continue
         # the other factor is quadratic in a (= γ1): solve it for a? it is linear in ρ²-coefficients;
         # eliminate (ρ, a, b) from comp, the circle and the values
@@ -409,11 +483,27 @@ def chaplygin_route2() -> dict:
         if Pa.degree() == 1:
             A = -Pa.nth(0) / Pa.LC()
             dim = int(sp.simplify(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
-        components.append(Component("S, (M, γ) = 0", comp, par, (rho, a_, b_), True, img, dim,
-                                    "II, III: the second factor of Φ", ))
+        components.append(
+            Component(
+                "S, (M, γ) = 0",
+                comp,
+                par,
+                (rho, a_, b_),
+                True,
+                img,
+                dim,
+                "II, III: the second factor of Φ",
+            )
+        )
         out_f = facs
-    return {"phi": phi, "rows_vanish": zero_rows, "components": components, "phi_on_level": phi_r,
-            "factors_of_eliminant": out_f, "seconds": time.perf_counter() - t0}
+    return {
+        "phi": phi,
+        "rows_vanish": zero_rows,
+        "components": components,
+        "phi_on_level": phi_r,
+        "factors_of_eliminant": out_f,
+        "seconds": time.perf_counter() - t0,
+    }
 
 
 def _gc_samples(comp, rho) -> list[dict]:
@@ -445,8 +535,12 @@ def agreement(route1: list[sp.Poly], route2: list[sp.Poly]) -> dict:
     """Which factors each route sees; equal sets = the two routes agree (polynomial identities)."""
     only1 = [q for q in route1 if q not in route2]
     only2 = [q for q in route2 if q not in route1]
-    return {"agree": not only1 and not only2, "only_route1": only1, "only_route2": only2,
-            "common": [q for q in route1 if q in route2]}
+    return {
+        "agree": not only1 and not only2,
+        "only_route1": only1,
+        "only_route2": only2,
+        "common": [q for q in route1 if q in route2],
+    }
 
 
 def to_k2(p: sp.Poly) -> sp.Poly:
@@ -460,10 +554,12 @@ def to_k2(p: sp.Poly) -> sp.Poly:
 
 # --- stability ---------------------------------------------------------------------------------
 
+
 def _vector_field_exprs(K: sp.Expr) -> list:
     """ẋ = {x, K} for the e(3) bracket of symtop.brackets (sign irrelevant for tr(J²))."""
     from .algebra.rings import phase_ring, to_poly
     from .brackets import LiePoisson
+
     names = sorted({str(sy) for sy in K.free_symbols} - set(PHASE))
     R = phase_ring(*names)
     field_ = LiePoisson(R, 0).vector_field(to_poly(K, R))
@@ -489,17 +585,33 @@ def kovalevskaya_families() -> dict:
     b = sp.Symbol("b")  # γ3 (resp. γ2) with a² + b² = 1
     fams = {
         # S, factor M3 g1 − M1 g3: M = c γ (in the (1,3)-plane); K = H + F3/(2 k1)
-        "II+III (S)": {"point": {M1: c * a, M2: 0, M3: c * b, g1: a, g2: 0, g3: b},
-                           "l0": 1, "lam": 1 / (2 * (c**2 * a**2 / 2 + a)), "params": (c, a, b)},
+        "II+III (S)": {
+            "point": {M1: c * a, M2: 0, M3: c * b, g1: a, g2: 0, g3: b},
+            "l0": 1,
+            "lam": 1 / (2 * (c**2 * a**2 / 2 + a)),
+            "params": (c, a, b),
+        },
         # S'', factor Ψ = cp − γ2 with z = w(c + ip): M1 = c a − p b, M2 = c b + p a, p = b/c
-        "II+III (S'')": {"point": {M1: c * a - b**2 / c, M2: c * b + a * b / c, M3: 0, g1: a,
-                                    g2: b, g3: 0}, "l0": None, "lam": None, "params": (c, a, b)},
+        "II+III (S'')": {
+            "point": {M1: c * a - b**2 / c, M2: c * b + a * b / c, M3: 0, g1: a, g2: b, g3: 0},
+            "l0": None,
+            "lam": None,
+            "params": (c, a, b),
+        },
         # S, factor M1 M3 + γ3 (Bobylev–Steklov, M1 = t): K = H − F3/t²
-        "IV (S)": {"point": {M1: t, M2: 0, M3: -b / t, g1: a, g2: 0, g3: b}, "l0": 1, "lam": -1 / t**2,
-                       "params": (t, a, b)},
+        "IV (S)": {
+            "point": {M1: t, M2: 0, M3: -b / t, g1: a, g2: 0, g3: b},
+            "l0": 1,
+            "lam": -1 / t**2,
+            "params": (t, a, b),
+        },
         # S'', factor M2 (M2 = M3 = γ3 = 0, M1 = t): K = H − F3/t²
-        "IV (S'')": {"point": {M1: t, M2: 0, M3: 0, g1: a, g2: b, g3: 0}, "l0": 1, "lam": -1 / t**2,
-                         "params": (t, a, b)},
+        "IV (S'')": {
+            "point": {M1: t, M2: 0, M3: 0, g1: a, g2: b, g3: 0},
+            "l0": 1,
+            "lam": -1 / t**2,
+            "params": (t, a, b),
+        },
     }
     T = trace_J2(H + lam * F3)
     T0 = trace_J2(F3)
@@ -511,8 +623,14 @@ def kovalevskaya_families() -> dict:
         circle = {b**2: 1 - a**2}
         beta2 = sp.factor(_reduce_circle(sp.together(T.subs(pt).subs(lam, lam_v) / 2), a, b))
         crit = all(_mod_circle(sp.together(X.subs(pt).subs(lam, lam_v))) == 0 for X in XK)
-        out[name] = {"point": pt, "lam": lam_v, "beta2": beta2, "params": d["params"],
-                     "circle": circle, "critical": crit}
+        out[name] = {
+            "point": pt,
+            "lam": lam_v,
+            "beta2": beta2,
+            "params": d["params"],
+            "circle": circle,
+            "critical": crit,
+        }
     out["I (k1 = k2 = 0)"] = {"point": None, "lam": None, "beta2": None, "T0": T0, "params": ()}
     return out
 
@@ -526,6 +644,7 @@ def _reduce_circle(e: sp.Expr, a, b) -> sp.Expr:
         for (deg,), co in P.terms():
             out += co * (1 - a**2) ** (deg // 2) * b ** (deg % 2)
         return sp.expand(out)
+
     return red(n) / red(d)
 
 
@@ -546,6 +665,7 @@ def _solve_lambda(H, F3, pt, after: dict | None = None) -> sp.Expr:
 
 
 # --- special values, ranges, energy intervals ------------------------------------------------------
+
 
 def iv_implicit() -> sp.Poly:
     """The implicit equation of the printed g2p4f* curve: Res_t(t h − t³/2 + c, k2 − 1 − tc − t⁴/4)."""
@@ -568,7 +688,7 @@ def iv_physical(tv, cv) -> bool:
     q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)
     if q(-1) * q(1) <= 0:
         return True
-    vert = -tv**2 / 2
+    vert = -(tv**2) / 2
     return bool(-1 <= vert <= 1 and q(vert) <= 0 and (q(-1) >= 0 or q(1) >= 0))
 
 
@@ -599,7 +719,11 @@ def special_energies(cval) -> list[tuple]:
         kk = cv**2 / 2 - 1
         if -kmax <= kk <= cv**2 / 2 + 1:
             for tv in sp.Poly(t * (cv**2 / 2 + 1) - t**3 / 2 + cv, t).ground_roots():
-                if tv.is_real and iv_physical(tv, cv) and sp.expand(1 + tv * cv + tv**4 / 4 - kk**2) == 0:
+                if (
+                    tv.is_real
+                    and iv_physical(tv, cv)
+                    and sp.expand(1 + tv * cv + tv**4 / 4 - kk**2) == 0
+                ):
                     out.append((cv**2 / 2 + 1, "IV crosses the parabola"))
                     break
         # cusp: t³ = −c; physical iff k² ≥ 0 there
@@ -616,7 +740,10 @@ def special_energies(cval) -> list[tuple]:
         e2 = sp.cancel((IV_K2.subs(t, t1) - IV_K2.subs(t, t2)) / (t1 - t2)).subs(c, cv)
         r = sp.resultant(sp.numer(sp.together(e1)), sp.numer(sp.together(e2)), t2)
         for tv in sp.real_roots(sp.Poly(r, t1)) if sp.Poly(r, t1).degree() > 0 else []:
-            on_diag = sp.simplify(e1.subs({t1: tv, t2: tv})) == 0 and sp.simplify(e2.subs({t1: tv, t2: tv})) == 0
+            on_diag = (
+                sp.simplify(e1.subs({t1: tv, t2: tv})) == 0
+                and sp.simplify(e2.subs({t1: tv, t2: tv})) == 0
+            )
             if not on_diag and iv_physical(tv, cv):  # t2 ≠ t1: a genuine double point of the curve
                 out.append((IV_H.subs({t: tv, c: cv}), "IV self-crossing"))
     return out
@@ -636,6 +763,7 @@ def count_intervals(cval) -> tuple[int, list]:
 
 # --- Goryachev–Chaplygin stability ---------------------------------------------------------------
 
+
 @cache
 def chaplygin_families() -> dict:
     """GC critical families on S, level (M, γ) = 0: (M1, M3) = ρ(−γ3, γ1), γ = (a, 0, b), with
@@ -652,11 +780,24 @@ def chaplygin_families() -> dict:
         beta2 = sp.factor(_mod_circle(sp.together(T.subs(pt).subs(lam, lam_v) / 2)))
         beta2_rho = sp.factor(sp.together(beta2.subs(a_, A)))
         XK = _vector_field_exprs(H + lam * F)
-        crit = all(sp.expand(sp.numer(sp.together(
-            _mod_circle(sp.together(X.subs(pt).subs(lam, lam_v))).subs(a_, A)))) == 0 for X in XK)
-        out[name] = {"point": pt, "a": A, "lam": lam_v, "beta2": beta2, "beta2_rho": beta2_rho,
-                         "lam_rho": sp.factor(sp.together(sp.sympify(lam_v).subs(a_, A))),
-                         "critical": crit}
+        crit = all(
+            sp.expand(
+                sp.numer(
+                    sp.together(_mod_circle(sp.together(X.subs(pt).subs(lam, lam_v))).subs(a_, A))
+                )
+            )
+            == 0
+            for X in XK
+        )
+        out[name] = {
+            "point": pt,
+            "a": A,
+            "lam": lam_v,
+            "beta2": beta2,
+            "beta2_rho": beta2_rho,
+            "lam_rho": sp.factor(sp.together(sp.sympify(lam_v).subs(a_, A))),
+            "critical": crit,
+        }
     return out
 
 

@@ -30,6 +30,7 @@ def _iv_physical_float(t: float, c: float) -> bool:
 
     def q(a):
         return a * a + t * t * a - (1 + c * t)
+
     if q(-1) * q(1) <= 0:
         return True
     vert = -t * t / 2
@@ -41,22 +42,48 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
     hmax = hmax if hmax is not None else c * c + TOP_H
     out = []
     # I: k² = 0, h ≥ c² (Delone)
-    out.append({"cls": "I", "latex": r"$k^2=0$", "stable": True, "k2": [0.0, 0.0], "h": [c * c, hmax]})
+    out.append(
+        {"cls": "I", "latex": r"$k^2=0$", "stable": True, "k2": [0.0, 0.0], "h": [c * c, hmax]}
+    )
     # II: h = c² − k, 0 ≤ k ≤ c²/2 + 1
     ks = [i * (c * c / 2 + 1) / n for i in range(n + 1)]
-    out.append({"cls": "II", "latex": r"$h=c^2-k$", "stable": True, "k2": [k * k for k in ks],
-                    "h": [c * c - k for k in ks]})
+    out.append(
+        {
+            "cls": "II",
+            "latex": r"$h=c^2-k$",
+            "stable": True,
+            "k2": [k * k for k in ks],
+            "h": [c * c - k for k in ks],
+        }
+    )
     # III: h = c² + k, 0 ≤ k ≤ 1/(2c²) (c ≠ 0), unbounded for c = 0
     kmax = 1 / (2 * c * c) if c != 0 else hmax
     kmax = min(kmax, hmax - c * c)
     ks = [i * kmax / n for i in range(n + 1)]
-    out.append({"cls": "III", "latex": r"$h=c^2+k$", "stable": False, "k2": [k * k for k in ks],
-                    "h": [c * c + k for k in ks]})
+    out.append(
+        {
+            "cls": "III",
+            "latex": r"$h=c^2+k$",
+            "stable": False,
+            "k2": [k * k for k in ks],
+            "h": [c * c + k for k in ks],
+        }
+    )
     if c == 0:
-        out.append({"cls": "IV", "latex": r"$k^2=1$", "stable": None, "k2": [1.0, 1.0], "h": [-1.0, hmax]})
+        out.append(
+            {"cls": "IV", "latex": r"$k^2=1$", "stable": None, "k2": [1.0, 1.0], "h": [-1.0, hmax]}
+        )
         hs = [i * hmax / n for i in range(n + 1)]
-        out.append({"cls": "IV", "latex": r"$h^2=k^2-1$", "stable": True,
-                    "k2": [1 + x * x for x in hs], "h": hs, "t": [1.0] * len(hs)})
+        out.append(
+            {
+                "cls": "IV",
+                "latex": r"$h^2=k^2-1$",
+                "stable": True,
+                "k2": [1 + x * x for x in hs],
+                "h": hs,
+                "t": [1.0] * len(hs),
+            }
+        )
         return out
     # IV: g2p4f*, split where β² changes sign or the point is not physical
     ts = [-8 + 16 * i / (20 * n) for i in range(20 * n + 1)]
@@ -75,20 +102,39 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
         else:
             if seg is not None and len(seg["h"]) > 1:
                 out.append(seg)
-            seg = ({"cls": "IV", "latex": r"$k^2=1+tc+\frac{t^4}{4},\ h=\frac{t^2}{2}-\frac{c}{t}$",
-                        "stable": st, "k2": [kv], "h": [hv], "t": [tv]} if ok else None)
+            seg = (
+                {
+                    "cls": "IV",
+                    "latex": r"$k^2=1+tc+\frac{t^4}{4},\ h=\frac{t^2}{2}-\frac{c}{t}$",
+                    "stable": st,
+                    "k2": [kv],
+                    "h": [hv],
+                    "t": [tv],
+                }
+                if ok
+                else None
+            )
     if seg is not None and len(seg["h"]) > 1:
         out.append(seg)
     return out
 
 
 def chaplygin_curves(hmax: float = 4.0, n: int = 600) -> list[dict]:
-    out = [{"cls": "I", "latex": r"$f=0,\ h>-1$", "stable": None, "f": [0.0, 0.0], "h": [-1.0, hmax]}]
+    out = [
+        {"cls": "I", "latex": r"$f=0,\ h>-1$", "stable": None, "f": [0.0, 0.0], "h": [-1.0, hmax]}
+    ]
     for cls, sh, st in (("II", 1.0, False), ("III", -1.0, True)):
         tm = math.sqrt(max(hmax - sh, 0) * 2 / 3)
         ts = [-tm + 2 * tm * i / n for i in range(n + 1)]
-        out.append({"cls": cls, "latex": r"$h=\frac{3}{2}t^2" + ("+" if sh > 0 else "-") + r"1,\ f=t^3$", "stable": st,
-                        "f": [x**3 for x in ts], "h": [1.5 * x * x + sh for x in ts]})
+        out.append(
+            {
+                "cls": cls,
+                "latex": r"$h=\frac{3}{2}t^2" + ("+" if sh > 0 else "-") + r"1,\ f=t^3$",
+                "stable": st,
+                "f": [x**3 for x in ts],
+                "h": [1.5 * x * x + sh for x in ts],
+            }
+        )
     return out
 
 
@@ -98,6 +144,7 @@ def _style(stable):
 
 def draw_kovalevskaya(c: float, path: str) -> None:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -108,12 +155,20 @@ def draw_kovalevskaya(c: float, path: str) -> None:
     hmin = min(min(cv["h"]) for cv in curves)
     ax.axvspan(-0.05 * kmax - 0.1, 0, color="0.85", zorder=0)  # k² = F3 ≥ 0
     # below the lower envelope (class II, then IV's t > c branch): no motion
-    low = sorted(((k, hh) for cv in curves if cv["cls"] in ("II",) for k, hh in zip(cv["k2"], cv["h"])))
-    iv_low = sorted((k, hh) for cv in curves if cv["cls"] == "IV" and cv.get("t") and cv["t"][0] > 0
-                    for k, hh in zip(cv["k2"], cv["h"]))
+    low = sorted(
+        ((k, hh) for cv in curves if cv["cls"] in ("II",) for k, hh in zip(cv["k2"], cv["h"]))
+    )
+    iv_low = sorted(
+        (k, hh)
+        for cv in curves
+        if cv["cls"] == "IV" and cv.get("t") and cv["t"][0] > 0
+        for k, hh in zip(cv["k2"], cv["h"])
+    )
     env = low + [p for p in iv_low if p[0] > (low[-1][0] if low else 0)]
     if env:
-        ax.fill_between([p[0] for p in env], [hmin - 1] * len(env), [p[1] for p in env], color="0.85", zorder=0)
+        ax.fill_between(
+            [p[0] for p in env], [hmin - 1] * len(env), [p[1] for p in env], color="0.85", zorder=0
+        )
     colors = {"I": "C0", "II": "C1", "III": "C2", "IV": "C3"}
     seen = set()
     for cv in curves:
@@ -139,18 +194,26 @@ def draw_kovalevskaya(c: float, path: str) -> None:
 
 def draw_chaplygin(path: str) -> None:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     curves = chaplygin_curves()
     fig, ax = plt.subplots(figsize=(6, 5))
     fs = [i / 200 * 8 - 4 for i in range(201)]
-    ax.fill_between(fs, [-3] * len(fs), [1.5 * abs(x) ** (2 / 3) - 1 for x in fs], color="0.85", zorder=0)
+    ax.fill_between(
+        fs, [-3] * len(fs), [1.5 * abs(x) ** (2 / 3) - 1 for x in fs], color="0.85", zorder=0
+    )
     colors = {"I": "C0", "II": "C1", "III": "C2"}
     for cv in curves:
         kind = {True: "stable", False: "unstable", None: "type not decided"}[cv["stable"]]
-        ax.plot(cv["f"], cv["h"], _style(cv["stable"]), color=colors[cv["cls"]],
-                label=f"{cv['cls']}: {cv['latex']} ({kind})")
+        ax.plot(
+            cv["f"],
+            cv["h"],
+            _style(cv["stable"]),
+            color=colors[cv["cls"]],
+            label=f"{cv['cls']}: {cv['latex']} ({kind})",
+        )
         i = len(cv["h"]) // 3
         ax.annotate(cv["cls"], (cv["f"][i], cv["h"][i]), color=colors[cv["cls"]])
     ax.set_xlim(-4, 4)
@@ -183,6 +246,7 @@ def cmd_diagram(args) -> int:
     os.replace(tmp, out)
     print(f"wrote {out}")
     from . import bifurcation as B
+
     loc = B.kovalevskaya_route1() if args.top == "kovalevskaya" else B.chaplygin_route1()
     for name, tex in B.branch_latex(loc).items():
         print(f"  {name}: ${tex}$")

@@ -37,11 +37,14 @@ def test_routes_agree_kovalevskaya():
     assert B.kovalevskaya_route2()["unmatched"] == []
     for sl in B.kovalevskaya_route2()["slices"].values():
         assert sl["rows_vanish"]
-    assert all(cp.on_component and cp.image_dim == 2 for cp in B.kovalevskaya_route2()["components"])
+    assert all(
+        cp.on_component and cp.image_dim == 2 for cp in B.kovalevskaya_route2()["components"]
+    )
 
 
 def test_route1_printed_P_disagrees():
     from symtop.separation import KOVALEVSKAYA_P_PRINTED
+
     r1 = B.kovalevskaya_route1(KOVALEVSKAYA_P_PRINTED)
     r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
     assert not B.agreement(r1.polys(), r2)["agree"]
@@ -49,6 +52,7 @@ def test_route1_printed_P_disagrees():
 
 def test_perturbed_P_changes_diagram():
     from symtop.separation import kovalevskaya_P
+
     P = sp.expand(kovalevskaya_P(h, c, k2))
     Pp = sp.expand(P + s**2 * k2 / 8)  # one coefficient changed
     r1 = B.kovalevskaya_route1(Pp)
@@ -69,8 +73,10 @@ def test_special_values_exact():
     disc = sp.factor(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
     assert sp.Poly(disc, c).rem(sp.Poly(27 * c**4 - 64, c)).is_zero
     assert not sp.Poly(disc, c).rem(sp.Poly(64 * c**4 - 27, c)).is_zero
-    assert sp.factor(iv.subs({h: c**2, k2: 0})) in (sp.factor(-(c**2 - 2) * (c**2 + 2)),
-                                                    sp.factor((c**2 - 2) * (c**2 + 2)))
+    assert sp.factor(iv.subs({h: c**2, k2: 0})) in (
+        sp.factor(-(c**2 - 2) * (c**2 + 2)),
+        sp.factor((c**2 - 2) * (c**2 + 2)),
+    )
 
 
 def test_interval_counts():
@@ -109,6 +115,7 @@ def test_diagram_bad_input_writes_nothing(tmp_path):
 
 def test_sampled_points_on_exact_branches():
     from symtop.bifurcation_cli import chaplygin_curves, kovalevskaya_curves
+
     r1 = B.kovalevskaya_route1()
     cv = 1.15
     polys = {n: sp.lambdify((h, c, k2), q.as_expr()) for n, q in r1.branches.items()}
@@ -137,7 +144,9 @@ def test_completeness_witness():
 
 def test_branch_latex():
     tex = B.branch_latex(B.kovalevskaya_route1())
-    assert tex["I"] == "k^{2} = 0" and "k^{2}" in tex["II+III"] and set(tex) == {"I", "II+III", "IV"}
+    assert (
+        tex["I"] == "k^{2} = 0" and "k^{2}" in tex["II+III"] and set(tex) == {"I", "II+III", "IV"}
+    )
     assert set(B.branch_latex(B.chaplygin_route1())) == {"I", "II", "III"}
 
 

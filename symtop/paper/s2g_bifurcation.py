@@ -51,6 +51,7 @@ def _route2_polys():
 
 # --- routes agree ---------------------------------------------------------------------------------
 
+
 def decide_routes(fm: Formula) -> Check:
     """Route 1 on the given P(s) versus route 2 (rank drop): the same irreducible factors."""
     L1 = B.kovalevskaya_route1(fm["P"])
@@ -64,15 +65,20 @@ def decide_routes(fm: Formula) -> Check:
     prod2 = R.one
     for q in r2:
         prod2 *= R.from_expr(q.as_expr())
-    summary = ("Route 1 factors " + "; ".join(f"{n}: {q.as_expr()}" for n, q in L1.branches.items())
-               + (f"; unnamed: {[str(q.as_expr()) for q in L1.extra]}" if L1.extra else "")
-               + ". Route 2 (rank drop on S, S'') image factors: "
-               + "; ".join(str(q.as_expr()) for q in r2)
-               + f". Only route 1: {[str(q.as_expr()) for q in ag['only_route1']]}; only route 2: "
-               f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
-               "differ by the polynomial shown (0: identical loci).")
-    return Check(ag["agree"] and set(L1.branches) == {"I", "II+III", "IV"},
-                 cert.identity(prod1 - prod2, summary))
+    summary = (
+        "Route 1 factors "
+        + "; ".join(f"{n}: {q.as_expr()}" for n, q in L1.branches.items())
+        + (f"; unnamed: {[str(q.as_expr()) for q in L1.extra]}" if L1.extra else "")
+        + ". Route 2 (rank drop on S, S'') image factors: "
+        + "; ".join(str(q.as_expr()) for q in r2)
+        + f". Only route 1: {[str(q.as_expr()) for q in ag['only_route1']]}; only route 2: "
+        f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
+        "differ by the polynomial shown (0: identical loci)."
+    )
+    return Check(
+        ag["agree"] and set(L1.branches) == {"I", "II+III", "IV"},
+        cert.identity(prod1 - prod2, summary),
+    )
 
 
 def _perturb_P(fm: Formula) -> Formula:
@@ -83,10 +89,12 @@ def _perturb_P(fm: Formula) -> Formula:
 
 def _P_proven():
     from ..separation import KOVALEVSKAYA_P_PRINTED, kovalevskaya_P
+
     return KOVALEVSKAYA_P_PRINTED, kovalevskaya_P(h, c, k2)
 
 
 # --- g2p4f8 and class II ranges -------------------------------------------------------------------
+
 
 def _fam_h(name):
     comp = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith(name)]
@@ -95,6 +103,7 @@ def _fam_h(name):
 
 def _h_on(comp):
     from ..tops import kovalevskaya
+
     H = kovalevskaya(1).H.as_expr()
     return B._mod_circle(H.subs(comp.parametrisation))
 
@@ -118,13 +127,18 @@ def decide_f8(fm: Formula) -> Check:
     # attained: some a0 in [−1, 1] for every c ≠ 0 ⇐ the product of (1 − a0²) over the families ≤ 0
     Cp = sp.Symbol("Cp", positive=True)
     if len(roots) == 2:
-        prod = sp.factor(sp.together(((1 - roots[0] ** 2) * (1 - roots[1] ** 2)).subs(c, sp.sqrt(Cp))))
+        prod = sp.factor(
+            sp.together(((1 - roots[0] ** 2) * (1 - roots[1] ** 2)).subs(c, sp.sqrt(Cp)))
+        )
         attained = bool(prod.is_nonpositive)
     else:
         prod, attained = None, False
     lines.append(f"double roots a0 = {roots}; (1 − a0²)·(1 − a0'²) = {prod} ≤ 0: one a0 ∈ [−1, 1]")
     ok = ok and attained
-    return Check(bool(ok), _poly_cert(0 if ok else 1, "; ".join(lines) + f"; branch is a route-2 factor: {par_ok}"))
+    return Check(
+        bool(ok),
+        _poly_cert(0 if ok else 1, "; ".join(lines) + f"; branch is a route-2 factor: {par_ok}"),
+    )
 
 
 def decide_class2(fm: Formula) -> Check:
@@ -148,6 +162,7 @@ def decide_class2(fm: Formula) -> Check:
 
 # --- g2p4f* and its c = 0 forms ---------------------------------------------------------------------
 
+
 def decide_f_star(fm: Formula) -> Check:
     """The curve lies on the route-2 class-IV factor and is the image of the S'' family M2 = 0
     with γ1 = c/t (identities)."""
@@ -155,17 +170,27 @@ def decide_f_star(fm: Formula) -> Check:
     if not iv:
         return Check(False, _poly_cert(1, "no class IV factor in route 2"))
     res = sp.numer(sp.together(iv[0].as_expr().subs({h: fm["h"], k2: fm["k2"]}, simultaneous=True)))
-    comp = next(cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("IV: M2 = 0"))
+    comp = next(
+        cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("IV: M2 = 0")
+    )
     from ..tops import kovalevskaya
+
     top = kovalevskaya(1)
-    vals = [B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t) for V in
-            (top.H.as_expr(), top.integrals["F3"].as_expr())]
+    vals = [
+        B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
+        for V in (top.H.as_expr(), top.integrals["F3"].as_expr())
+    ]
     d1 = sp.expand(sp.numer(sp.together(vals[0] - fm["h"])))
     d2 = sp.expand(sp.numer(sp.together(vals[1] - fm["k2"])))
     res = sp.expand(res)
-    return Check(res == 0 and d1 == 0 and d2 == 0,
-                 _poly_cert(sp.expand(res) + d1 + d2, "IV(h(t), c, k²(t)) numerator, and H, F3 on the "
-                            "family M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t minus the printed h, k²."))
+    return Check(
+        res == 0 and d1 == 0 and d2 == 0,
+        _poly_cert(
+            sp.expand(res) + d1 + d2,
+            "IV(h(t), c, k²(t)) numerator, and H, F3 on the "
+            "family M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t minus the printed h, k².",
+        ),
+    )
 
 
 def decide_c0_forms(fm: Formula) -> Check:
@@ -173,8 +198,14 @@ def decide_c0_forms(fm: Formula) -> Check:
     iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
     comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
     ok = all(B._prim(fm[kk], (h, k2)) in comps for kk in fm)
-    return Check(ok, _poly_cert(0 if ok else 1, f"IV(h, 0, k²) has the components {[str(q.as_expr()) for q in comps]}; "
-                                f"printed: {[str(fm[kk]) for kk in fm]}"))
+    return Check(
+        ok,
+        _poly_cert(
+            0 if ok else 1,
+            f"IV(h, 0, k²) has the components {[str(q.as_expr()) for q in comps]}; "
+            f"printed: {[str(fm[kk]) for kk in fm]}",
+        ),
+    )
 
 
 def decide_meet(fm: Formula) -> Check:
@@ -183,10 +214,14 @@ def decide_meet(fm: Formula) -> Check:
     comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
     sols = sp.solve([q.as_expr() for q in comps], [h, k2], dict=True)
     ok = sols == [{h: fm["h"], k2: fm["k2"]}]
-    return Check(ok, _poly_cert(0 if ok else 1, f"common points of {[str(q.as_expr()) for q in comps]}: {sols}"))
+    return Check(
+        ok,
+        _poly_cert(0 if ok else 1, f"common points of {[str(q.as_expr()) for q in comps]}: {sols}"),
+    )
 
 
 # --- special values of c ---------------------------------------------------------------------------
+
 
 def decide_delone_contact(fm: Formula) -> Check:
     """c⁴ = the printed value is a root of the factor of disc_h IV(h, c, 0) (tangency of the
@@ -195,8 +230,12 @@ def decide_delone_contact(fm: Formula) -> Check:
     disc = sp.discriminant(sp.expand(iv.subs(k2, 0)), h)
     facs = B.irreducible_factors(disc, (c,))
     val = [q for q in facs if q.degree() > 1 and q.eval({c: fm["c4"] ** sp.Rational(1, 4)}) == 0]
-    return Check(bool(val), _poly_cert(0 if val else 1, f"disc_h IV(h, c, 0) = {sp.factor(disc)}; "
-                                       f"printed c⁴ = {fm['c4']}"))
+    return Check(
+        bool(val),
+        _poly_cert(
+            0 if val else 1, f"disc_h IV(h, c, 0) = {sp.factor(disc)}; printed c⁴ = {fm['c4']}"
+        ),
+    )
 
 
 def decide_merge(fm: Formula) -> Check:
@@ -206,11 +245,19 @@ def decide_merge(fm: Formula) -> Check:
     iv = B.iv_implicit().as_expr()
     at_vertex = sp.factor(iv.subs({h: c**2, k2: 0}))
     cc = sp.Symbol("C")  # C = c²
-    roots = [rt for rt in sp.Poly(sp.expand(iv.subs({h: c**2, k2: 0})).subs(c**2, cc), cc).ground_roots()
-             if rt.is_positive]
+    roots = [
+        rt
+        for rt in sp.Poly(sp.expand(iv.subs({h: c**2, k2: 0})).subs(c**2, cc), cc).ground_roots()
+        if rt.is_positive
+    ]
     ok = all(x == 0 for x in r) and roots == [fm["c2"]]
-    return Check(ok, _poly_cert(sum(abs(x) for x in r) if not ok else 0,
-                                f"branches at the point: {r}; IV at the vertex h = c², k² = 0: {at_vertex}"))
+    return Check(
+        ok,
+        _poly_cert(
+            sum(abs(x) for x in r) if not ok else 0,
+            f"branches at the point: {r}; IV at the vertex h = c², k² = 0: {at_vertex}",
+        ),
+    )
 
 
 def decide_II_IV(fm: Formula) -> Check:
@@ -227,18 +274,24 @@ def decide_II_IV(fm: Formula) -> Check:
             roots.append(sp.solve(q.as_expr(), k)[0])
     crossing = [r for r in roots if sp.expand(r.subs(c**2, fm["c2"])) == 0]
     ok = bool(len(crossing) == 1 and sp.Poly(crossing[0], c).LC() > 0)
-    return Check(ok, _poly_cert(0 if ok else 1, f"IV on the parabola: {on}; linear roots k = {roots}"))
+    return Check(
+        ok, _poly_cert(0 if ok else 1, f"IV on the parabola: {on}; linear roots k = {roots}")
+    )
 
 
 # --- energy intervals ------------------------------------------------------------------------------
 
+
 def decide_intervals(fm: Formula) -> Check:
     n, pts = B.count_intervals(fm["c"])
     ok = n == fm["n"]
-    return Check(ok, _poly_cert(0 if ok else 1, f"special energies for c = {fm['c']}: {pts}; {n} intervals"))
+    return Check(
+        ok, _poly_cert(0 if ok else 1, f"special energies for c = {fm['c']}: {pts}; {n} intervals")
+    )
 
 
 # --- stability -------------------------------------------------------------------------------------
+
 
 def decide_stability(fm: Formula) -> Check:
     """β² = tr(J²)/2 on the route-2 families, expressed through k1 (S) / h − c² (S''):
@@ -256,8 +309,14 @@ def decide_stability(fm: Formula) -> Check:
     sign_II, sign_III = fm["II"], fm["III"]  # printed: "stable" = -1 (β² < 0), "unstable" = +1
     crit = fam["II+III (S)"]["critical"] and fam["II+III (S'')"]["critical"]  # X_K = 0 there
     ok = crit and ok1 and ok2 and sign_II == -1 and sign_III == 1
-    return Check(ok, _poly_cert(0 if ok else 1, f"β²·k1 = {e1} on S; β²·(h − c²) = {e2} on S''; "
-                                "II: k1 > 0, h < c² → β² < 0 (elliptic); III: β² > 0 (hyperbolic)."))
+    return Check(
+        ok,
+        _poly_cert(
+            0 if ok else 1,
+            f"β²·k1 = {e1} on S; β²·(h − c²) = {e2} on S''; "
+            "II: k1 > 0, h < c² → β² < 0 (elliptic); III: β² > 0 (hyperbolic).",
+        ),
+    )
 
 
 def iv_beta2() -> sp.Expr:
@@ -279,21 +338,33 @@ def decide_stability_iv(fm: Formula) -> Check:
     C, w = sp.Symbol("C", positive=True), sp.Symbol("w", positive=True)
     tpos = sp.factor(b2.subs({c: C}).subs(t, C * (1 + w))).is_negative  # t > c
     # the real roots of the increasing factors 1 + Ct and C + t³ (each has exactly one)
-    ends = {-1 / C, -C ** sp.Rational(1, 3)}
-    roots_ok = all(sp.expand(fa.subs(t, e)) == 0
-                   for fa, e in zip((1 + C * t, C + t**3), (-1 / C, -C ** sp.Rational(1, 3))))
-    arc = sp.FiniteSet(*[e.subs(c, C) for e in fm["arc_ends"]]) if fm["arc_ends"] != sp.S.EmptySet \
+    ends = {-1 / C, -(C ** sp.Rational(1, 3))}
+    roots_ok = all(
+        sp.expand(fa.subs(t, e)) == 0
+        for fa, e in zip((1 + C * t, C + t**3), (-1 / C, -(C ** sp.Rational(1, 3))))
+    )
+    arc = (
+        sp.FiniteSet(*[e.subs(c, C) for e in fm["arc_ends"]])
+        if fm["arc_ends"] != sp.S.EmptySet
         else sp.S.EmptySet
+    )
     ok_arc = arc == sp.FiniteSet(*ends) if ends else arc == sp.S.EmptySet
     ok = bool(crit and same and form and tpos and ok_arc and roots_ok)
-    return Check(ok, _poly_cert(0 if ok else 1, f"β² = {b2} on g2p4f* (same on S: {same}); t > c: β² < 0: "
-                                f"{tpos}; t < 0: β² < 0 exactly between {sorted(map(str, ends))} (printed arc "
-                                f"ends: {fm['arc_ends']})."))
+    return Check(
+        ok,
+        _poly_cert(
+            0 if ok else 1,
+            f"β² = {b2} on g2p4f* (same on S: {same}); t > c: β² < 0: "
+            f"{tpos}; t < 0: β² < 0 exactly between {sorted(map(str, ends))} (printed arc "
+            f"ends: {fm['arc_ends']}).",
+        ),
+    )
 
 
 def decide_stability_I(fm: Formula) -> Check:
     """Class I (k1 = k2 = 0): K = F3, tr(J²) reduces on γ1 = −(M1² − M2²)/2, γ2 = −M1M2 to −8{k1,k2}²."""
     from ..tops import kovalevskaya
+
     top = kovalevskaya(1)
     F3 = top.integrals["F3"].as_expr()
     T = B.trace_J2(F3)
@@ -302,114 +373,237 @@ def decide_stability_I(fm: Formula) -> Check:
     kk = B.M1 * B.M2 + B.g2
     from ..algebra.rings import phase_ring, to_poly
     from ..brackets import LiePoisson
+
     R = phase_ring()
     br = LiePoisson(R, 0).bracket(to_poly(k1, R), to_poly(kk, R)).as_expr()
     d = sp.expand((T - fm["coef"] * br**2).subs(sub))
-    return Check(d == 0, _poly_cert(d, "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2)."))
+    return Check(
+        d == 0,
+        _poly_cert(d, "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2)."),
+    )
 
 
 def _claims():
     Pp, Pc = _P_proven()
     return [
-        Claim(id="diagram.routes", label="k1", section="2.2",
-              title="Appelrot classes: multiple roots of P(s) = rank drop of the momentum map",
-              printed_latex=r"\text{the Appelrot classes defined by the multiplicity of the roots of polynomial "
-                            r"$P(s)=0$ coincide with the set of special Liouville tori on which integrals "
-                            r"$H,F_1,F_2,F_3$ are dependent}",
-              printed=Formula(P=Pp), corrected=Formula(P=Pc), decide=decide_routes, perturb=_perturb_P,
-              statement="The irreducible factors of the multiple-root locus of P(s) in (h, c, k²) are k², "
-                        "(h − c²)² − k² and the class-IV polynomial, and they are exactly the images of the "
-                        "rank-drop components on the reversor slices S, S''.",
-              conventions=CONV, hypotheses=("route 2: critical points on S = {M2 = γ2 = 0} ∪ S'' = {M3 = γ3 = 0}",),
-              method="factorisation over Q + resultant elimination; identity of the factor sets",
-              expected="misprint",
-              correction_note=r"use the proven P(s) of g2p4f2: k^2/16 \to k^2/4 (twice); with the printed P "
-                              r"the discriminant locus is not the diagram"),
-        Claim(id="diagram.g2p4f8", label="g2p4f8", section="2.2", title="Class III: the range of the upper branch",
-              printed_latex=r"(h-c^2)^2=k^2, \q c^2\le h\le c^2 +\frac {1} {2c^2}",
-              printed=Formula(branch=(h - c**2) ** 2 - k2, upper=c**2 + 1 / (2 * c**2)), decide=decide_f8,
-              perturb=lambda fm: fm.replace(upper=c**2 + 1 / c**2),
-              statement="On the class II+III critical families of route 2, h ≤ c² + 1/(2c²) with equality "
-                        "attained (on S for c² ≥ 1, on S'' for c² ≤ 1).", conventions=CONV,
-              hypotheses=("c ≠ 0", "critical points on the slices S, S''"),
-              method="perfect square in γ1 (discriminant zero)"),
-        Claim(id="diagram.classII", label=None, section="2.2", title="Class II: lower branch, ½c² − 1 ≤ h ≤ c²",
-              printed_latex=r"\text{lower branch of parabola }{(h-c^2)^2=k^2}\text{, } \frac 12 c^2-1\le h\le c^2",
-              printed=Formula(lower=c**2 / 2 - 1, upper=c**2), decide=decide_class2,
-              perturb=lambda fm: fm.replace(lower=c**2 / 2 - 2),
-              statement="On both II+III families h − (c²/2 − 1) = (1 − γ1)·g with g > 0, the minimum at γ1 = 1.",
-              conventions=CONV, hypotheses=("c ≠ 0",), method="exact factorisation"),
-        Claim(id="diagram.g2p4f*", label="g2p4f*", section="2.2", title="Class IV: parametric equations",
-              printed_latex=r"k^2=1+tc +\frac {t^4} {4}, \qq h =\frac {t^2} {2} -\frac ct",
-              printed=Formula(k2=1 + t * c + t**4 / 4, h=t**2 / 2 - c / t), decide=decide_f_star,
-              statement="The curve lies on the route-2 class-IV surface and is the image of the critical "
-                        "family M2 = M3 = γ3 = 0, M1 = t.", conventions=CONV, method="identity"),
-        Claim(id="diagram.g2p4f*.c0", label="g2p4f*", section="2.2", title="Class IV for c = 0",
-              printed_latex=r"1. & k^2=x^2, & h < 0, & h^2=k^2+x^2 &\t {(branch IVa)};\\ 2. & k^2=x^2, & h > 0",
-              printed=Formula(IVa=k2 - 1, IVa2=h**2 - k2 - 1, IVb=k2 - 1),
-              corrected=Formula(IVa=k2 - 1, IVa2=h**2 - k2 + 1, IVb=k2 - 1), decide=decide_c0_forms,
-              perturb=lambda fm: fm.replace(IVa=k2 - 2),
-              statement="IV(h, 0, k²) = −4(k² − 1)(h² − k² + 1)²: the c → 0 limit is the line k² = 1 and the "
-                        "curve h² = k² − 1 (h ≥ 0), as the paper's own text says.", conventions=CONV,
-              expected="misprint", correction_note=r"h^2=k^2+x^2 \to h^2=k^2-x^2"),
-        Claim(id="diagram.meet", label=None, section="2.2", title="c = 0: class IV branches meet at k² = 1, h = 0",
-              printed_latex=r"{k^2=x^2=1}, h=0", printed=Formula(h=0, k2=1), decide=decide_meet,
-              perturb=lambda fm: fm.replace(h=1), conventions=CONV, method="exact solve"),
-        Claim(id="diagram.delone", label=None, section="2.2",
-              title="c = (3/4)^{3/4}: branch IV runs into the Delone line",
-              printed_latex=r"c=\Bigl(\frac{3}{4}\Bigr)^{3/4}", printed=Formula(c4=sp.Rational(27, 64)),
-              corrected=Formula(c4=sp.Rational(64, 27)), decide=decide_delone_contact,
-              perturb=lambda fm: fm.replace(c4=fm["c4"] * 2), conventions=CONV,
-              statement="The class-IV curve touches k² = 0 (at its cusp t = −c^{1/3}) iff 27c⁴ = 64.",
-              expected="misprint", correction_note=r"(3/4)^{3/4} \to (4/3)^{3/4}"),
-        Claim(id="diagram.merge", label=None, section="2.2", title="c² = 2: all classes merge at h = 2, k² = 0",
-              printed_latex=r"For $c^2=2$, the branches of all four Appelrot classes merge in point $h=2$, $k^2=0$",
-              printed=Formula(c2=2, h=2, k2=0), decide=decide_merge, perturb=lambda fm: fm.replace(h=3),
-              conventions=CONV, method="identity; IV(c², c, 0) = −(c² − 2)(c² + 2)"),
-        Claim(id="diagram.sqrt2", label=None, section="2.2", title="c > √2: classes II and IV intersect",
-              printed_latex=r"Starting from $c>\sqrt 2$, the branches of classes~II and~IV begin to intersect",
-              printed=Formula(c2=2), decide=decide_II_IV, perturb=lambda fm: fm.replace(c2=3),
-              conventions=CONV, method="factorisation of IV on the parabola"),
-        Claim(id="diagram.family", label=None, section="2.3",
-              title="upper end (4/3)^{3/4} of the most complicated family",
-              printed_latex=r"1<c<\Bigl(\frac 43\Bigr)^{3/4}", printed=Formula(c4=sp.Rational(64, 27)),
-              decide=decide_delone_contact, perturb=lambda fm: fm.replace(c4=fm["c4"] * 2),
-              conventions=CONV, statement="At 27c⁴ = 64 the class-IV cusp reaches k² = 0 (the diagram changes type)."),
-        Claim(id="diagram.c0", label=None, section="2.3", title="c = 0: three energy intervals",
-              printed_latex=r"three intervals for the constant of energy $h$: $(-1,0)$, $(0,1)$, $(1,\infty)$",
-              printed=Formula(c=0, n=3), decide=decide_intervals, perturb=lambda fm: fm.replace(n=4),
-              conventions=CONV, hypotheses=("special energies: endpoints, crossings, cusps, tangencies",)),
-        Claim(id="diagram.c115", label=None, section="2.3", title="c = 1.15: five energy intervals",
-              printed_latex=r"there are five energy intervals with corresponding types of phase portrait",
-              printed=Formula(c=sp.Rational(23, 20), n=5), decide=decide_intervals,
-              perturb=lambda fm: fm.replace(n=4), conventions=CONV,
-              hypotheses=("special energies: endpoints, crossings, cusp, tangency, contacts with k² = 0",)),
-        Claim(id="diagram.stab23", label=None, section="2.2", title="Class II stable, class III unstable",
-              printed_latex=r"\text{For $c=0$, the stable periodic trajectories belong to this class} ; "
-                            r"\text{class~III corresponds to the unstable periodic solutions}",
-              printed=Formula(II=-1, III=1), decide=decide_stability, perturb=lambda fm: fm.replace(III=-1),
-              conventions=CONV + ("β² = tr(J²)/2, J = DX_K, K = H + F3/(2k1)",),
-              statement="β²·k1 = −2(c²γ1 + 1)² (S), β²·(h − c²) = 2(γ1 + c²)² (S''): elliptic below the "
-                        "vertex, hyperbolic above.", method="linearisation, exact"),
-        Claim(id="diagram.stab4", label=None, section="2.2", title="Class IV: one stable and one unstable branch",
-              printed_latex=r"This class consists of two branches, one of which corresponds to stable periodic "
-                            r"motions, and another --- to unstable motions and to separatrices",
-              printed=Formula(arc_ends=sp.S.EmptySet),
-              corrected=Formula(arc_ends=sp.FiniteSet(-1 / c, -c ** sp.Rational(1, 3))),
-              decide=decide_stability_iv,
-              perturb=lambda fm: fm.replace(arc_ends=sp.FiniteSet(-2 / c, -c ** sp.Rational(1, 3))),
-              conventions=CONV + ("c > 0 (c < 0 is the mirror t → −t)",),
-              statement="β² = −4(1 + ct)(c + t³)/t⁵ on g2p4f*: the branch t > c is elliptic (stable); the "
-                        "branch t < 0 is hyperbolic except on the arc between the cusp t = −c^{1/3} and the "
-                        "tangency with class III at t = −1/c, where it is elliptic.",
-              expected="misprint",
-              correction_note=r"the $t<0$ branch is unstable except the arc $t\in(-c^{1/3},-1/c)$ (or "
-                              r"$(-1/c,-c^{1/3})$), which is stable", method="linearisation, exact"),
-        Claim(id="diagram.stab1", label=None, section="2.2", title="Class I (Delone): elliptic",
-              printed_latex=r"\text{Delone solution}: k^2=0", printed=Formula(coef=-8), decide=decide_stability_I,
-              perturb=lambda fm: fm.replace(coef=8), conventions=CONV,
-              statement="tr(J²) = −8{k1, k2}² ≤ 0 on k1 = k2 = 0 (K = F3): the Delone periodic solutions are "
-                        "elliptic (F3 ≥ 0 has its minimum there).", method="identity"),
+        Claim(
+            id="diagram.routes",
+            label="k1",
+            section="2.2",
+            title="Appelrot classes: multiple roots of P(s) = rank drop of the momentum map",
+            printed_latex=r"\text{the Appelrot classes defined by the multiplicity of the roots of polynomial "
+            r"$P(s)=0$ coincide with the set of special Liouville tori on which integrals "
+            r"$H,F_1,F_2,F_3$ are dependent}",
+            printed=Formula(P=Pp),
+            corrected=Formula(P=Pc),
+            decide=decide_routes,
+            perturb=_perturb_P,
+            statement="The irreducible factors of the multiple-root locus of P(s) in (h, c, k²) are k², "
+            "(h − c²)² − k² and the class-IV polynomial, and they are exactly the images of the "
+            "rank-drop components on the reversor slices S, S''.",
+            conventions=CONV,
+            hypotheses=("route 2: critical points on S = {M2 = γ2 = 0} ∪ S'' = {M3 = γ3 = 0}",),
+            method="factorisation over Q + resultant elimination; identity of the factor sets",
+            expected="misprint",
+            correction_note=r"use the proven P(s) of g2p4f2: k^2/16 \to k^2/4 (twice); with the printed P "
+            r"the discriminant locus is not the diagram",
+        ),
+        Claim(
+            id="diagram.g2p4f8",
+            label="g2p4f8",
+            section="2.2",
+            title="Class III: the range of the upper branch",
+            printed_latex=r"(h-c^2)^2=k^2, \q c^2\le h\le c^2 +\frac {1} {2c^2}",
+            printed=Formula(branch=(h - c**2) ** 2 - k2, upper=c**2 + 1 / (2 * c**2)),
+            decide=decide_f8,
+            perturb=lambda fm: fm.replace(upper=c**2 + 1 / c**2),
+            statement="On the class II+III critical families of route 2, h ≤ c² + 1/(2c²) with equality "
+            "attained (on S for c² ≥ 1, on S'' for c² ≤ 1).",
+            conventions=CONV,
+            hypotheses=("c ≠ 0", "critical points on the slices S, S''"),
+            method="perfect square in γ1 (discriminant zero)",
+        ),
+        Claim(
+            id="diagram.classII",
+            label=None,
+            section="2.2",
+            title="Class II: lower branch, ½c² − 1 ≤ h ≤ c²",
+            printed_latex=r"\text{lower branch of parabola }{(h-c^2)^2=k^2}\text{, } \frac 12 c^2-1\le h\le c^2",
+            printed=Formula(lower=c**2 / 2 - 1, upper=c**2),
+            decide=decide_class2,
+            perturb=lambda fm: fm.replace(lower=c**2 / 2 - 2),
+            statement="On both II+III families h − (c²/2 − 1) = (1 − γ1)·g with g > 0, the minimum at γ1 = 1.",
+            conventions=CONV,
+            hypotheses=("c ≠ 0",),
+            method="exact factorisation",
+        ),
+        Claim(
+            id="diagram.g2p4f*",
+            label="g2p4f*",
+            section="2.2",
+            title="Class IV: parametric equations",
+            printed_latex=r"k^2=1+tc +\frac {t^4} {4}, \qq h =\frac {t^2} {2} -\frac ct",
+            printed=Formula(k2=1 + t * c + t**4 / 4, h=t**2 / 2 - c / t),
+            decide=decide_f_star,
+            statement="The curve lies on the route-2 class-IV surface and is the image of the critical "
+            "family M2 = M3 = γ3 = 0, M1 = t.",
+            conventions=CONV,
+            method="identity",
+        ),
+        Claim(
+            id="diagram.g2p4f*.c0",
+            label="g2p4f*",
+            section="2.2",
+            title="Class IV for c = 0",
+            printed_latex=r"1. & k^2=x^2, & h < 0, & h^2=k^2+x^2 &\t {(branch IVa)};\\ 2. & k^2=x^2, & h > 0",
+            printed=Formula(IVa=k2 - 1, IVa2=h**2 - k2 - 1, IVb=k2 - 1),
+            corrected=Formula(IVa=k2 - 1, IVa2=h**2 - k2 + 1, IVb=k2 - 1),
+            decide=decide_c0_forms,
+            perturb=lambda fm: fm.replace(IVa=k2 - 2),
+            statement="IV(h, 0, k²) = −4(k² − 1)(h² − k² + 1)²: the c → 0 limit is the line k² = 1 and the "
+            "curve h² = k² − 1 (h ≥ 0), as the paper's own text says.",
+            conventions=CONV,
+            expected="misprint",
+            correction_note=r"h^2=k^2+x^2 \to h^2=k^2-x^2",
+        ),
+        Claim(
+            id="diagram.meet",
+            label=None,
+            section="2.2",
+            title="c = 0: class IV branches meet at k² = 1, h = 0",
+            printed_latex=r"{k^2=x^2=1}, h=0",
+            printed=Formula(h=0, k2=1),
+            decide=decide_meet,
+            perturb=lambda fm: fm.replace(h=1),
+            conventions=CONV,
+            method="exact solve",
+        ),
+        Claim(
+            id="diagram.delone",
+            label=None,
+            section="2.2",
+            title="c = (3/4)^{3/4}: branch IV runs into the Delone line",
+            printed_latex=r"c=\Bigl(\frac{3}{4}\Bigr)^{3/4}",
+            printed=Formula(c4=sp.Rational(27, 64)),
+            corrected=Formula(c4=sp.Rational(64, 27)),
+            decide=decide_delone_contact,
+            perturb=lambda fm: fm.replace(c4=fm["c4"] * 2),
+            conventions=CONV,
+            statement="The class-IV curve touches k² = 0 (at its cusp t = −c^{1/3}) iff 27c⁴ = 64.",
+            expected="misprint",
+            correction_note=r"(3/4)^{3/4} \to (4/3)^{3/4}",
+        ),
+        Claim(
+            id="diagram.merge",
+            label=None,
+            section="2.2",
+            title="c² = 2: all classes merge at h = 2, k² = 0",
+            printed_latex=r"For $c^2=2$, the branches of all four Appelrot classes merge in point $h=2$, $k^2=0$",
+            printed=Formula(c2=2, h=2, k2=0),
+            decide=decide_merge,
+            perturb=lambda fm: fm.replace(h=3),
+            conventions=CONV,
+            method="identity; IV(c², c, 0) = −(c² − 2)(c² + 2)",
+        ),
+        Claim(
+            id="diagram.sqrt2",
+            label=None,
+            section="2.2",
+            title="c > √2: classes II and IV intersect",
+            printed_latex=r"Starting from $c>\sqrt 2$, the branches of classes~II and~IV begin to intersect",
+            printed=Formula(c2=2),
+            decide=decide_II_IV,
+            perturb=lambda fm: fm.replace(c2=3),
+            conventions=CONV,
+            method="factorisation of IV on the parabola",
+        ),
+        Claim(
+            id="diagram.family",
+            label=None,
+            section="2.3",
+            title="upper end (4/3)^{3/4} of the most complicated family",
+            printed_latex=r"1<c<\Bigl(\frac 43\Bigr)^{3/4}",
+            printed=Formula(c4=sp.Rational(64, 27)),
+            decide=decide_delone_contact,
+            perturb=lambda fm: fm.replace(c4=fm["c4"] * 2),
+            conventions=CONV,
+            statement="At 27c⁴ = 64 the class-IV cusp reaches k² = 0 (the diagram changes type).",
+        ),
+        Claim(
+            id="diagram.c0",
+            label=None,
+            section="2.3",
+            title="c = 0: three energy intervals",
+            printed_latex=r"three intervals for the constant of energy $h$: $(-1,0)$, $(0,1)$, $(1,\infty)$",
+            printed=Formula(c=0, n=3),
+            decide=decide_intervals,
+            perturb=lambda fm: fm.replace(n=4),
+            conventions=CONV,
+            hypotheses=("special energies: endpoints, crossings, cusps, tangencies",),
+        ),
+        Claim(
+            id="diagram.c115",
+            label=None,
+            section="2.3",
+            title="c = 1.15: five energy intervals",
+            printed_latex=r"there are five energy intervals with corresponding types of phase portrait",
+            printed=Formula(c=sp.Rational(23, 20), n=5),
+            decide=decide_intervals,
+            perturb=lambda fm: fm.replace(n=4),
+            conventions=CONV,
+            hypotheses=(
+                "special energies: endpoints, crossings, cusp, tangency, contacts with k² = 0",
+            ),
+        ),
+        Claim(
+            id="diagram.stab23",
+            label=None,
+            section="2.2",
+            title="Class II stable, class III unstable",
+            printed_latex=r"\text{For $c=0$, the stable periodic trajectories belong to this class} ; "
+            r"\text{class~III corresponds to the unstable periodic solutions}",
+            printed=Formula(II=-1, III=1),
+            decide=decide_stability,
+            perturb=lambda fm: fm.replace(III=-1),
+            conventions=CONV + ("β² = tr(J²)/2, J = DX_K, K = H + F3/(2k1)",),
+            statement="β²·k1 = −2(c²γ1 + 1)² (S), β²·(h − c²) = 2(γ1 + c²)² (S''): elliptic below the "
+            "vertex, hyperbolic above.",
+            method="linearisation, exact",
+        ),
+        Claim(
+            id="diagram.stab4",
+            label=None,
+            section="2.2",
+            title="Class IV: one stable and one unstable branch",
+            printed_latex=r"This class consists of two branches, one of which corresponds to stable periodic "
+            r"motions, and another --- to unstable motions and to separatrices",
+            printed=Formula(arc_ends=sp.S.EmptySet),
+            corrected=Formula(arc_ends=sp.FiniteSet(-1 / c, -(c ** sp.Rational(1, 3)))),
+            decide=decide_stability_iv,
+            perturb=lambda fm: fm.replace(arc_ends=sp.FiniteSet(-2 / c, -(c ** sp.Rational(1, 3)))),
+            conventions=CONV + ("c > 0 (c < 0 is the mirror t → −t)",),
+            statement="β² = −4(1 + ct)(c + t³)/t⁵ on g2p4f*: the branch t > c is elliptic (stable); the "
+            "branch t < 0 is hyperbolic except on the arc between the cusp t = −c^{1/3} and the "
+            "tangency with class III at t = −1/c, where it is elliptic.",
+            expected="misprint",
+            correction_note=r"the $t<0$ branch is unstable except the arc $t\in(-c^{1/3},-1/c)$ (or "
+            r"$(-1/c,-c^{1/3})$), which is stable",
+            method="linearisation, exact",
+        ),
+        Claim(
+            id="diagram.stab1",
+            label=None,
+            section="2.2",
+            title="Class I (Delone): elliptic",
+            printed_latex=r"\text{Delone solution}: k^2=0",
+            printed=Formula(coef=-8),
+            decide=decide_stability_I,
+            perturb=lambda fm: fm.replace(coef=8),
+            conventions=CONV,
+            statement="tr(J²) = −8{k1, k2}² ≤ 0 on k1 = k2 = 0 (K = F3): the Delone periodic solutions are "
+            "elliptic (F3 ≥ 0 has its minimum there).",
+            method="identity",
+        ),
     ]
 
 
@@ -418,10 +612,12 @@ CLAIMS = _claims()
 
 # --- class I range and the t-gap of g2p4f* (added) --------------------------------------------------
 
+
 def decide_classI(fm: Formula) -> Check:
     """On k1 = k2 = 0 (solved: γ1 = −(M1² − M2²)/2, γ2 = −M1M2) and |γ| = 1:
     h − c² = (M1γ3 + M3(M1² + M2²)/2)² − H·(|γ|² − 1) (Lagrange's identity): h ≥ c²."""
     from ..tops import kovalevskaya
+
     top = kovalevskaya(1)
     M1, M2, M3, g1, g2, g3 = B.X6
     sub = {g1: -(M1**2 - M2**2) / 2, g2: -M1 * M2}
@@ -430,8 +626,14 @@ def decide_classI(fm: Formula) -> Check:
     F2 = (g1**2 + g2**2 + g3**2).subs(sub)
     sq = (M1 * g3 + M3 * (M1**2 + M2**2) / 2) ** 2
     d = sp.expand(H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1))
-    return Check(d == 0, _poly_cert(d, "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) on the "
-                                    "Delone set (k1 = k2 = 0 solved for γ1, γ2)."))
+    return Check(
+        d == 0,
+        _poly_cert(
+            d,
+            "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) on the "
+            "Delone set (k1 = k2 = 0 solved for γ1, γ2).",
+        ),
+    )
 
 
 def _gap_ok(gap, sign: int) -> tuple[bool, str]:
@@ -452,38 +654,62 @@ def _gap_ok(gap, sign: int) -> tuple[bool, str]:
     t2 = -cv * w / (1 + w)  # opposite side of 0, |t2| < |c|
     q2 = lambda x_: x_**2 + t2**2 * x_ - (1 + cv * t2)
     pos_side = all(sp.factor(q2(e)).is_positive for e in (-1, 1))
-    msg = (f"c {'>' if sign > 0 else '<'} 0: gap (0, c) or (c, 0) non-physical (q(±1) < 0: {neg}); "
-           f"printed gap {gap} vs {true_gap}: {same}; q(±1) > 0 on the other side: {pos_side}")
+    msg = (
+        f"c {'>' if sign > 0 else '<'} 0: gap (0, c) or (c, 0) non-physical (q(±1) < 0: {neg}); "
+        f"printed gap {gap} vs {true_gap}: {same}; q(±1) > 0 on the other side: {pos_side}"
+    )
     return bool(same and neg), msg
 
 
 def decide_t_ranges(fm: Formula) -> Check:
     ok1, m1 = _gap_ok(fm["gap_pos"], 1)
     ok2, m2 = _gap_ok(fm["gap_neg"], -1)
-    return Check(ok1 and ok2, _poly_cert(0 if ok1 and ok2 else 1,
-                                         m1 + "; " + m2 + ". Physical = a real state of the route-2 class-IV "
-                                         "families (S'': |t| ≥ |c|; S: a root of a² + t²a − (1 + ct) in [−1, 1])."))
+    return Check(
+        ok1 and ok2,
+        _poly_cert(
+            0 if ok1 and ok2 else 1,
+            m1 + "; " + m2 + ". Physical = a real state of the route-2 class-IV "
+            "families (S'': |t| ≥ |c|; S: a root of a² + t²a − (1 + ct) in [−1, 1]).",
+        ),
+    )
 
 
 CLAIMS += [
-    Claim(id="diagram.classI", label="g2p4f3", section="2.2", title="Class I (Delone): k² = 0, h ≥ c²",
-          printed_latex=r"k^2=0, $h>c^2$", printed=Formula(lower=c**2), decide=decide_classI,
-          perturb=lambda fm: fm.replace(lower=2 * c**2), conventions=CONV,
-          statement="On the Delone set h − c² is a square (modulo |γ|² = 1): h ≥ c², equality where "
-                    "M1γ3 + M3(M1² + M2²)/2 = 0 (the vertex); the printed strict '>' excludes only that.",
-          method="identity after solving k1 = k2 = 0 for γ1, γ2"),
-    Claim(id="diagram.g2p4f*.t", label="g2p4f*", section="2.2", title="Class IV: the t-ranges",
-          printed_latex=r"t\in (-\infty,\,0) \cup (c,\,+\infty), \t{for} c>0,\quad "
-                        r"t\in (-\infty,\,+\infty) \setminus \{0 \}, \t{for} c < 0",
-          printed=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.S.EmptySet),
-          corrected=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.Interval.open(c, 0)),
-          decide=decide_t_ranges, perturb=lambda fm: fm.replace(gap_pos=sp.Interval.open(0, 2 * c)),
-          conventions=CONV, hypotheses=("physical: realised on the route-2 class-IV families",
-                                        "only the gap next to t = 0 is decided here"),
-          statement="For c > 0 the parameter interval (0, c) is not realised; for c < 0 (the mirror image "
-                    "t → −t, c → −c) the interval (c, 0) is not realised, so 'R \\ {0}' is wrong.",
-          expected="misprint",
-          correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0"),
+    Claim(
+        id="diagram.classI",
+        label="g2p4f3",
+        section="2.2",
+        title="Class I (Delone): k² = 0, h ≥ c²",
+        printed_latex=r"k^2=0, $h>c^2$",
+        printed=Formula(lower=c**2),
+        decide=decide_classI,
+        perturb=lambda fm: fm.replace(lower=2 * c**2),
+        conventions=CONV,
+        statement="On the Delone set h − c² is a square (modulo |γ|² = 1): h ≥ c², equality where "
+        "M1γ3 + M3(M1² + M2²)/2 = 0 (the vertex); the printed strict '>' excludes only that.",
+        method="identity after solving k1 = k2 = 0 for γ1, γ2",
+    ),
+    Claim(
+        id="diagram.g2p4f*.t",
+        label="g2p4f*",
+        section="2.2",
+        title="Class IV: the t-ranges",
+        printed_latex=r"t\in (-\infty,\,0) \cup (c,\,+\infty), \t{for} c>0,\quad "
+        r"t\in (-\infty,\,+\infty) \setminus \{0 \}, \t{for} c < 0",
+        printed=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.S.EmptySet),
+        corrected=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.Interval.open(c, 0)),
+        decide=decide_t_ranges,
+        perturb=lambda fm: fm.replace(gap_pos=sp.Interval.open(0, 2 * c)),
+        conventions=CONV,
+        hypotheses=(
+            "physical: realised on the route-2 class-IV families",
+            "only the gap next to t = 0 is decided here",
+        ),
+        statement="For c > 0 the parameter interval (0, c) is not realised; for c < 0 (the mirror image "
+        "t → −t, c → −c) the interval (c, 0) is not realised, so 'R \\ {0}' is wrong.",
+        expected="misprint",
+        correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0",
+    ),
 ]
 
 
@@ -508,7 +734,10 @@ def witness_routes(fm: Formula):
     K = H + lam_ * F3 + mu_ * F1 + nu_ * F2
     vars_ = list(X) + [lam_, mu_, nu_]
     eqs = [sp.diff(K, x_) for x_ in X] + [F2 - 1]
-    polys = [sp.lambdify((h, c, k2), q.as_expr(), "mpmath") for q in B.kovalevskaya_route1(fm["P"]).polys()]
+    polys = [
+        sp.lambdify((h, c, k2), q.as_expr(), "mpmath")
+        for q in B.kovalevskaya_route1(fm["P"]).polys()
+    ]
     HF = sp.lambdify(X, [H, F1, F3], "mpmath")
     rng = random.Random(5)
     worst, n, off = mp.mpf(0), 0, 0
@@ -522,12 +751,14 @@ def witness_routes(fm: Formula):
 
         def jac(*q, w=w):
             return mp.matrix(J0(*q).tolist() + [ww[:9] for ww in w])
+
         x0 = [mp.mpf(rng.uniform(-1.5, 1.5)) for _ in range(9)]
         try:  # Newton at low precision, then refined at 40 digits (mpmath only witnesses)
             with mp.workdps(15):
                 sol = mp.findroot(fun, x0, J=jac, tol=mp.mpf(10) ** -12, maxsteps=40)
-            sol = mp.findroot(fun, [mp.mpf(sol[i]) for i in range(9)], J=jac,
-                              tol=mp.mpf(10) ** -30, maxsteps=10)
+            sol = mp.findroot(
+                fun, [mp.mpf(sol[i]) for i in range(9)], J=jac, tol=mp.mpf(10) ** -30, maxsteps=10
+            )
         except (ZeroDivisionError, ValueError):
             continue
         pt = [sol[i] for i in range(6)]
@@ -539,12 +770,20 @@ def witness_routes(fm: Formula):
         r = min(abs(p(hv, cv, kv)) for p in polys) / scale
         worst = max(worst, r)
         n += 1
-        off += not ((abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12) or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12))
+        off += not (
+            (abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12)
+            or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12)
+        )
     tol = mp.mpf(10) ** -20
-    return Witness("random critical points of the full Lagrange system (Newton, 40 digits)", 40,
-                   mp.nstr(worst, 5), mp.nstr(tol, 3), bool(n >= 3 and worst < tol),
-                   f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
-                   "to the nearest route-1 factor (scaled) is max_residual")
+    return Witness(
+        "random critical points of the full Lagrange system (Newton, 40 digits)",
+        40,
+        mp.nstr(worst, 5),
+        mp.nstr(tol, 3),
+        bool(n >= 3 and worst < tol),
+        f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
+        "to the nearest route-1 factor (scaled) is max_residual",
+    )
 
 
 CLAIMS = [replace(cl, witness=witness_routes) if cl.id == "diagram.routes" else cl for cl in CLAIMS]
