@@ -35,3 +35,18 @@ def test_identity_and_nonzero():
     nz = cert.identity(M1 - M2, "diff")
     assert nz.kind == "nonzero" and nz.recheck()
     assert not dataclasses.replace(nz, residue="0").recheck()
+
+
+def test_sign_certificate():
+    import sympy as sp
+
+    p, q = sp.symbols("p q")
+    c = cert.nonnegative([2 * p / (3 * p + 2), (4 + 4 * p) / (3 * p + 2), p * q], [p, q], "ranges")
+    assert c.kind == "sign" and c.recheck()
+    assert cert.nonnegative([(4 + p) / (1 + q)], [p, q], "strict", strict=True).recheck()
+    # not provable by coefficient signs: no certificate is issued
+    assert cert.nonnegative([p - 1], [p], "false").kind == "none"
+    assert cert.nonnegative([p * q], [p, q], "zero at 0", strict=True).kind == "none"
+    assert cert.nonnegative([1 / p], [p], "pole at 0").kind == "none"
+    forged = dataclasses.replace(c, target="Tuple(p - q)")
+    assert not forged.recheck()

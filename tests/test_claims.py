@@ -36,7 +36,7 @@ def test_expected_status(claim, results):
 def test_certificate_rechecks(claim, results):
     r = _result(claim, results)
     for chk in (r.check, r.corrected_check):
-        if chk is not None and chk.certificate.kind in ("identity", "ideal", "nonzero"):
+        if chk is not None and chk.certificate.kind in ("identity", "ideal", "nonzero", "sign"):
             assert chk.certificate.recheck(), chk.certificate.summary
 
 

@@ -4,6 +4,11 @@
   ``lhs - rhs``) that expands to the zero polynomial over Q.
 * ``ideal``: ``target**power == sum(cofactor_i * generator_i)`` as polynomials
   (``power == 1``: ideal membership; ``power > 1``: radical membership).
+* ``sign``: each rational function in ``target`` (a Tuple) is ≥ 0 (``power == 0``) or
+  > 0 (``power == 1``) wherever the ``variables`` are ≥ 0, because its numerator and
+  denominator, expanded, have coefficients of one sign (and, for > 0, a nonzero constant
+  term).  Range statements ("h ≤ c² + 1/(2c²) on the branch") are certified this way
+  after the substitution that makes the variables nonnegative (stated in ``summary``).
 * ``nonzero``: the decisive polynomial does *not* vanish: ``residue`` is its
   (nonzero) normal form, optionally with an exact rational ``point`` where it
   is nonzero.  This certifies that a statement *fails*.
@@ -66,6 +71,11 @@ class Certificate:
             val = parse_in_ring(self.target, K)
             parts = val if isinstance(val, tuple) else (val,)
             return all(p == 0 for p in parts)
+        if self.kind == "sign":
+            K = field_of(names)
+            val = parse_in_ring(self.target, K)
+            parts = val if isinstance(val, tuple) else (val,)
+            return all(_one_signed(p, strict=self.power == 1) for p in parts)
         R = ring_of(names)
         if self.kind == "ideal":
             if len(self.generators) != len(self.cofactors):
@@ -84,6 +94,50 @@ class Certificate:
                 return sp.sympify(r.as_expr()).subs(pt) != 0
             return True
         return False
+
+
+def _coeff_sign(poly) -> int:
+    """+1 if every coefficient is ≥ 0, −1 if every one is ≤ 0, 0 if mixed (or zero)."""
+    cs = [c for _m, c in poly.terms()]
+    if not cs:
+        return 0
+    if all(c >= 0 for c in cs):
+        return 1
+    if all(c <= 0 for c in cs):
+        return -1
+    return 0
+
+
+def _one_signed(f, strict: bool) -> bool:
+    """f = num/den ≥ 0 (> 0 if strict) on the nonnegative orthant, read off the coefficients."""
+    num, den = f.numer, f.denom
+    if num == 0:
+        return not strict
+    sn, sd = _coeff_sign(num), _coeff_sign(den)
+    if sn == 0 or sd == 0 or sn != sd:
+        return False
+    zero = (0,) * len(num.ring.gens)
+    if dict(den.terms()).get(zero, 0) == 0:
+        return False  # the denominator must not vanish at the origin either
+    if strict and dict(num.terms()).get(zero, 0) == 0:
+        return False
+    return True
+
+
+def nonnegative(parts, variables, summary: str, strict: bool = False) -> Certificate:
+    """Certificate that each of ``parts`` (SymPy rational functions of ``variables``) is ≥ 0
+    (> 0 if ``strict``) for all nonnegative values of the variables, by the signs of the
+    coefficients of its numerator and denominator.  Checked before it is issued; a part
+    that is not one-signed this way gives a ``none`` certificate (nothing shown)."""
+    names = tuple(str(v) for v in variables) or ("_t",)
+    text = "Tuple(" + ", ".join(expr_str(sp.sympify(e)) for e in parts) + ")"
+    c = Certificate("sign", summary + f" Each part is {'>' if strict else '≥'} 0 for "
+                    f"{', '.join(names)} ≥ 0: numerator and denominator have coefficients of one sign.",
+                    names, target=text, power=1 if strict else 0)
+    if not c.recheck():
+        return Certificate("none", summary + " (a part is not one-signed by its coefficients)", names,
+                           target=text)
+    return c
 
 
 def identity(p, summary: str) -> Certificate:
