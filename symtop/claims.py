@@ -194,11 +194,19 @@ class Result:
         return d
 
 
+CERTIFYING = ("identity", "ideal", "sign")  # the kinds that prove a statement holds
+
+
+def proven(check: Check | None) -> bool:
+    """Holds, with a certificate of a proving kind (a bare ``holds=True`` proves nothing)."""
+    return check is not None and check.holds is True and check.certificate.kind in CERTIFYING
+
+
 def status_of(check: Check, corrected: Check | None, witness: Witness | None) -> str:
-    if check.holds is True:
+    if proven(check):
         return "verified"
     if check.holds is False:
-        return "misprint" if corrected is not None and corrected.holds is True else "fails"
+        return "misprint" if proven(corrected) else "fails"
     return "witness-only" if witness is not None and witness.agrees else "fails"
 
 
@@ -215,7 +223,7 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
             ccheck = claim.decide(claim.corrected)
         wit = None
         if claim.witness is not None and with_witness:
-            target = claim.corrected if (check.holds is False and ccheck and ccheck.holds) else claim.printed
+            target = claim.corrected if (check.holds is False and proven(ccheck)) else claim.printed
             wit = claim.witness(target)
         status = status_of(check, ccheck, wit)
         return Result(claim.id, claim.label, status, claim.expected, printed, corrected, check, ccheck,
@@ -234,4 +242,4 @@ def perturbed(claim: Claim) -> tuple[Formula, Check]:
 
 
 __all__ = ["Claim", "Check", "Formula", "Result", "Witness", "run", "perturbed", "status_of",
-           "default_perturb", "STATUSES", "field", "replace"]
+           "default_perturb", "STATUSES", "CERTIFYING", "proven", "field", "replace"]
