@@ -817,3 +817,199 @@ def _gc_lambda(H, F, pt, A) -> sp.Expr:
     if sp.expand(sp.numer(chk)) != 0:
         raise ArithmeticError("the GC family point is not critical")
     return sp.factor(lam_v)
+
+
+# --- certificate helpers for the diagram claims (candidates for the core) -----------------------
+
+
+def _plain(e) -> sp.Expr:
+    """The same expression with assumption-free symbols (certificates store names only)."""
+    e = sp.sympify(e)
+    rep = {x_: sp.Symbol(x_.name) for x_ in e.free_symbols if x_ != sp.Symbol(x_.name)}
+    return e.xreplace(rep) if rep else e
+
+
+def minus(x_, y_) -> sp.Expr:
+    """x − y kept unevaluated (so a certificate stores both sides and re-checking cancels them)."""
+    return sp.Add(x_, sp.Mul(-1, y_, evaluate=False), evaluate=False)
+
+
+def _names(parts, names=None) -> tuple[str, ...]:
+    if names:
+        return tuple(str(n) for n in names)
+    out = sorted({x_.name for p in parts for x_ in sp.sympify(p).free_symbols})
+    return tuple(out) or ("_t",)
+
+
+def _tuple_text(parts) -> str:
+    from .algebra.rings import expr_str
+
+    return "Tuple(" + ", ".join(expr_str(p) for p in parts) + ")"
+
+
+def stacked_identity(parts, summary: str, names=None):
+    """``identity`` certificate that every rational function in ``parts`` is 0 (stored as a Tuple
+    and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it."""
+    from .algebra.certificates import Certificate
+    from .algebra.rings import expr_str
+
+    parts = [_plain(p) for p in parts]
+    nm = _names(parts, names)
+    cer = Certificate("identity", summary, nm, target=_tuple_text(parts))
+    if cer.recheck():
+        return cer
+    for i, p in enumerate(parts):
+        r = sp.cancel(sp.together(p))
+        if r != 0:
+            return Certificate(
+                "nonzero",
+                summary + f" FAILS: part {i + 1} of {len(parts)} is not zero (residue shown).",
+                nm,
+                residue=expr_str(r),
+            )
+    return Certificate(
+        "none", summary + " (could not be re-checked)", nm, target=_tuple_text(parts)
+    )
+
+
+def sign_cert(parts, variables, summary: str, strict: bool = False):
+    """``sign`` certificate that each of ``parts`` is ≥ 0 (> 0) for ``variables`` ≥ 0.  A part
+    whose denominator vanishes at the origin is replaced by numerator·denominator (the same sign
+    wherever the denominator is nonzero; said in the summary).  ``none`` if not one-signed."""
+    from .algebra.certificates import nonnegative
+
+    vs = [sp.Symbol(str(x_)) for x_ in variables]
+    zero = {x_: 0 for x_ in vs}
+    out, swapped = [], False
+    for p in parts:
+        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
+        if sp.expand(d_).subs(zero) == 0:
+            out.append(sp.expand(n_ * d_))
+            swapped = True
+        else:
+            out.append(n_ / d_)
+    if swapped:
+        summary += (
+            " (A part whose denominator vanishes at the origin is stored as numerator·denominator:"
+            " the same sign wherever the denominator is nonzero.)"
+        )
+    return nonnegative(out, vs, summary, strict=strict)
+
+
+def combine(main, subs, summary_extra: str = ""):
+    """``main`` with further re-checkable certificates ``subs`` recorded in ``extra`` (as their
+    dicts) and named in the summary; :func:`recheck_all` re-checks every one of them."""
+    import json
+    from dataclasses import replace as dc_replace
+
+    extra = tuple(main.extra)
+    text = main.summary + summary_extra
+    for i, sc in enumerate(subs):
+        d = {k_: v_ for k_, v_ in sc.to_dict().items() if k_ not in ("extra",)}
+        extra += ((f"also{i + 1}", json.dumps(d, ensure_ascii=False)),)
+        text += f" [also{i + 1}, {sc.kind}: {sc.summary} Target: {sc.target}]"
+    return dc_replace(main, summary=text, extra=extra)
+
+
+def sub_certificates(cer) -> list:
+    """The certificates recorded by :func:`combine` in ``cer.extra``."""
+    import json
+
+    from .algebra.certificates import Certificate
+
+    out = []
+    for key, val in cer.extra:
+        if key.startswith("also"):
+            d = json.loads(val)
+            d["point"] = tuple(d.get("point", {}).items())
+            for k_ in ("variables", "generators", "cofactors"):
+                d[k_] = tuple(d.get(k_, ()))
+            out.append(Certificate(**d))
+    return out
+
+
+def recheck_all(cer) -> bool:
+    """Re-check a certificate and every sub-certificate recorded by :func:`combine`."""
+    return cer.recheck() and all(sc.recheck() for sc in sub_certificates(cer))
+
+
+def proven(*certs) -> bool:
+    """Every certificate is a real proof (identity / ideal / sign) and re-checks."""
+    return all(cr.kind in ("identity", "ideal", "sign") and recheck_all(cr) for cr in certs)
+
+
+def even_in(e, var: sp.Symbol, new: sp.Symbol) -> sp.Expr | None:
+    """e (rational in ``var``) as a rational function of new = var², or None if e is not even."""
+    n_, d_ = sp.fraction(sp.cancel(sp.together(e)))
+    out = []
+    for q in (n_, d_):
+        P = sp.Poly(sp.expand(q), var)
+        if any(m[0] % 2 for m in P.monoms()):
+            return None
+        out.append(sum(cf * new ** (m[0] // 2) for m, cf in zip(P.monoms(), P.coeffs())))
+    return out[0] / out[1]
+
+
+def square_times(e, gens=None):
+    """e = u·g²/D with g² the even-multiplicity part of the numerator: returns (u, g, D) and the
+    polynomial numer(e) − u·g² (zero by construction; stored in an identity certificate)."""
+    n_, d_ = sp.fraction(sp.cancel(sp.together(e)))
+    lc, facs = sp.factor_list(sp.expand(n_), *(gens or ()))
+    g_, u_ = sp.Integer(1), lc
+    for q, m in facs:
+        g_ *= q ** (m // 2)
+        u_ *= q ** (m % 2)
+    return u_, g_, d_, sp.expand(n_ - u_ * g_**2)
+
+
+def point_identity(polys, point: dict, summary: str, names):
+    """``identity`` certificate that every polynomial in ``polys`` vanishes at the exact rational
+    ``point``: the stored text is each polynomial with the coordinates written in (so re-checking
+    redoes the evaluation); else a ``nonzero`` certificate of the first one that does not, with the
+    point."""
+    import re
+
+    from .algebra.certificates import Certificate, nonzero
+    from .algebra.rings import expr_str, ring_of
+
+    polys = [_plain(q) for q in polys]
+    vals = {str(k_): f"({expr_str(sp.sympify(v_))})" for k_, v_ in point.items()}
+    pat = re.compile(r"\b(" + "|".join(map(re.escape, vals)) + r")\b")
+    texts = [pat.sub(lambda m: vals[m.group(1)], expr_str(q)) for q in polys]
+    keep = _names(polys)
+    keep = tuple(n_ for n_ in keep if n_ not in vals) or ("_t",)
+    cer = Certificate("identity", summary, keep, target="Tuple(" + ", ".join(texts) + ")")
+    if cer.recheck():
+        return cer
+    R = ring_of(tuple(str(n) for n in names))
+    pt = {sp.Symbol(str(k_)): v_ for k_, v_ in point.items()}
+    for q in polys:
+        if sp.expand(q.subs(pt)) != 0:
+            return nonzero(
+                R.from_expr(sp.expand(q)), summary + f" FAILS: {q} ≠ 0 at the point.", pt
+            )
+    return Certificate("none", summary + " (could not be re-checked)")
+
+
+def positive_open(parts, variables, summary: str):
+    """Each part > 0 for all ``variables`` > 0: part = m·r with m a monomial in the variables
+    (positive on the open orthant) and r > 0 on the closed orthant (strict ``sign`` certificate of
+    the r); the splitting is an ``identity`` certificate.  Returns (identity, sign)."""
+    vs = [sp.Symbol(str(x_)) for x_ in variables]
+    rests, ids, mons = [], [], []
+    for p in parts:
+        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
+        P = sp.Poly(sp.expand(n_), *vs)
+        mins = [min(m_[i_] for m_ in P.monoms()) for i_ in range(len(vs))]
+        mon = sp.Mul(*[x_**e_ for x_, e_ in zip(vs, mins)])
+        rest = sp.cancel(sp.expand(n_) / mon) / d_
+        rests.append(rest)
+        mons.append(mon)
+        ids.append(_plain(p) - mon * rest)
+    idc = stacked_identity(
+        ids,
+        summary + f" Split: part = monomial·r with monomials {[str(m_) for m_ in mons]}.",
+        names=[str(x_) for x_ in vs],
+    )
+    sg = sign_cert(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
+    return idc, sg

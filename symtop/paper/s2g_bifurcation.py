@@ -24,6 +24,8 @@ Closing note — disagreements with the paper found here (Kovalevskaya and, in s
 
 from __future__ import annotations
 
+from dataclasses import replace as dc_replace
+
 import sympy as sp
 
 from .. import bifurcation as B
@@ -110,54 +112,85 @@ def _h_on(comp):
 
 def decide_f8(fm: Formula) -> Check:
     """(h − c²)² = k² is the route-2 II+III factor; on both II+III families of route 2,
-    upper − h ≥ 0 as a perfect square in γ1 = a (discriminant 0, positive leading coefficient),
-    its root a0 lies in [−1, 1] on S for c² ≥ 1 and on S'' for c² ≤ 1 (so the sup is attained)."""
-    par_ok = B._prim(fm["branch"], (h, c, k2)) in _route2_polys()
+    upper − h = u·g²/d with g linear in γ1 = a and u·d ≥ 0 (as a function of C = c² ≥ 0), so
+    h ≤ upper with equality at the root a0 of g; a0 ∈ [−1, 1] on one family for every c ≠ 0
+    because (1 − a0²)(1 − a0'²) = −(square)·(one-signed)."""
+    iip = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "II+III")
+    bp = sp.Poly(sp.expand(fm["branch"]), h, c, k2)
+    ids = [fm["branch"] - bp.LC() / iip.LC() * iip.as_expr()]
     comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    lines, ok, roots = [], par_ok, []
+    C = sp.Symbol("C")
+    signs, roots, lines, ok = [], [], [], True
     for cp in comps:
-        D = sp.together(fm["upper"] - _h_on(cp))
-        n, d = sp.fraction(D)
-        Pn = sp.Poly(sp.expand(n), a)
-        disc = sp.factor(sp.discriminant(Pn)) if Pn.degree() == 2 else None
-        lines.append(f"{cp.slice}: upper − h = ({sp.factor(n)})/({sp.factor(d)}), disc_a = {disc}")
-        ok = ok and disc == 0 and sp.factor(Pn.LC() * d).could_extract_minus_sign() is False
-        if Pn.degree() == 2:
-            roots.append(-Pn.nth(1) / (2 * Pn.LC()))  # the double root a0
-    # attained: some a0 in [−1, 1] for every c ≠ 0 ⇐ the product of (1 − a0²) over the families ≤ 0
-    Cp = sp.Symbol("Cp", positive=True)
-    if len(roots) == 2:
-        prod = sp.factor(
-            sp.together(((1 - roots[0] ** 2) * (1 - roots[1] ** 2)).subs(c, sp.sqrt(Cp)))
-        )
-        attained = bool(prod.is_nonpositive)
+        hh = _h_on(cp)
+        u_, g_, d_, _ = B.square_times(fm["upper"] - hh, (a, c))
+        ids.append(fm["upper"] - hh - u_ * g_**2 / d_)
+        ud = B.even_in(u_ * d_, c, C)
+        gl = sp.Poly(g_, a)
+        if ud is None or ud.free_symbols - {C} or gl.degree() != 1:
+            ok = False
+            lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}) is not a square in γ1")
+            continue
+        signs.append(ud)
+        roots.append(-gl.nth(0) / gl.nth(1))
+        lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}), double root γ1 = {roots[-1]}")
+    if ok and len(roots) == 2:
+        prod = (1 - roots[0] ** 2) * (1 - roots[1] ** 2)
+        u_, g_, d_, _ = B.square_times(-prod, (c,))
+        ids.append(prod + u_ * g_**2 / d_)
+        ud = B.even_in(u_ * d_, c, C)
+        if ud is None or ud.free_symbols - {C}:
+            ok = False
+        else:
+            signs.append(ud)
+        lines.append(f"(1 − a0²)(1 − a0'²) = −({u_})·({g_})²/({d_}) ≤ 0: one a0 ∈ [−1, 1]")
     else:
-        prod, attained = None, False
-    lines.append(f"double roots a0 = {roots}; (1 − a0²)·(1 − a0'²) = {prod} ≤ 0: one a0 ∈ [−1, 1]")
-    ok = ok and attained
-    return Check(
-        bool(ok),
-        _poly_cert(0 if ok else 1, "; ".join(lines) + f"; branch is a route-2 factor: {par_ok}"),
+        ok = False
+    idc = B.stacked_identity(
+        ids,
+        "Identities: the printed branch is (a multiple of) the route-2 II+III factor; on each II+III "
+        "family upper − h(γ1, c) = u·g²/d; (1 − a0²)(1 − a0'²) = −u·g²/d. "
+        + "; ".join(lines)
+        + ".",
     )
+    sgc = B.sign_cert(signs, [C], "The factors u·d (C = c² ≥ 0), so u·g²/d ≥ 0 for c ≠ 0.")
+    ok = ok and B.proven(idc, sgc)
+    return Check(bool(ok), B.combine(idc, [sgc]) if idc.kind == "identity" else idc)
 
 
 def decide_class2(fm: Formula) -> Check:
-    """On both II+III families: h(a = 1) = lower, h − lower = (1 − a)·g(a) with g > 0 on [−1, 1]
-    (g linear in a, positive at a = ±1), and h ≤ upper = c² on the class-II part (k1 ≥ 0)."""
+    """On both II+III families h − lower ≥ 0 for γ1 = a = (1 − w)/(1 + w) ∈ (−1, 1] (w ≥ 0; a = −1
+    by continuity) and c² = C ≥ 0, with equality at a = 1 (w = 0); upper = c² (vertex)."""
     comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    ok, lines = True, []
-    cr = sp.Symbol("c", positive=True)
+    C, w = sp.Symbol("C"), sp.Symbol("w")
+    ids = [B.minus(fm["upper"], c**2)]
+    at1 = []
+    signs, ok = [], True
     for cp in comps:
         hh = _h_on(cp)
-        D = sp.factor(sp.together(hh - fm["lower"]))
-        q, r = sp.div(sp.numer(sp.together(D)), 1 - a, a)
-        g = sp.together(q / sp.denom(sp.together(D)))
-        pos = all(sp.simplify(g.subs({a: e, c: cr})).is_positive for e in (-1, 1))
-        lin = sp.Poly(sp.numer(g), a).degree() <= 1
-        lines.append(f"{cp.slice}: h − lower = (1 − a)·({sp.factor(g)})")
-        ok = ok and r == 0 and pos and lin
-    vert = sp.expand(fm["upper"] - c**2) == 0
-    return Check(bool(ok and vert), _poly_cert(0 if ok and vert else 1, "; ".join(lines)))
+        D = hh - fm["lower"]
+        at1.append(D)
+        e = B.even_in(sp.together(D.subs(a, (1 - w) / (1 + w))), c, C)
+        if e is None:
+            ok = False
+        else:
+            signs.append(e)
+    sgc = B.sign_cert(
+        signs,
+        [C, w],
+        "h − lower on the II+III families on S and S'' with γ1 = (1 − w)/(1 + w), c² = C.",
+    )
+    idc = B.stacked_identity(
+        ids, "Identity: upper − c² = 0 (the class-II upper end is the vertex)."
+    )
+    pc = B.point_identity(
+        at1, {a: 1}, "h − lower vanishes at γ1 = 1 on S and S'' (the minimum is attained).", (a, c)
+    )
+    for x_ in (idc, pc):
+        if x_.kind != "identity":
+            return Check(False, x_)
+    ok = ok and B.proven(idc, pc, sgc)
+    return Check(bool(ok), B.combine(sgc, [pc, idc]) if sgc.kind == "sign" else sgc)
 
 
 # --- g2p4f* and its c = 0 forms ---------------------------------------------------------------------
@@ -168,8 +201,8 @@ def decide_f_star(fm: Formula) -> Check:
     with γ1 = c/t (identities)."""
     iv = [q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV"]
     if not iv:
-        return Check(False, _poly_cert(1, "no class IV factor in route 2"))
-    res = sp.numer(sp.together(iv[0].as_expr().subs({h: fm["h"], k2: fm["k2"]}, simultaneous=True)))
+        return Check(False, cert.undecided("no class IV factor in route 2"))
+    res = iv[0].as_expr().subs({h: fm["h"], k2: fm["k2"]}, simultaneous=True)
     comp = next(
         cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("IV: M2 = 0")
     )
@@ -180,113 +213,218 @@ def decide_f_star(fm: Formula) -> Check:
         B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
         for V in (top.H.as_expr(), top.integrals["F3"].as_expr())
     ]
-    d1 = sp.expand(sp.numer(sp.together(vals[0] - fm["h"])))
-    d2 = sp.expand(sp.numer(sp.together(vals[1] - fm["k2"])))
-    res = sp.expand(res)
-    return Check(
-        res == 0 and d1 == 0 and d2 == 0,
-        _poly_cert(
-            sp.expand(res) + d1 + d2,
-            "IV(h(t), c, k²(t)) numerator, and H, F3 on the "
-            "family M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t minus the printed h, k².",
-        ),
+    cer = B.stacked_identity(
+        [res, vals[0] - fm["h"], vals[1] - fm["k2"]],
+        "Identities in Q(c, t): IV(h(t), c, k²(t)) = 0, and H, F3 on the family "
+        "M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t equal the printed h(t), k²(t).",
     )
+    return Check(cer.kind == "identity", cer)
 
 
 def decide_c0_forms(fm: Formula) -> Check:
-    """Every printed c = 0 equation is a component of the c = 0 class-IV locus IV(h, 0, k²)."""
+    """Every printed c = 0 equation p divides the c = 0 class-IV polynomial IV(h, 0, k²):
+    IV(h, 0, k²) − p·q = 0 (division with zero remainder; the printed p are irreducible)."""
     iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
-    comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
-    ok = all(B._prim(fm[kk], (h, k2)) in comps for kk in fm)
-    return Check(
-        ok,
-        _poly_cert(
-            0 if ok else 1,
-            f"IV(h, 0, k²) has the components {[str(q.as_expr()) for q in comps]}; "
-            f"printed: {[str(fm[kk]) for kk in fm]}",
-        ),
+    iv0 = sp.expand(iv.as_expr().subs(c, 0))
+    parts, lines = [], []
+    for kk in fm:
+        qs, r = sp.div(iv0, sp.expand(fm[kk]), h, k2)
+        parts.append(iv0 - qs * fm[kk] if r == 0 else r)
+        lines.append(f"{kk}: {fm[kk]}" + ("" if r == 0 else f" leaves the remainder {r}"))
+    cer = B.stacked_identity(
+        parts,
+        f"IV(h, 0, k²) = {sp.factor(iv0)}; each printed equation p divides it: "
+        f"IV(h, 0, k²) − p·q = 0 (a nonzero part is the remainder of the division). "
+        + "; ".join(lines),
+        names=("h", "k2"),
     )
+    return Check(cer.kind == "identity", cer)
 
 
 def decide_meet(fm: Formula) -> Check:
-    """The two c = 0 components k² = 1 and h² = k² − 1 meet exactly at the printed point."""
+    """The two c = 0 components k² = 1 and h² = k² − 1 meet exactly at the printed point: both
+    vanish there, and (h − h0)², k² − k0 lie in the ideal of the two (radical membership)."""
     iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
-    comps = B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))
-    sols = sp.solve([q.as_expr() for q in comps], [h, k2], dict=True)
-    ok = sols == [{h: fm["h"], k2: fm["k2"]}]
-    return Check(
-        ok,
-        _poly_cert(0 if ok else 1, f"common points of {[str(q.as_expr()) for q in comps]}: {sols}"),
-    )
+    comps = [q.as_expr() for q in B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))]
+    pt = {h: fm["h"], k2: fm["k2"]}
+    R = ring_of(("h", "k2"))
+    gens = [R.from_expr(q) for q in comps]
+    certs = []
+    for target, pw in ((h - fm["h"], 2), (k2 - fm["k2"], 1)):
+        qs, r = sp.reduced(sp.expand(target**pw), comps, h, k2, order="lex")
+        if r != 0:
+            return Check(
+                False,
+                cert.nonzero(
+                    R.from_expr(sp.expand(target**pw)),
+                    f"({target})^{pw} is not in the ideal of {comps}: the remainder of the division "
+                    f"is {r}; the point {pt} is not the common point.",
+                ),
+            )
+        certs.append(
+            cert.membership(
+                R.from_expr(sp.expand(target)),
+                gens,
+                [R.from_expr(sp.expand(q)) for q in qs],
+                f"({target})^{pw} ∈ ({', '.join(map(str, comps))}).",
+                power=pw,
+            )
+        )
+    on = B.point_identity(comps, pt, f"both components {comps} vanish at {pt}", ("h", "k2"))
+    ok = B.proven(on, *certs)
+    return Check(bool(ok), B.combine(certs[0], [certs[1], on]) if on.kind == "identity" else on)
 
 
 # --- special values of c ---------------------------------------------------------------------------
 
 
 def decide_delone_contact(fm: Formula) -> Check:
-    """c⁴ = the printed value is a root of the factor of disc_h IV(h, c, 0) (tangency of the
-    class-IV curve with the Delone line k² = 0)."""
+    """c⁴ = the printed value is a zero of disc_h IV(h, c, 0) (tangency of the class-IV curve with
+    the Delone line k² = 0): c⁴ − value divides the discriminant."""
     iv = B.iv_implicit().as_expr()
-    disc = sp.discriminant(sp.expand(iv.subs(k2, 0)), h)
-    facs = B.irreducible_factors(disc, (c,))
-    val = [q for q in facs if q.degree() > 1 and q.eval({c: fm["c4"] ** sp.Rational(1, 4)}) == 0]
-    return Check(
-        bool(val),
-        _poly_cert(
-            0 if val else 1, f"disc_h IV(h, c, 0) = {sp.factor(disc)}; printed c⁴ = {fm['c4']}"
-        ),
+    disc = sp.expand(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
+    dv = sp.expand(c**4 - fm["c4"])
+    qs, r = sp.div(disc, dv, c)
+    cer = B.stacked_identity(
+        [disc - qs * dv if r == 0 else r],
+        f"disc_h IV(h, c, 0) = {sp.factor(disc)} (sympy's discriminant, degree 4 in h) is divisible "
+        f"by c⁴ − ({fm['c4']}): disc − (c⁴ − value)·q = 0 (nonzero: the remainder).",
+        names=("c",),
     )
+    return Check(cer.kind == "identity", cer)
 
 
 def decide_merge(fm: Formula) -> Check:
-    """All branch polynomials vanish at (h, c², k²) = printed; IV(c², c, 0) has no other c² > 0."""
-    pt = {h: fm["h"], c: sp.sqrt(fm["c2"]), k2: fm["k2"]}
-    r = [sp.expand(q.as_expr().subs(pt)) for q in _route2_polys()]
-    iv = B.iv_implicit().as_expr()
-    at_vertex = sp.factor(iv.subs({h: c**2, k2: 0}))
-    cc = sp.Symbol("C")  # C = c²
-    roots = [
-        rt
-        for rt in sp.Poly(sp.expand(iv.subs({h: c**2, k2: 0})).subs(c**2, cc), cc).ground_roots()
-        if rt.is_positive
-    ]
-    ok = all(x == 0 for x in r) and roots == [fm["c2"]]
-    return Check(
-        ok,
-        _poly_cert(
-            sum(abs(x) for x in r) if not ok else 0,
-            f"branches at the point: {r}; IV at the vertex h = c², k² = 0: {at_vertex}",
-        ),
+    """All branch polynomials (even in c; C = c²) vanish at (h, C, k²) = printed; at the vertex
+    h = c², k² = 0 IV = (C − C0)·q(C) with ±q > 0 for C ≥ 0: no other c² > 0."""
+    C = sp.Symbol("C")
+    pt = {h: fm["h"], C: fm["c2"], k2: fm["k2"]}
+    polys = [B.even_in(q.as_expr(), c, C) for q in _route2_polys()]
+    R = ring_of(("C",))
+    on = B.point_identity(
+        polys,
+        pt,
+        f"every branch polynomial (C = c²) vanishes at {pt}: {[str(q) for q in polys]}",
+        ("h", "C", "k2"),
     )
+    if on.kind != "identity":
+        return Check(False, on)
+    vert = sp.expand(B.even_in(B.iv_implicit().as_expr().subs({h: c**2, k2: 0}), c, C))
+    qs, r = sp.div(vert, C - fm["c2"], C)
+    if r != 0:
+        return Check(False, cert.nonzero(R.from_expr(r), "IV at the vertex: remainder mod C − C0"))
+    ident = B.stacked_identity(
+        [vert - (C - fm["c2"]) * qs],
+        f"IV(c², c, 0) = {vert} = (C − {fm['c2']})·({qs})",
+        names=("C",),
+    )
+    sgn = sp.sign(sp.Poly(qs, C).LC())
+    sg = B.sign_cert(
+        [sgn * qs], [C], f"{sgn}·({qs}) > 0 for C = c² ≥ 0: no other vertex root.", strict=True
+    )
+    ok = B.proven(on, ident, sg)
+    return Check(bool(ok), B.combine(on, [ident, sg]))
 
 
 def decide_II_IV(fm: Formula) -> Check:
-    """IV restricted to the parabola h = c² − k (k = k1) factors; its simple crossing k = c²/2 − 1
-    lies on class II (k > 0) iff c² > printed value."""
+    """IV restricted to the parabola h = c² − k (k = k1, k² = k1²) has a unique linear factor
+    k − r(C) (C = c²) with r(C) = λ(C − C0), λ > 0: the simple crossing lies on class II (k > 0)
+    iff c² > C0 = printed value."""
     iv = B.iv_implicit().as_expr()
-    k = sp.Symbol("k")
-    on = sp.factor(iv.subs({h: c**2 - k, k2: k**2}))
-    facs = B.irreducible_factors(on, (k, c))
-    roots = []
-    for q in facs:
-        P = sp.Poly(q.as_expr(), k)
-        if P.degree() == 1:
-            roots.append(sp.solve(q.as_expr(), k)[0])
-    crossing = [r for r in roots if sp.expand(r.subs(c**2, fm["c2"])) == 0]
-    ok = bool(len(crossing) == 1 and sp.Poly(crossing[0], c).LC() > 0)
-    return Check(
-        ok, _poly_cert(0 if ok else 1, f"IV on the parabola: {on}; linear roots k = {roots}")
+    kk = sp.Symbol("k")
+    C = sp.Symbol("C")
+    on = sp.expand(B.even_in(iv.subs({h: c**2 - kk, k2: kk**2}), c, C))
+    facs = B.irreducible_factors(on, (kk, C))
+    lin = [q for q in facs if sp.Poly(q.as_expr(), kk).degree() == 1]
+    roots = [-sp.Poly(q.as_expr(), kk).nth(0) / sp.Poly(q.as_expr(), kk).nth(1) for q in lin]
+    at = [sp.expand(r_.subs(C, fm["c2"])) for r_ in roots]
+    hit = [i_ for i_, v_ in enumerate(at) if v_ == 0]
+    if len(hit) != 1:
+        return Check(
+            False,
+            B.stacked_identity(
+                [r_.subs(C, fm["c2"]) for r_ in roots] or [sp.Integer(1)],
+                f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²): no linear root k = r(C) "
+                f"{[str(r_) for r_ in roots]} vanishes at C = {fm['c2']} (values shown).",
+                names=("C",),
+            ),
+        )
+    lin0, r = lin[hit[0]], roots[hit[0]]
+    lam_ = sp.Poly(sp.expand(r), C).coeff_monomial(C)
+    qs, rem = sp.div(on, lin0.as_expr(), kk, C)
+    ident = B.stacked_identity(
+        [
+            on - qs * lin0.as_expr() if rem == 0 else rem,
+            B.minus(r, sp.Mul(lam_, C - fm["c2"], evaluate=False)),
+        ],
+        f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²); its linear factors give k = "
+        f"{[str(r_) for r_ in roots]}; the crossing k = {r} = ({lam_})·(C − {fm['c2']}), "
+        f"λ = {lam_} > 0, is on class II (k > 0) iff c² > {fm['c2']} (the other linear root is "
+        "the common end point h = c²/2 − 1 of II and IV; the squared factor is the III–IV "
+        "tangency).",
+        names=("k", "C"),
     )
+    ok = ident.kind == "identity" and lam_ > 0
+    return Check(bool(ok), ident)
 
 
 # --- energy intervals ------------------------------------------------------------------------------
 
 
+def _energy_root_part(v, what, cv, X):
+    """(minimal polynomial m of the special energy v, a certificate part): for a rational v the
+    polynomial m (checked at X = v); for the cusp energy v = h(t) at t³ = −c the identity
+    numer(m(h(t))) − (t³ + c)·q(t) = 0, i.e. m(h(t)) = 0 at every root of t³ = −c."""
+    m = sp.minimal_polynomial(v, X)
+    if v.is_Rational:
+        return m, ("point", m)
+    if what.startswith("cusp"):
+        num = sp.expand(sp.numer(sp.together(m.subs(X, B.IV_H.subs(c, cv)))))
+        qt, rt = sp.div(num, t**3 + cv, t)
+        return m, ("id", B.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)) if rt == 0 else rt)
+    return m, None
+
+
 def decide_intervals(fm: Formula) -> Check:
-    n, pts = B.count_intervals(fm["c"])
-    ok = n == fm["n"]
+    """The number of energy intervals = the number of distinct special energies (each an exact
+    algebraic number: its minimal polynomial and isolating interval are recorded; distinct
+    numbers have disjoint isolating intervals or different minimal polynomials)."""
+    from ..bifurcation import special_energies
+
+    cv = sp.nsimplify(fm["c"])
+    X = sp.Symbol("X")
+    n, _pts = B.count_intervals(cv)
+    rows, parts, pts_ok, exact = [], [], [], True
+    for v, what in special_energies(cv):
+        m, part = _energy_root_part(v, what, cv, X)
+        ivs = [
+            iv
+            for iv, _mult in sp.Poly(m, X).intervals(eps=sp.Rational(1, 10**6))
+            if iv[0] <= v <= iv[1]
+        ]
+        rows.append(f"{v} [{what}]: root of {m} in [{ivs[0][0]}, {ivs[0][1]}]" if ivs else f"{v}")
+        if part is None:
+            exact = False
+        elif part[0] == "point":
+            pts_ok.append(B.point_identity([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
+        else:
+            parts.append(part[1])
+    summary = (
+        f"c = {cv}: special energies "
+        + "; ".join(rows)
+        + f". Distinct values: {n} → {n} intervals "
+        f"above the minimum energy (printed: {fm['n']}). The certificate shows exactly that each "
+        "special energy is a root of its stated polynomial; the count itself is sympy's exact "
+        "comparison of these algebraic numbers (isolating intervals of width ≤ 10⁻⁶ shown)."
+    )
+    subs = pts_ok + (
+        [B.stacked_identity(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else []
+    )
+    ok = n == fm["n"] and exact and bool(subs) and B.proven(*subs)
+    if n != fm["n"]:
+        return Check(False, cert.undecided(summary + f" FAILS: {n} ≠ {fm['n']}."))
     return Check(
-        ok, _poly_cert(0 if ok else 1, f"special energies for c = {fm['c']}: {pts}; {n} intervals")
+        bool(ok), B.combine(dc_replace(subs[0], summary=summary + " " + subs[0].summary), subs[1:])
     )
 
 
@@ -294,29 +432,31 @@ def decide_intervals(fm: Formula) -> Check:
 
 
 def decide_stability(fm: Formula) -> Check:
-    """β² = tr(J²)/2 on the route-2 families, expressed through k1 (S) / h − c² (S''):
-    class II (k1 > 0, h < c²) β² < 0 (elliptic), class III β² > 0 (hyperbolic)."""
+    """β² = tr(J²)/2 on the route-2 families: β²·k1 = II·2(c²a + 1)² on S and β²·(h − c²) =
+    III·2(a + c²)² on S'' (identities), so with II = −1: β² < 0 where k1 > 0 (class II, h < c²),
+    and with III = +1: β² > 0 where h > c² (class III)."""
     fam = B.kovalevskaya_families()
     b1 = fam["II+III (S)"]["beta2"]
     b2 = fam["II+III (S'')"]["beta2"]
     k1 = c**2 * a**2 / 2 + a
     hm = (1 - (a + c**2) ** 2) / (2 * c**2)  # h − c² on S''
-    # β²·k1 = −2(c²a + 1)² and β²·(h − c²) = 2(a + c²)²: signs fixed by the class
-    e1 = sp.factor(sp.together(b1 * k1))
-    e2 = sp.factor(sp.together(b2 * hm))
-    ok1 = sp.expand(e1 + 2 * (c**2 * a + 1) ** 2) == 0
-    ok2 = sp.expand(e2 - 2 * (a + c**2) ** 2) == 0
-    sign_II, sign_III = fm["II"], fm["III"]  # printed: "stable" = -1 (β² < 0), "unstable" = +1
     crit = fam["II+III (S)"]["critical"] and fam["II+III (S'')"]["critical"]  # X_K = 0 there
-    ok = crit and ok1 and ok2 and sign_II == -1 and sign_III == 1
-    return Check(
-        ok,
-        _poly_cert(
-            0 if ok else 1,
-            f"β²·k1 = {e1} on S; β²·(h − c²) = {e2} on S''; "
-            "II: k1 > 0, h < c² → β² < 0 (elliptic); III: β² > 0 (hyperbolic).",
-        ),
+    S2 = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
+    h_S = _h_on(next(cp for cp in S2 if cp.slice == "S"))
+    h_S2 = _h_on(next(cp for cp in S2 if cp.slice == "S''"))
+    cer = B.stacked_identity(
+        [
+            b1 * k1 - fm["II"] * 2 * (c**2 * a + 1) ** 2,
+            b2 * hm - fm["III"] * 2 * (a + c**2) ** 2,
+            B.minus(h_S, c**2 - k1),
+            B.minus(h_S2, c**2 + hm),
+        ],
+        f"β² on S: {b1}, on S'': {b2}; identities β²·k1 − II·2(c²γ1 + 1)², β²·(h − c²) − "
+        "III·2(γ1 + c²)², and h = c² − k1 on S, h − c² = hm on S'' (X_K = 0 on both families: "
+        f"{crit}). II: k1 > 0 → β² < 0 (elliptic); III: h − c² > 0 → β² > 0 (hyperbolic).",
     )
+    ok = crit and cer.kind == "identity" and fm["II"] == -1 and fm["III"] == 1
+    return Check(bool(ok), cer)
 
 
 def iv_beta2() -> sp.Expr:
@@ -326,37 +466,68 @@ def iv_beta2() -> sp.Expr:
 
 
 def decide_stability_iv(fm: Formula) -> Check:
-    """For c > 0: β² < 0 (elliptic) on t > c; on t < 0, β² has the sign of (1 + ct)(c + t³), both
-    factors increasing in t, so β² < 0 exactly between their roots −1/c and −c^{1/3} (the
-    'arc') and β² > 0 elsewhere on t < 0.  The printed statement = the arc is empty."""
+    """For c = u³ > 0: β² = −4(1 + ct)(c + t³)/t⁵ and (1 + ct)(c + t³) = (1 + u³t)(t + u)(t² − ut + u²)
+    (identities).  t > c (t = c(1 + w)): −β² = N/D with N > 0, D ≥ 0 (sign).  t = −s < 0:
+    s² + us + u² ≥ 0 (sign), so β² has the sign of (1 − u³s)(u − s): β² < 0 exactly for s between
+    u = c^{1/3} and 1/u³ = 1/c.  The printed statement 'one branch stable, one unstable' = the
+    arc is empty; it fails at the exact point c = 8, t = −1 (β² = −196 < 0 on the t < 0 branch)."""
     fam = B.kovalevskaya_families()
     b2 = iv_beta2()
     crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]
     b_s = fam["IV (S)"]["beta2"]  # on S: c = (a² + t²a − 1)/t; must give the same β²
-    same = sp.expand(sp.numer(sp.together(b_s - b2.subs(c, (a**2 + t**2 * a - 1) / t)))) == 0
-    form = sp.expand(sp.numer(sp.together(b2 + 4 * (1 + c * t) * (c + t**3) / t**5))) == 0
-    C, w = sp.Symbol("C", positive=True), sp.Symbol("w", positive=True)
-    tpos = sp.factor(b2.subs({c: C}).subs(t, C * (1 + w))).is_negative  # t > c
-    # the real roots of the increasing factors 1 + Ct and C + t³ (each has exactly one)
-    ends = {-1 / C, -(C ** sp.Rational(1, 3))}
-    roots_ok = all(
-        sp.expand(fa.subs(t, e)) == 0
-        for fa, e in zip((1 + C * t, C + t**3), (-1 / C, -(C ** sp.Rational(1, 3))))
+    uu, w, s_, C = sp.symbols("u w s C")
+    prodf = (1 + c * t) * (c + t**3)
+    ids = [
+        b_s - b2.subs(c, (a**2 + t**2 * a - 1) / t),
+        fam["IV (S'')"]["beta2"].subs(a, c / t) + 4 * prodf / t**5,
+        prodf.subs(c, uu**3) - (1 + uu**3 * t) * (t + uu) * (t**2 - uu * t + uu**2),
+    ]
+    ends = []
+    arc = list(fm["arc_ends"]) if fm["arc_ends"] != sp.S.EmptySet else []
+    for e in arc:
+        ev = sp.powdenest(sp.sympify(e).subs(c, uu**3), force=True)
+        ends.append(ev)
+        ids.append(prodf.subs(c, uu**3).subs(t, ev))
+    idc = B.stacked_identity(
+        ids,
+        "Identities: β² on S equals β² on S'' (c = (γ1² + t²γ1 − 1)/t); β² + 4(1 + ct)(c + t³)/t⁵; "
+        "(1 + ct)(c + t³) at c = u³ factors as (1 + u³t)(t + u)(t² − ut + u²); (1 + ct)(c + t³) "
+        f"vanishes at each printed arc end {[str(e) for e in arc]} (c = u³).",
     )
-    arc = (
-        sp.FiniteSet(*[e.subs(c, C) for e in fm["arc_ends"]])
-        if fm["arc_ends"] != sp.S.EmptySet
-        else sp.S.EmptySet
+    neg = -b2.subs(c, C).subs(t, C * (1 + w))
+    n_, d_ = sp.fraction(sp.cancel(sp.together(neg)))
+    sg = B.sign_cert(
+        [n_, d_, s_**2 + uu * s_ + uu**2],
+        [C, w, s_, uu],
+        f"t > c (c = C, t = C(1 + w)): −β² = N/D with N = {sp.factor(n_)} > 0 and D = {sp.factor(d_)} "
+        "≥ 0 (D ≠ 0 for C > 0); t = −s: s² + us + u² ≥ 0 (= 0 only at s = u = 0).",
     )
-    ok_arc = arc == sp.FiniteSet(*ends) if ends else arc == sp.S.EmptySet
-    ok = bool(crit and same and form and tpos and ok_arc and roots_ok)
+    sg_strict = B.sign_cert([n_], [C, w], "N > 0.", strict=True)
+    n_ends = len(set(ends))
+    ok = bool(
+        crit
+        and idc.kind == "identity"
+        and B.proven(sg, sg_strict)
+        and n_ends == 2
+        and not any(e.has(c) for e in ends)
+    )
+    if ok:
+        return Check(True, B.combine(idc, [sg, sg_strict]))
+    if idc.kind != "identity":
+        return Check(False, idc)
+    # the arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0
+    cex = {c: 8, t: -1}
     return Check(
-        ok,
-        _poly_cert(
-            0 if ok else 1,
-            f"β² = {b2} on g2p4f* (same on S: {same}); t > c: β² < 0: "
-            f"{tpos}; t < 0: β² < 0 exactly between {sorted(map(str, ends))} (printed arc "
-            f"ends: {fm['arc_ends']}).",
+        False,
+        B.combine(
+            B.sign_cert(
+                [-b2.subs(cex)],
+                [],
+                f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
+                f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
+                strict=True,
+            ),
+            [idc],
         ),
     )
 
@@ -376,11 +547,14 @@ def decide_stability_I(fm: Formula) -> Check:
 
     R = phase_ring()
     br = LiePoisson(R, 0).bracket(to_poly(k1, R), to_poly(kk, R)).as_expr()
-    d = sp.expand((T - fm["coef"] * br**2).subs(sub))
-    return Check(
-        d == 0,
-        _poly_cert(d, "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2)."),
+    from ..algebra.rings import PHASE
+
+    cer = B.stacked_identity(
+        [(T - fm["coef"] * br**2).subs(sub)],
+        "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2) is 0.",
+        names=PHASE,
     )
+    return Check(cer.kind == "identity", cer)
 
 
 def _claims():
@@ -616,6 +790,7 @@ CLAIMS = _claims()
 def decide_classI(fm: Formula) -> Check:
     """On k1 = k2 = 0 (solved: γ1 = −(M1² − M2²)/2, γ2 = −M1M2) and |γ| = 1:
     h − c² = (M1γ3 + M3(M1² + M2²)/2)² − H·(|γ|² − 1) (Lagrange's identity): h ≥ c²."""
+    from ..algebra.rings import PHASE
     from ..tops import kovalevskaya
 
     top = kovalevskaya(1)
@@ -625,52 +800,68 @@ def decide_classI(fm: Formula) -> Check:
     F1 = (M1 * g1 + M2 * g2 + M3 * g3).subs(sub)
     F2 = (g1**2 + g2**2 + g3**2).subs(sub)
     sq = (M1 * g3 + M3 * (M1**2 + M2**2) / 2) ** 2
-    d = sp.expand(H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1))
-    return Check(
-        d == 0,
-        _poly_cert(
-            d,
-            "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) on the "
-            "Delone set (k1 = k2 = 0 solved for γ1, γ2).",
-        ),
+    cer = B.stacked_identity(
+        [H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1)],
+        "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) = 0 on the Delone set (k1 = k2 = 0 "
+        "solved for γ1, γ2): on |γ| = 1, h − lower(c) is a square.",
+        names=PHASE,
     )
+    return Check(cer.kind == "identity", cer)
 
 
-def _gap_ok(gap, sign: int) -> tuple[bool, str]:
-    """Is ``gap`` (a sympy Interval in t, endpoints in c) exactly the non-physical parameter interval
-    adjacent to t = 0 on the class-IV families, for c of the given sign?"""
-    C = sp.Symbol("C", positive=True)
-    w = sp.Symbol("w", positive=True)
+def _gap_certs(sign: int):
+    """Sign certificates that the interval between 0 and c (c of the given sign) is not realised
+    (t = c/(1 + w): |t| < |c| so S'' is empty, and q(±1) < 0 so q(a) = a² + t²a − (1 + ct) has no
+    root in [−1, 1] on S), and that just across 0 (t = −cw/(1 + w), w < 1 … all w ≥ 0) q(±1) > 0."""
+    C, w = sp.Symbol("C"), sp.Symbol("w")
     cv = sign * C
-    true_gap = sp.Interval.open(0, cv) if sign > 0 else sp.Interval.open(cv, 0)
-    given = gap.subs(c, cv) if gap != sp.S.EmptySet else sp.S.EmptySet
-    same = given == true_gap
-    # proof that true_gap is non-physical: t = c·s, s = 1/(1 + w) ∈ (0, 1): |t| < |c|, q(±1) < 0
     tv = cv / (1 + w)
-    q = lambda x_: x_**2 + tv**2 * x_ - (1 + cv * tv)
-    neg = all(sp.factor(q(e)).is_negative for e in (-1, 1))
-    # and the endpoints' outside neighbours are physical: t = c(1 + w) (|t| > |c|), and t = −c·w
-    # small: q(vertex) = −k² < 0 with q(−1), q(1) > 0 for w < 1
-    t2 = -cv * w / (1 + w)  # opposite side of 0, |t2| < |c|
-    q2 = lambda x_: x_**2 + t2**2 * x_ - (1 + cv * t2)
-    pos_side = all(sp.factor(q2(e)).is_positive for e in (-1, 1))
-    msg = (
-        f"c {'>' if sign > 0 else '<'} 0: gap (0, c) or (c, 0) non-physical (q(±1) < 0: {neg}); "
-        f"printed gap {gap} vs {true_gap}: {same}; q(±1) > 0 on the other side: {pos_side}"
+    q = lambda t_, x_: x_**2 + t_**2 * x_ - (1 + cv * t_)
+    side = "(0, c)" if sign > 0 else "(c, 0)"
+    inside = B.sign_cert(
+        [-q(tv, 1), -q(tv, -1), 1 - tv**2 / cv**2],
+        [C, w],
+        f"c = {sign}·C, t = c/(1 + w) ∈ {side}: −q(1), −q(−1) and 1 − t²/c² are ≥ 0 (q(±1) ≤ 0 is "
+        "the strict-convexity test: q < 0 on (−1, 1), and |t| < |c|).",
     )
-    return bool(same and neg), msg
+    split, strict = B.positive_open(
+        [-q(tv, 1), -q(tv, -1)], [C, w], f"q(±1) < 0 strictly for C, w > 0 (t ∈ {side} open)."
+    )
+    return inside, split, strict
 
 
 def decide_t_ranges(fm: Formula) -> Check:
-    ok1, m1 = _gap_ok(fm["gap_pos"], 1)
-    ok2, m2 = _gap_ok(fm["gap_neg"], -1)
+    """The t-gap next to 0 (for c > 0 and for c < 0) is non-physical (sign certificates); the
+    printed gaps are compared with these intervals exactly."""
+    c_pos, i_pos, s_pos = _gap_certs(1)
+    c_neg, i_neg, s_neg = _gap_certs(-1)
+    C = sp.Symbol("C", positive=True)
+    true = {"gap_pos": sp.Interval.open(0, C), "gap_neg": sp.Interval.open(-C, 0)}
+    cv = {"gap_pos": C, "gap_neg": -C}
+    same = {}
+    for key, gap in true.items():
+        g_ = fm[key]
+        given = g_.subs(c, cv[key]) if g_ != sp.S.EmptySet else sp.S.EmptySet
+        same[key] = given == gap
+    proven_ = B.proven(c_pos, i_pos, s_pos, c_neg, i_neg, s_neg)
+    summary = (
+        f" Physical = a real state of the route-2 class-IV families (S'': |t| ≥ |c|; S: a root of "
+        f"a² + t²a − (1 + ct) in [−1, 1]). Printed gaps {fm['gap_pos']} (c > 0), {fm['gap_neg']} "
+        f"(c < 0); non-physical: (0, c) resp. (c, 0); equal: {same}."
+    )
+    if proven_ and all(same.values()):
+        return Check(True, B.combine(c_pos, [i_pos, s_pos, c_neg, i_neg, s_neg], summary))
+    if proven_ and not same["gap_neg"] and fm["gap_neg"] == sp.S.EmptySet:
+        return Check(
+            False,
+            B.combine(
+                c_neg,
+                [i_neg, s_neg],
+                summary + " FAILS: the printed c < 0 range contains the non-physical (c, 0).",
+            ),
+        )
     return Check(
-        ok1 and ok2,
-        _poly_cert(
-            0 if ok1 and ok2 else 1,
-            m1 + "; " + m2 + ". Physical = a real state of the route-2 class-IV "
-            "families (S'': |t| ≥ |c|; S: a root of a² + t²a − (1 + ct) in [−1, 1]).",
-        ),
+        False, cert.undecided("printed gaps differ from the non-physical intervals." + summary)
     )
 
 
