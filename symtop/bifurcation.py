@@ -981,7 +981,7 @@ def point_identity(polys, point: dict, summary: str, names):
     cer = Certificate("identity", summary, keep, target="Tuple(" + ", ".join(texts) + ")")
     if cer.recheck():
         return cer
-    R = ring_of(tuple(str(n) for n in names))
+    R = ring_of(tuple(sorted(set(map(str, names)) | set(_names(polys)) - {"_t"})))
     pt = {sp.Symbol(str(k_)): v_ for k_, v_ in point.items()}
     for q in polys:
         if sp.expand(q.subs(pt)) != 0:

@@ -39,14 +39,6 @@ CONV = ("x = 1", "|γ| = 1", "c = (M, γ)", "k² = F3", "h = H")
 GENS = ("h", "c", "k2")
 
 
-def _poly_cert(expr, summary):
-    """Identity certificate of ``expr`` (0: the identity holds) in the ring of its symbols."""
-    e = sp.expand(expr)
-    names = tuple(sorted({str(x_) for x_ in e.free_symbols} | set(GENS)))
-    R = ring_of(names)
-    return cert.identity(R.from_expr(e) if e != 0 else R.zero, summary)
-
-
 def _route2_polys():
     return B.route2_locus(B.kovalevskaya_route2()["components"])
 

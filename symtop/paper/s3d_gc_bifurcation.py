@@ -10,7 +10,7 @@ import sympy as sp
 
 from .. import bifurcation as B
 from ..algebra import certificates as cert
-from ..algebra.rings import ring_of
+from ..algebra.rings import poly_str, ring_of
 from ..claims import Check, Claim, Formula
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
@@ -18,30 +18,47 @@ rho = sp.Symbol("rho")
 CONV = ("x = 1", "|γ| = 1", "(M, γ) = 0", "h = H", "f = F")
 
 
-def _cert(ok: bool, summary: str):
-    R = ring_of(("h", "f"))
-    return cert.identity(R.zero if ok else R.one, summary)
-
-
 def _route2():
     return [cp.image for cp in B.chaplygin_route2()["components"] if cp.image is not None]
 
 
 def decide_routes(fm: Formula) -> Check:
+    """Route 1 (multiple roots of P1, P2) versus route 2 (rank drop on S): the same irreducible
+    factors; certificate: the products of the normalised factors are equal (identity)."""
     L1 = B.chaplygin_route1(fm["P1"], fm["P2"])
-    ag = B.agreement(L1.polys(), _route2())
+    r1, r2 = L1.polys(), _route2()
+    ag = B.agreement(r1, r2)
+    R = ring_of(("h", "f"))
+    prod1, prod2 = R.one, R.one
+    for q in r1:
+        prod1 *= R.from_expr(q.as_expr())
+    for q in r2:
+        prod2 *= R.from_expr(q.as_expr())
     ok = ag["agree"] and set(L1.branches) == {"I", "II", "III"}
-    return Check(
-        ok,
-        _cert(
-            ok,
-            f"route 1: {{{', '.join(f'{n}: {q.as_expr()}' for n, q in L1.branches.items())}}}"
-            f" extra {[str(q.as_expr()) for q in L1.extra]}; route 2 (S, (M, γ) = 0): "
-            f"{[str(q.as_expr()) for q in _route2()]}; only 1: "
-            f"{[str(q.as_expr()) for q in ag['only_route1']]}, only 2: "
-            f"{[str(q.as_expr()) for q in ag['only_route2']]}",
-        ),
+    summary = (
+        f"route 1: {{{', '.join(f'{n}: {q.as_expr()}' for n, q in L1.branches.items())}}}"
+        f" extra {[str(q.as_expr()) for q in L1.extra]}; route 2 (S, (M, γ) = 0): "
+        f"{[str(q.as_expr()) for q in r2]}; only 1: "
+        f"{[str(q.as_expr()) for q in ag['only_route1']]}, only 2: "
+        f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
+        "differ by the polynomial shown (0: identical loci)."
     )
+    cer = cert.identity_of(
+        "("
+        + ")*(".join(poly_str(q) for q in prod_factors(r1))
+        + ") - ("
+        + ")*(".join(poly_str(q) for q in prod_factors(r2))
+        + ")",
+        prod1 - prod2,
+        summary,
+    )
+    return Check(bool(ok and cer.kind == "identity" and cer.recheck()), cer)
+
+
+def prod_factors(qs):
+    """The factors as ring elements of Q[h, f] (for the certificate text)."""
+    R = ring_of(("h", "f"))
+    return [R.from_expr(q.as_expr()) for q in qs] or [R.one]
 
 
 def _perturb_P1(fm: Formula) -> Formula:
@@ -49,68 +66,102 @@ def _perturb_P1(fm: Formula) -> Formula:
 
 
 def decide_branches(fm: Formula) -> Check:
-    """The printed parametrisations' implicit equations (Res_t) are the route-2 factors, and f = 0."""
+    """I: the printed f = 0 is the route-2 factor f; II, III: the route-2 factor of that name
+    vanishes identically on the printed parametrisation (h(t), f(t)) (identities in Q[t])."""
     r2 = _route2()
-    imp = []
-    for kh, kf in (("II_h", "II_f"), ("III_h", "III_f")):
-        r = sp.resultant(sp.expand(fm[kh] - h), sp.expand(fm[kf] - f), t)
-        imp.append(B._prim(r, (h, f)))
-    ok = B._prim(fm["I"], (h, f)) in r2 and all(q in r2 for q in imp)
-    return Check(
-        ok,
-        _cert(
-            ok,
-            f"implicit: {[str(q.as_expr()) for q in imp]}; route 2: {[str(q.as_expr()) for q in r2]}",
-        ),
+    named = {B.name_chaplygin(q): q for q in r2}
+    lcI = sp.Poly(fm["I"], h, f).LC() / named["I"].LC()
+    parts = [B.minus(fm["I"], sp.Mul(lcI, named["I"].as_expr(), evaluate=False))]
+    for name, kh, kf in (("II", "II_h", "II_f"), ("III", "III_h", "III_f")):
+        q = named[name].as_expr()
+        parts.append(q.subs({h: sp.UnevaluatedExpr(fm[kh]), f: sp.UnevaluatedExpr(fm[kf])}))
+    cer = B.stacked_identity(
+        parts,
+        "Identities: printed I = f (the route-2 factor); the route-2 factors "
+        f"II: {named['II'].as_expr()}, III: {named['III'].as_expr()} vanish at the printed "
+        "(h(t), f(t)).",
+        names=("t", "h", "f"),
     )
+    return Check(cer.kind == "identity", cer)
 
 
 def decide_ranges(fm: Formula) -> Check:
-    """Ranges realised by the route-2 families: I: h + 1 = 2ρ² (γ = (1, 0, 0)) ≥ 0 = printed
-    bound; II: γ1 = (1 + ρ²)/(3ρ² − 1) ∈ [−1, 1] iff ρ² ≥ 1, t = 0 at ρ = 1, h → ∞;
-    III: γ1 = (1 − ρ²)/(3ρ² + 1) ∈ [−1, 1] for all ρ, t = 0 at ρ = 0, h → ∞ (both signs of f by
-    γ3 → −γ3, ρ → −ρ): every t ∈ R."""
+    """Ranges realised by the route-2 families: I: h − I_min = 2ρ² (γ = (1, 0, 0), identity);
+    II: γ1 = (1 + ρ²)/(3ρ² − 1) ∈ [−1, 1] for ρ² = 1 + p, p ≥ 0 (sign); III: γ1 = (1 − ρ²)/(3ρ² + 1)
+    ∈ [−1, 1] for ρ² = p ≥ 0 (sign); h = II_h0 at ρ = 1 (t = 0), h = III_h0 at ρ = 0 (identities);
+    h → ∞ as ρ → ∞ and f → −f under γ3 → −γ3, ρ → −ρ: every t ∈ R."""
     fam = B.chaplygin_families()
     a2, a3 = fam["II"]["a"], fam["III"]["a"]
     from ..tops import goryachev_chaplygin
 
     H = goryachev_chaplygin(1).H.as_expr()
     hI = sp.expand(H.subs({B.M1: 0, B.M2: 0, B.M3: rho, B.g1: 1, B.g2: 0, B.g3: 0}))
-    ok_I = sp.expand(hI - fm["I_min"] - 2 * rho**2) == 0
-    p = sp.Symbol("p", positive=True)  # p = ρ² − 1 ≥ 0 (II), p = ρ² ≥ 0 (III)
-    II_in = all(sp.simplify(e.subs(rho**2, 1 + p)).is_nonnegative for e in (1 - a2, 1 + a2))
-    III_in = all(sp.simplify(e.subs(rho**2, p)).is_nonnegative for e in (1 - a3, 1 + a3))
-    Bm, Bb = B.a_, B.b_
-    pt = fam["II"]["point"]
-    vals = [B._mod_circle(V.subs(pt)) for V in (H,)]
-    h_II_0 = sp.simplify(vals[0].subs(Bm, a2).subs(rho, 1))
-    h_III_0 = sp.simplify(B._mod_circle(H.subs(fam["III"]["point"])).subs(Bm, a3).subs(rho, 0))
-    del Bb
-    ok = bool(ok_I and II_in and III_in and h_II_0 == fm["II_h0"] and h_III_0 == fm["III_h0"])
-    return Check(
-        ok,
-        _cert(
-            ok,
-            f"I: h = {hI} (γ1 = 1); II: 1 ∓ γ1 = {sp.factor(1 - a2)}, {sp.factor(1 + a2)}; "
-            f"III: {sp.factor(1 - a3)}, {sp.factor(1 + a3)}; h at t = 0: II {h_II_0}, III {h_III_0}",
-        ),
+    P, p = sp.Symbol("P"), sp.Symbol("p")
+    signs = [B.even_in(e, rho, P).subs(P, 1 + p) for e in (1 - a2, 1 + a2)]
+    signs += [B.even_in(e, rho, P).subs(P, p) for e in (1 - a3, 1 + a3)]
+    sg = B.sign_cert(
+        signs,
+        [p],
+        "1 ∓ γ1 on II with ρ² = 1 + p and on III with ρ² = p (p ≥ 0): γ1 ∈ [−1, 1], the family is "
+        "real for all such ρ.",
     )
+    h_II = B._mod_circle(H.subs(fam["II"]["point"])).subs(B.a_, a2)
+    h_III = B._mod_circle(H.subs(fam["III"]["point"])).subs(B.a_, a3)
+    idI = B.point_identity(
+        [H - fm["I_min"] - 2 * rho**2],
+        {B.M1: 0, B.M2: 0, B.M3: rho, B.g1: 1, B.g2: 0, B.g3: 0},
+        f"I: H − I_min = 2ρ² at M = (0, 0, ρ), γ = (1, 0, 0) (h = {hI}).",
+        (rho,),
+    )
+    pII = B.point_identity(
+        [h_II - fm["II_h0"]], {rho: 1}, "II: h − II_h0 = 0 at ρ = 1 (t = 0)", (rho,)
+    )
+    pIII = B.point_identity(
+        [h_III - fm["III_h0"]], {rho: 0}, "III: h − III_h0 = 0 at ρ = 0 (t = 0)", (rho,)
+    )
+    for x_ in (idI, pII, pIII):
+        if x_.kind != "identity":
+            return Check(False, x_)
+    ok = B.proven(sg, idI, pII, pIII)
+    return Check(bool(ok), B.combine(sg, [idI, pII, pIII]) if sg.kind == "sign" else sg)
 
 
 def decide_stability(fm: Formula) -> Check:
+    """β² = tr(J²)/2 on the critical families II, III (X_K = 0 there): printed sign·β² > 0
+    (sign certificate; +1 = hyperbolic/unstable, −1 = elliptic/stable)."""
     fam = B.chaplygin_families()
-    s2 = sp.sign(fam["II"]["beta2_rho"])
-    s3 = sp.sign(fam["III"]["beta2_rho"])
     crit = fam["II"]["critical"] and fam["III"]["critical"]  # X_K = 0 at the family points
-    ok = bool(crit and s2 == fm["II"] and s3 == fm["III"])
+    b2, b3 = fam["II"]["beta2_rho"], fam["III"]["beta2_rho"]
+    summary = (
+        f"β² = tr(J²)/2 on II: {b2} (λ = {fam['II']['lam_rho']}); on III: {b3} (λ = "
+        f"{fam['III']['lam_rho']}); X_K = 0 on both: {crit}. Printed signs II = {fm['II']}, "
+        f"III = {fm['III']} (β² > 0 hyperbolic/unstable, β² < 0 elliptic/stable)."
+    )
+    parts = [fm["II"] * b2, fm["III"] * b3]
+    sg = B.sign_cert(
+        parts,
+        sorted({x_.name for e in parts for x_ in sp.sympify(e).free_symbols}),
+        summary + " Printed sign · β² > 0.",
+        strict=True,
+    )
+    if sg.kind == "sign":
+        return Check(bool(crit and B.proven(sg)), sg)
+    bad = [
+        -e
+        for e in parts
+        if B.sign_cert([-e], [x_.name for x_ in sp.sympify(e).free_symbols], "", strict=True).kind
+        == "sign"
+    ]
     return Check(
-        ok,
-        _cert(
-            ok,
-            f"β² = tr(J²)/2 on II: {fam['II']['beta2_rho']} (λ = {fam['II']['lam_rho']}); "
-            f"on III: {fam['III']['beta2_rho']} (λ = {fam['III']['lam_rho']}); β² > 0 hyperbolic "
-            "(unstable), β² < 0 elliptic (stable).",
-        ),
+        False,
+        B.sign_cert(
+            bad,
+            sorted({x_.name for e in bad for x_ in sp.sympify(e).free_symbols}),
+            summary + " FAILS: −(printed sign)·β² > 0 for the part(s) shown.",
+            strict=True,
+        )
+        if bad
+        else sg,
     )
 
 
