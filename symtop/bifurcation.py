@@ -1013,3 +1013,28 @@ def positive_open(parts, variables, summary: str):
     )
     sg = sign_cert(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
     return idc, sg
+
+
+def product_identity(r1, r2, names, summary: str):
+    """``identity`` certificate that the products of two lists of normalised factors are equal,
+    stored as the unexpanded text ∏r1 − ∏r2 (re-checking expands it); ``nonzero`` with the
+    expanded difference otherwise."""
+    from .algebra.certificates import identity_of
+    from .algebra.rings import poly_str, ring_of
+
+    R = ring_of(tuple(names))
+    f1 = [R.from_expr(q.as_expr()) for q in r1] or [R.one]
+    f2 = [R.from_expr(q.as_expr()) for q in r2] or [R.one]
+    p1, p2 = R.one, R.one
+    for q in f1:
+        p1 *= q
+    for q in f2:
+        p2 *= q
+    text = (
+        "("
+        + ")*(".join(poly_str(q) for q in f1)
+        + ") - ("
+        + ")*(".join(poly_str(q) for q in f2)
+        + ")"
+    )
+    return identity_of(text, p1 - p2, summary)

@@ -153,3 +153,91 @@ def test_branch_latex():
 def test_gc_route2_components_are_curves():
     comps = B.chaplygin_route2()["components"]
     assert len(comps) == 3 and all(cp.image is not None and cp.image_dim == 1 for cp in comps)
+
+
+# --- certificates: real, re-checkable, no placeholders ---------------------------------------------
+
+_REAL = ("identity", "ideal", "sign")
+
+
+def _formulas(claim):
+    yield "printed", claim.printed
+    if claim.corrected is not None:
+        yield "corrected", claim.corrected
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda cl: cl.id)
+def test_certificates_are_real(claim):
+    """A holding decision carries an identity / ideal / sign certificate (with every sub-certificate)
+    that re-checks from its strings and is not the zero polynomial issued for a conclusion; a
+    failing printed formula carries a certificate that shows the failure."""
+    for which, fm in _formulas(claim):
+        chk = claim.decide(fm)
+        cer = chk.certificate
+        if chk.holds:
+            assert cer.kind in _REAL, (which, cer.kind, cer.summary)
+            assert B.recheck_all(cer), (which, cer.summary)
+            assert all(sc.kind in _REAL for sc in B.sub_certificates(cer))
+            assert cer.target.strip() not in ("0", "Tuple(0)"), (which, cer.target)
+        elif which == "printed":
+            assert cer.kind in ("nonzero", "sign"), (which, cer.kind, cer.summary)
+            assert cer.recheck() and cer.residue.strip() not in ("1", "-1"), cer.summary
+
+
+@pytest.mark.parametrize(
+    "claim",
+    [
+        cl
+        for cl in CLAIMS
+        if cl.id
+        in (
+            "diagram.merge",
+            "diagram.g2p4f8",
+            "diagram.classII",
+            "diagram.gc.ranges",
+            "diagram.stab4",
+            "diagram.g2p4f*.t",
+        )
+    ],
+    ids=lambda cl: cl.id,
+)
+def test_tampered_certificates_fail(claim):
+    """Adding a part −1 to a stored Tuple (main or sub-certificate) makes re-checking fail."""
+    from dataclasses import replace as dc_replace
+
+    fm = claim.corrected if claim.corrected is not None else claim.printed
+    cer = claim.decide(fm).certificate
+    assert B.recheck_all(cer)
+    bad = dc_replace(cer, target=cer.target.replace("Tuple(", "Tuple(-1, ", 1))
+    assert not bad.recheck()
+    subs = B.sub_certificates(cer)
+    assert subs
+    sub = subs[0]
+    if sub.target.startswith("Tuple("):
+        s2 = dc_replace(sub, target=sub.target.replace("Tuple(", "Tuple(-1, ", 1))
+        assert not s2.recheck()
+        import json
+
+        extra = list(cer.extra)
+        d = json.loads(extra[0][1])
+        d["target"] = s2.target
+        extra[0] = (extra[0][0], json.dumps(d))
+        assert not B.recheck_all(dc_replace(cer, extra=tuple(extra)))
+
+
+def test_sign_helper_refuses_mixed_signs():
+    C, w = sp.symbols("C w")
+    assert B.sign_cert([C - w], [C, w], "x").kind == "none"
+    assert B.sign_cert([C + w], [C, w], "x").kind == "sign"
+    assert B.sign_cert([C + w], [C, w], "x", strict=True).kind == "none"
+    idc, sg = B.positive_open([C**2 * w * (1 + w)], [C, w], "x")
+    assert idc.kind == "identity" and sg.kind == "sign" and sg.recheck()
+
+
+def test_point_identity_and_stacked():
+    x = sp.Symbol("x")
+    assert B.point_identity([x**2 - 4], {x: 2}, "root", (x,)).kind == "identity"
+    bad = B.point_identity([x**2 - 4], {x: 3}, "root", (x,))
+    assert bad.kind == "nonzero" and bad.recheck()
+    assert B.stacked_identity([B.minus((x + 1) ** 2, x**2 + 2 * x + 1)], "sq").kind == "identity"
+    assert B.stacked_identity([B.minus((x + 1) ** 2, x**2 + 1)], "sq").kind == "nonzero"

@@ -52,13 +52,6 @@ def decide_routes(fm: Formula) -> Check:
     r1 = L1.polys()
     r2 = _route2_polys()
     ag = B.agreement(r1, r2)
-    R = ring_of(GENS)
-    prod1 = R.one
-    for q in r1:
-        prod1 *= R.from_expr(q.as_expr())
-    prod2 = R.one
-    for q in r2:
-        prod2 *= R.from_expr(q.as_expr())
     summary = (
         "Route 1 factors "
         + "; ".join(f"{n}: {q.as_expr()}" for n, q in L1.branches.items())
@@ -69,10 +62,9 @@ def decide_routes(fm: Formula) -> Check:
         f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
         "differ by the polynomial shown (0: identical loci)."
     )
-    return Check(
-        ag["agree"] and set(L1.branches) == {"I", "II+III", "IV"},
-        cert.identity(prod1 - prod2, summary),
-    )
+    cer = B.product_identity(r1, r2, GENS, summary)
+    ok = ag["agree"] and set(L1.branches) == {"I", "II+III", "IV"} and cer.kind == "identity"
+    return Check(bool(ok and cer.recheck()), cer)
 
 
 def _perturb_P(fm: Formula) -> Formula:
@@ -120,9 +112,21 @@ def decide_f8(fm: Formula) -> Check:
         ud = B.even_in(u_ * d_, c, C)
         gl = sp.Poly(g_, a)
         if ud is None or ud.free_symbols - {C} or gl.degree() != 1:
-            ok = False
-            lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}) is not a square in γ1")
-            continue
+            num = sp.Poly(sp.expand(sp.numer(sp.together(fm["upper"] - hh))), a)
+            disc = (
+                sp.expand(sp.discriminant(num.as_expr(), a)) if num.degree() == 2 else num.as_expr()
+            )
+            return Check(
+                False,
+                cert.nonzero(
+                    ring_of(tuple(sorted(x_.name for x_ in disc.free_symbols)) or ("c",)).from_expr(
+                        disc
+                    ),
+                    f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}) is not a square in γ1 times a "
+                    "one-signed factor: the discriminant in γ1 of its numerator (shown) is not 0, "
+                    "so the printed upper bound is not attained on this family.",
+                ),
+            )
         signs.append(ud)
         roots.append(-gl.nth(0) / gl.nth(1))
         lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}), double root γ1 = {roots[-1]}")

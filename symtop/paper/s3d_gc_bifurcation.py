@@ -9,8 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .. import bifurcation as B
-from ..algebra import certificates as cert
-from ..algebra.rings import poly_str, ring_of
+from ..algebra.rings import ring_of
 from ..claims import Check, Claim, Formula
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
@@ -43,22 +42,8 @@ def decide_routes(fm: Formula) -> Check:
         f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
         "differ by the polynomial shown (0: identical loci)."
     )
-    cer = cert.identity_of(
-        "("
-        + ")*(".join(poly_str(q) for q in prod_factors(r1))
-        + ") - ("
-        + ")*(".join(poly_str(q) for q in prod_factors(r2))
-        + ")",
-        prod1 - prod2,
-        summary,
-    )
+    cer = B.product_identity(r1, r2, ("h", "f"), summary)
     return Check(bool(ok and cer.kind == "identity" and cer.recheck()), cer)
-
-
-def prod_factors(qs):
-    """The factors as ring elements of Q[h, f] (for the certificate text)."""
-    R = ring_of(("h", "f"))
-    return [R.from_expr(q.as_expr()) for q in qs] or [R.one]
 
 
 def _perturb_P1(fm: Formula) -> Formula:
