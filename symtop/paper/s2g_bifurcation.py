@@ -808,7 +808,8 @@ def decide_classI(fm: Formula) -> Check:
 def _gap_certs(sign: int):
     """Sign certificates that the interval between 0 and c (c of the given sign) is not realised
     (t = c/(1 + w): |t| < |c| so S'' is empty, and q(±1) < 0 so q(a) = a² + t²a − (1 + ct) has no
-    root in [−1, 1] on S), and that just across 0 (t = −cw/(1 + w), w < 1 … all w ≥ 0) q(±1) > 0."""
+    root in [−1, 1] on S), and that beyond c (t = c(1 + w)) every t is realised on S''
+    (γ1 = c/t ∈ [−1, 1]), so the gap ends exactly at c."""
     C, w = sp.Symbol("C"), sp.Symbol("w")
     cv = sign * C
     tv = cv / (1 + w)
@@ -823,14 +824,20 @@ def _gap_certs(sign: int):
     split, strict = B.positive_open(
         [-q(tv, 1), -q(tv, -1)], [C, w], f"q(±1) < 0 strictly for C, w > 0 (t ∈ {side} open)."
     )
-    return inside, split, strict
+    tout = cv * (1 + w)
+    outside = B.sign_cert(
+        [1 - cv / tout, 1 + cv / tout],
+        [w],
+        "t = c(1 + w) beyond c: 1 ∓ γ1 ≥ 0 for γ1 = c/t (the S'' family is real there).",
+    )
+    return inside, split, strict, outside
 
 
 def decide_t_ranges(fm: Formula) -> Check:
     """The t-gap next to 0 (for c > 0 and for c < 0) is non-physical (sign certificates); the
     printed gaps are compared with these intervals exactly."""
-    c_pos, i_pos, s_pos = _gap_certs(1)
-    c_neg, i_neg, s_neg = _gap_certs(-1)
+    c_pos, i_pos, s_pos, o_pos = _gap_certs(1)
+    c_neg, i_neg, s_neg, o_neg = _gap_certs(-1)
     C = sp.Symbol("C", positive=True)
     true = {"gap_pos": sp.Interval.open(0, C), "gap_neg": sp.Interval.open(-C, 0)}
     cv = {"gap_pos": C, "gap_neg": -C}
@@ -839,26 +846,37 @@ def decide_t_ranges(fm: Formula) -> Check:
         g_ = fm[key]
         given = g_.subs(c, cv[key]) if g_ != sp.S.EmptySet else sp.S.EmptySet
         same[key] = given == gap
-    proven_ = B.proven(c_pos, i_pos, s_pos, c_neg, i_neg, s_neg)
+    proven_ = B.proven(c_pos, i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg)
     summary = (
         f" Physical = a real state of the route-2 class-IV families (S'': |t| ≥ |c|; S: a root of "
         f"a² + t²a − (1 + ct) in [−1, 1]). Printed gaps {fm['gap_pos']} (c > 0), {fm['gap_neg']} "
         f"(c < 0); non-physical: (0, c) resp. (c, 0); equal: {same}."
     )
     if proven_ and all(same.values()):
-        return Check(True, B.combine(c_pos, [i_pos, s_pos, c_neg, i_neg, s_neg], summary))
+        return Check(
+            True, B.combine(c_pos, [i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg], summary)
+        )
     if proven_ and not same["gap_neg"] and fm["gap_neg"] == sp.S.EmptySet:
         return Check(
             False,
             B.combine(
                 c_neg,
-                [i_neg, s_neg],
+                [i_neg, s_neg, o_neg],
                 summary + " FAILS: the printed c < 0 range contains the non-physical (c, 0).",
             ),
         )
-    return Check(
-        False, cert.undecided("printed gaps differ from the non-physical intervals." + summary)
-    )
+    if proven_:
+        return Check(
+            False,
+            B.combine(
+                c_pos,
+                [i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg],
+                summary
+                + " FAILS: a printed gap is not the exact non-physical interval (0, c) resp. "
+                "(c, 0) (non-physical inside, realised on S'' beyond c).",
+            ),
+        )
+    return Check(False, cert.undecided("the gap certificates did not re-check." + summary))
 
 
 CLAIMS += [
