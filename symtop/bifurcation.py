@@ -1038,3 +1038,25 @@ def product_identity(r1, r2, names, summary: str):
         + ")"
     )
     return identity_of(text, p1 - p2, summary)
+
+
+def point_sign(exprs, point: dict, summary: str):
+    """``sign`` certificate that each expression is > 0 at the exact rational ``point`` (stored
+    with the coordinates written in, so re-checking redoes the arithmetic); ``none`` if not."""
+    import re
+
+    from .algebra.certificates import Certificate
+    from .algebra.rings import expr_str
+
+    exprs = [_plain(e) for e in exprs]
+    vals = {str(k_): f"({expr_str(sp.sympify(v_))})" for k_, v_ in point.items()}
+    pat = re.compile(r"\b(" + "|".join(map(re.escape, vals)) + r")\b")
+    texts = [pat.sub(lambda m: vals[m.group(1)], expr_str(e)) for e in exprs]
+    cer = Certificate(
+        "sign",
+        summary + " Each part is > 0 (exact rational arithmetic).",
+        ("_t",),
+        target="Tuple(" + ", ".join(texts) + ")",
+        power=1,
+    )
+    return cer if cer.recheck() else Certificate("none", summary + " (not > 0)", target=cer.target)

@@ -390,7 +390,7 @@ def decide_intervals(fm: Formula) -> Check:
     cv = sp.nsimplify(fm["c"])
     X = sp.Symbol("X")
     n, _pts = B.count_intervals(cv)
-    rows, parts, pts_ok, exact = [], [], [], True
+    rows, parts, pts_ok, locs, exact = [], [], [], [], True
     for v, what in special_energies(cv):
         m, part = _energy_root_part(v, what, cv, X)
         ivs = [
@@ -399,6 +399,15 @@ def decide_intervals(fm: Formula) -> Check:
             if iv[0] <= v <= iv[1]
         ]
         rows.append(f"{v} [{what}]: root of {m} in [{ivs[0][0]}, {ivs[0][1]}]" if ivs else f"{v}")
+        if ivs and not v.is_Rational:  # an irrational energy: m changes sign on its interval
+            Y = sp.Symbol("Y")
+            locs.append(
+                B.point_sign(
+                    [-m * m.subs(X, Y)],
+                    {X: ivs[0][0], Y: ivs[0][1]},
+                    f"{m} changes sign on [{ivs[0][0]}, {ivs[0][1]}] (−m(lo)·m(hi) > 0).",
+                )
+            )
         if part is None:
             exact = False
         elif part[0] == "point":
@@ -410,11 +419,18 @@ def decide_intervals(fm: Formula) -> Check:
         + "; ".join(rows)
         + f". Distinct values: {n} → {n} intervals "
         f"above the minimum energy (printed: {fm['n']}). The certificate shows exactly that each "
-        "special energy is a root of its stated polynomial; the count itself is sympy's exact "
+        "special energy is a root of its stated polynomial (and an irrational one lies in its stated "
+        "interval: a sign change); the count itself is sympy's exact "
         "comparison of these algebraic numbers (isolating intervals of width ≤ 10⁻⁶ shown)."
     )
-    subs = pts_ok + (
-        [B.stacked_identity(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else []
+    subs = (
+        pts_ok
+        + (
+            [B.stacked_identity(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))]
+            if parts
+            else []
+        )
+        + locs
     )
     ok = n == fm["n"] and exact and bool(subs) and B.proven(*subs)
     if n != fm["n"]:
