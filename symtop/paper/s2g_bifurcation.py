@@ -1,5 +1,11 @@
 """Section 2.2 (Figure k1, Appelrot classes) and 2.3 (energy intervals): the Kovalevskaya diagram.
 
+Certificates: every decision issues what it exactly shows — stacked identities (Tuples of rational
+functions, stored unexpanded), ideal membership, ``sign`` certificates after a substitution stated in
+the summary (c² = C ≥ 0, γ1 = (1 − w)/(1 + w), t = c(1 + w), …), with further sub-certificates in
+``extra`` (re-check all with ``symtop.bifurcation.recheck_all``); a failure shows a nonzero residue,
+a sign certificate of the opposite, or an exact counterexample.
+
 Conventions: x = 1, |γ| = 1, c = (M, γ), k² = F3.  Route 1 = multiple roots of the proven P(s)
 (imported from symtop.separation); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
 S = {M2 = γ2 = 0}, S'' = {M3 = γ3 = 0} (see symtop.bifurcation).
@@ -621,7 +627,7 @@ def _claims():
             statement="On both II+III families h − (c²/2 − 1) = (1 − γ1)·g with g > 0, the minimum at γ1 = 1.",
             conventions=CONV,
             hypotheses=("c ≠ 0",),
-            method="exact factorisation",
+            method="sign certificate after γ1 = (1 − w)/(1 + w), c² = C; identities at γ1 = 1",
         ),
         Claim(
             id="diagram.g2p4f*",
@@ -662,7 +668,7 @@ def _claims():
             decide=decide_meet,
             perturb=lambda fm: fm.replace(h=1),
             conventions=CONV,
-            method="exact solve",
+            method="radical ideal membership of h − 0, k² − 1; identity at the point",
         ),
         Claim(
             id="diagram.delone",
@@ -930,6 +936,7 @@ CLAIMS += [
         "t → −t, c → −c) the interval (c, 0) is not realised, so 'R \\ {0}' is wrong.",
         expected="misprint",
         correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0",
+        method="sign certificates after t = c/(1 + w) (inside the gap) and t = c(1 + w) (beyond c)",
     ),
 ]
 

@@ -188,7 +188,7 @@ def _claims():
             decide=decide_branches,
             perturb=lambda fm: fm.replace(II_h=sp.Rational(3, 2) * t**2 + 2),
             conventions=CONV,
-            method="resultant in t; comparison with route 2",
+            method="identities: the route-2 factors vanish on the printed parametrisations",
         ),
         Claim(
             id="diagram.gc.ranges",
@@ -201,7 +201,7 @@ def _claims():
             perturb=lambda fm: fm.replace(I_min=0),
             conventions=CONV,
             hypotheses=("the realising states are the route-2 families on S",),
-            method="exact rational identities",
+            method="sign certificates (ρ² = 1 + p, ρ² = p) and identities at ρ = 0, 1",
         ),
         Claim(
             id="diagram.gc.stability",
