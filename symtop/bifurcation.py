@@ -482,7 +482,7 @@ def chaplygin_route2() -> dict:
         dim = 0
         if Pa.degree() == 1:
             A = -Pa.nth(0) / Pa.LC()
-            dim = int(sp.simplify(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
+            dim = int(sp.cancel(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
         components.append(
             Component(
                 "S, (M, γ) = 0",
@@ -740,22 +740,34 @@ def special_energies(cval) -> list[tuple]:
         e2 = sp.cancel((IV_K2.subs(t, t1) - IV_K2.subs(t, t2)) / (t1 - t2)).subs(c, cv)
         r = sp.resultant(sp.numer(sp.together(e1)), sp.numer(sp.together(e2)), t2)
         for tv in sp.real_roots(sp.Poly(r, t1)) if sp.Poly(r, t1).degree() > 0 else []:
-            on_diag = (
-                sp.simplify(e1.subs({t1: tv, t2: tv})) == 0
-                and sp.simplify(e2.subs({t1: tv, t2: tv})) == 0
+            on_diag = _zero_at(e1.subs({t1: t, t2: t}), tv) and _zero_at(
+                e2.subs({t1: t, t2: t}), tv
             )
             if not on_diag and iv_physical(tv, cv):  # t2 ≠ t1: a genuine double point of the curve
                 out.append((IV_H.subs({t: tv, c: cv}), "IV self-crossing"))
     return out
 
 
+def _zero_at(e: sp.Expr, root) -> bool:
+    """Does the rational function e(t) vanish at the real algebraic number ``root``?  Exact: the
+    numerator's remainder modulo the minimal polynomial of the root."""
+    num = sp.expand(sp.numer(sp.together(e)))
+    return sp.rem(num, sp.minimal_polynomial(root, t), t) == 0
+
+
+def _equal_algebraic(v, u) -> bool:
+    """Exact equality of two algebraic numbers: the minimal polynomial of v − u is X."""
+    X = sp.Symbol("X")
+    return sp.minimal_polynomial(v - u, X) == X
+
+
 def count_intervals(cval) -> tuple[int, list]:
     """The number of energy intervals above the minimum energy separated by the special energies
-    (distinct values; exact comparison of algebraic numbers by sympy)."""
+    (distinct values: equal iff the minimal polynomial of the difference is X)."""
     pts = special_energies(cval)
     vals: list = []
     for v, w in pts:
-        if not any(sp.simplify(v - u) == 0 for u, _ in vals):
+        if not any(_equal_algebraic(v, u) for u, _ in vals):
             vals.append((v, w))
     vals.sort(key=lambda p: sp.N(p[0], 30))
     return len(vals), [(str(v), w) for v, w in vals]
