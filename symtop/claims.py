@@ -81,9 +81,13 @@ def _name_latex(k: str) -> str:
     return sp.latex(sp.Symbol(k))
 
 
+_TEX_SPECIAL = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&",
+                "#": r"\#", "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}"}
+
+
 def _latex(v) -> str:
     if isinstance(v, str):
-        return r"\text{" + v + "}"
+        return r"\text{" + "".join(_TEX_SPECIAL.get(ch, ch) for ch in v) + "}"
     return sp.latex(v)
 
 

@@ -4,6 +4,8 @@
     symtop show ID
     symtop verify [ID …] [--json] [--latex FILE] [--no-witness]
     symtop bracket F G [--kappa K]
+    symtop report [ID …] [--latex F] [--markdown F] [--json F] [--pdf] [--coverage] [--no-times]
+    symtop diagram kovalevskaya --c C -o FILE.png  |  symtop diagram goryachev-chaplygin -o FILE.png
 
 Exit codes: 0 when every claim has its expected status, 1 otherwise, 2 for usage errors.
 Nothing is written when a command fails.
@@ -122,7 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("verify", help="decide claims exactly (all by default)")
     v.add_argument("ids", nargs="*", metavar="ID")
     v.add_argument("--json", action="store_true", help="machine-readable output")
-    v.add_argument("--latex", metavar="FILE", help="write the identities as LaTeX")
+    v.add_argument("--latex", metavar="FILE", help="write the claims, results and certificates as a LaTeX document")
     v.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
     v.set_defaults(fn=cmd_verify)
     b = sub.add_parser("bracket", help="the e(3) (or κ-bundle) bracket of two polynomials")
