@@ -258,7 +258,7 @@ def decide_meet(fm: Formula) -> Check:
             return Check(
                 False,
                 cert.nonzero(
-                    R.from_expr(sp.expand(target**pw)),
+                    R.from_expr(sp.expand(r)),
                     f"({target})^{pw} is not in the ideal of {comps}: the remainder of the division "
                     f"is {r}; the point {pt} is not the common point.",
                 ),
