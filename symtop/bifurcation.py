@@ -909,35 +909,19 @@ def sign_cert(parts, variables, summary: str, strict: bool = False):
 
 
 def combine(main, subs, summary_extra: str = ""):
-    """``main`` with further re-checkable certificates ``subs`` recorded in ``extra`` (as their
-    dicts) and named in the summary; :func:`recheck_all` re-checks every one of them."""
-    import json
-    from dataclasses import replace as dc_replace
-
-    extra = tuple(main.extra)
+    """``main`` with further re-checkable certificates ``subs`` as its ``parts`` (named in the
+    summary); ``Certificate.recheck`` re-checks every one of them."""
     text = main.summary + summary_extra
     for i, sc in enumerate(subs):
-        d = {k_: v_ for k_, v_ in sc.to_dict().items() if k_ not in ("extra",)}
-        extra += ((f"also{i + 1}", json.dumps(d, ensure_ascii=False)),)
         text += f" [also{i + 1}, {sc.kind}: {sc.summary} Target: {sc.target}]"
-    return dc_replace(main, summary=text, extra=extra)
+    from dataclasses import replace as dc_replace
+
+    return dc_replace(main, summary=text).with_parts(*subs)
 
 
 def sub_certificates(cer) -> list:
-    """The certificates recorded by :func:`combine` in ``cer.extra``."""
-    import json
-
-    from .algebra.certificates import Certificate
-
-    out = []
-    for key, val in cer.extra:
-        if key.startswith("also"):
-            d = json.loads(val)
-            d["point"] = tuple(d.get("point", {}).items())
-            for k_ in ("variables", "generators", "cofactors"):
-                d[k_] = tuple(d.get(k_, ()))
-            out.append(Certificate(**d))
-    return out
+    """The certificates recorded by :func:`combine` (the ``parts`` of ``cer``)."""
+    return list(cer.parts)
 
 
 def recheck_all(cer) -> bool:

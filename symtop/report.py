@@ -91,16 +91,24 @@ def describe_certificate(c: Certificate | None, recheck: bool = True, times: boo
         mem = "ideal membership" if c.power == 1 else f"radical membership (power {c.power})"
         shows = (f"{mem}: target{'^' + str(c.power) if c.power != 1 else ''} = "
                  f"Σ cofactor_i · generator_i over {n} generator{'s' * (n != 1)} in {ring}")
+    elif c.kind == "sign":
+        rel = ">" if c.power == 1 else "≥"
+        shows = (f"each rational function stored is {rel} 0 wherever {', '.join(c.variables)} ≥ 0 "
+                 "(numerator and denominator have coefficients of one sign)")
     elif c.kind == "nonzero":
         shows = f"the decisive polynomial is not zero in {ring}"
         if c.point:
             shows += " (nonzero at " + ", ".join(f"{k} = {v}" for k, v in c.point) + ")"
     else:
         shows = "no exact decision"
+    if c.parts:
+        shows += (f"; with {len(c.parts)} further certificate{'s' * (len(c.parts) != 1)} "
+                  f"({', '.join(sorted({p.kind for p in c.parts}))}), all re-checked")
     d = {"kind": c.kind, "summary": c.summary, "shows": shows, "power": c.power,
              "generators": len(c.generators), "residue": c.residue if c.kind == "nonzero" else None,
-             "extra": dict(c.extra), "rechecked": None, "recheck_seconds": None}
-    if recheck and c.kind in ("identity", "ideal", "nonzero"):
+             "extra": dict(c.extra), "parts": len(c.parts), "rechecked": None,
+             "recheck_seconds": None}
+    if recheck and c.kind in ("identity", "ideal", "nonzero", "sign"):
         t0 = time.perf_counter()
         try:
             d["rechecked"] = bool(c.recheck())

@@ -216,13 +216,9 @@ def test_tampered_certificates_fail(claim):
     if sub.target.startswith("Tuple("):
         s2 = dc_replace(sub, target=sub.target.replace("Tuple(", "Tuple(-1, ", 1))
         assert not s2.recheck()
-        import json
-
-        extra = list(cer.extra)
-        d = json.loads(extra[0][1])
-        d["target"] = s2.target
-        extra[0] = (extra[0][0], json.dumps(d))
-        assert not B.recheck_all(dc_replace(cer, extra=tuple(extra)))
+        tampered = dc_replace(cer, parts=(s2,) + tuple(cer.parts[1:]))
+        assert not B.recheck_all(tampered)
+        assert not tampered.recheck()  # the core re-check sees the parts too
 
 
 def test_sign_helper_refuses_mixed_signs():

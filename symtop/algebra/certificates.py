@@ -42,12 +42,36 @@ class Certificate:
     residue: str = "0"
     point: tuple[tuple[str, str], ...] = ()
     extra: tuple[tuple[str, str], ...] = field(default_factory=tuple)
+    parts: tuple["Certificate", ...] = ()  # further certificates the claim rests on, all re-checked
 
     def to_dict(self) -> dict:
-        d = asdict(self)
+        d = {k: v for k, v in asdict(self).items() if k != "parts"}
         d["point"] = dict(self.point)
         d["extra"] = dict(self.extra)
+        d["parts"] = [p.to_dict() for p in self.parts]
         return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Certificate":
+        d = dict(d)
+        d["point"] = tuple(dict(d.get("point", {})).items())
+        d["extra"] = tuple(dict(d.get("extra", {})).items())
+        for k in ("variables", "generators", "cofactors"):
+            d[k] = tuple(d.get(k, ()))
+        d["parts"] = tuple(cls.from_dict(p) for p in d.get("parts", ()))
+        return cls(**d)
+
+    def with_parts(self, *parts: "Certificate") -> "Certificate":
+        """This certificate together with further ones that must all re-check."""
+        from dataclasses import replace
+
+        return replace(self, parts=self.parts + tuple(parts))
+
+    def all_kinds(self) -> set[str]:
+        out = {self.kind}
+        for p in self.parts:
+            out |= p.all_kinds()
+        return out
 
     def short(self) -> str:
         text = self.summary
@@ -57,6 +81,10 @@ class Certificate:
         return text
 
     def recheck(self) -> bool:
+        """Redo the certified computation from the stored strings (and every part's)."""
+        return self._recheck_self() and all(p.recheck() for p in self.parts)
+
+    def _recheck_self(self) -> bool:
         """Redo the certified computation from the stored strings.
 
         The strings are parsed straight into a fresh ring Q[variables] (or its fraction
