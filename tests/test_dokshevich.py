@@ -5,11 +5,10 @@ from __future__ import annotations
 
 from functools import cache
 
-import pytest
 import sympy as sp
 
 from symtop import dokshevich as dk
-from symtop.claims import perturbed, run
+from symtop.claims import run
 from symtop.paper import s2e_dokshevich as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
@@ -20,21 +19,7 @@ def result(cid: str):
     return run(CLAIMS[cid])
 
 
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_expected_status(cid):
-    r = result(cid)
-    assert r.status == CLAIMS[cid].expected, (r.status, r.error)
-    assert r.certificate is not None and r.certificate.recheck()
-    if r.witness is not None:
-        assert r.witness.agrees, r.witness
-
-
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_perturbation_fails(cid):
-    f, chk = perturbed(CLAIMS[cid])
-    assert chk.holds is False, f
-
-
+# Status, certificate re-check, witness and perturbation of every claim: tests/test_claims.py.
 def test_involution_needs_no_relation():
     ce = result("g2p4f16").certificate
     assert ce.kind == "identity" and "no use of |γ| = 1" in ce.summary

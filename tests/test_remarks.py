@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from functools import cache
 
-import pytest
 import sympy as sp
 
-from symtop.claims import perturbed, run
+from symtop.claims import run
 from symtop.paper import s2f_remarks as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
@@ -18,21 +17,7 @@ def result(cid: str):
     return run(CLAIMS[cid])
 
 
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_expected_status(cid):
-    r = result(cid)
-    assert r.status == CLAIMS[cid].expected, (r.status, r.error)
-    assert r.certificate is not None and r.certificate.recheck()
-    if r.witness is not None:
-        assert r.witness.agrees, r.witness
-
-
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_perturbation_fails(cid):
-    f, chk = perturbed(CLAIMS[cid])
-    assert chk.holds is False, f
-
-
+# Status, certificate re-check, witness and perturbation of every claim: tests/test_claims.py.
 def test_squares_printed_fails_because_S2_is_undefined():
     chk = mod.decide_squares(mod.SQ_PRINTED)
     assert chk.holds is False and "S2 used but not defined" in chk.certificate.summary

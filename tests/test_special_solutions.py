@@ -8,7 +8,7 @@ from functools import cache
 import pytest
 import sympy as sp
 
-from symtop.claims import perturbed, run
+from symtop.claims import run
 from symtop.paper import s2d_special_solutions as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
@@ -20,21 +20,7 @@ def result(cid: str):
     return run(CLAIMS[cid])
 
 
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_expected_status(cid):
-    r = result(cid)
-    assert r.status == CLAIMS[cid].expected, (r.status, r.error)
-    assert r.certificate is not None and r.certificate.recheck()
-    if r.witness is not None:
-        assert r.witness.agrees, r.witness
-
-
-@pytest.mark.parametrize("cid", list(CLAIMS))
-def test_perturbation_fails(cid):
-    f, chk = perturbed(CLAIMS[cid])
-    assert chk.holds is False, f
-
-
+# Status, certificate re-check, witness and perturbation of every claim: tests/test_claims.py.
 @pytest.mark.parametrize("cid", ["g2p4f11", "g2p4f13"])
 def test_misprints_printed_fails_corrected_holds(cid):
     c = CLAIMS[cid]
