@@ -397,10 +397,10 @@ def _fstr(p) -> str:
     return str(p)
 
 
-def decide_level_relations(form: Formula = LEVEL_RELATIONS) -> Check:
-    """The lemma the (z, ξ) route rests on, in Q[I, M, γ]/(I² + 1, γ² − 1) after h → H, c → F1:
-    ż1² − A11, ż2² − A22, ż1ż2 − A12, Φ and ξ1ξ2 − F3 all lie in (I² + 1, |γ|² − 1).
-    One certificate: Σ t_j·target_j with independent indeterminates t_j."""
+def _level_objects():
+    """The Kovalevskaya top (x = 1) in flint over Q[i, t, M, γ] (``_LNAMES``): the context, its
+    generators, (i, γ1, γ2, γ3), the field ż, H, F3, F1 = (M, γ) and z1,2 = M1 ± iM2 — shared by the level lemma
+    and the R-ansatz."""
     ctx = _ctx(_LNAMES)
     G = {n: ctx.gen(i) for i, n in enumerate(_LNAMES)}
     I_, m1, m2, m3, q1, q2, q3 = (G[n] for n in ("iu", "M1", "M2", "M3", "g1", "g2", "g3"))
@@ -410,6 +410,14 @@ def decide_level_relations(form: Formula = LEVEL_RELATIONS) -> Check:
     F3 = to_flint(top.integrals["F3"].as_expr(), ctx)
     F1 = m1 * q1 + m2 * q2 + m3 * q3
     Z1, Z2 = m1 + I_ * m2, m1 - I_ * m2
+    return ctx, G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2
+
+
+def decide_level_relations(form: Formula = LEVEL_RELATIONS) -> Check:
+    """The lemma the (z, ξ) route rests on, in Q[I, M, γ]/(I² + 1, γ² − 1) after h → H, c → F1:
+    ż1² − A11, ż2² − A22, ż1ż2 − A12, Φ and ξ1ξ2 − F3 all lie in (I² + 1, |γ|² − 1).
+    One certificate: Σ t_j·target_j with independent indeterminates t_j."""
+    ctx, G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2 = _level_objects()
     dZ1, dZ2 = X[0] + I_ * X[1], X[0] - I_ * X[1]
     X1, X2 = Z1**2 / 2 + q1 + I_ * q2, Z2**2 / 2 + q1 - I_ * q2
     zc = _ctx(("z1", "z2", "xi1", "xi2", "h", "c"))
@@ -1102,15 +1110,7 @@ def solve_R_ansatz():
     R(z, z) of g2p4f1 must be this ρ (Kovalevskaya's construction: R(z1, z2) is the biquadratic
     polarization of ρ, s1,2 the roots of the quadratic built from it).
     """
-    ctx = _ctx(_LNAMES)
-    G = {n: ctx.gen(i) for i, n in enumerate(_LNAMES)}
-    I_, m1, m2, m3, q1, q2, q3 = (G[n] for n in ("iu", "M1", "M2", "M3", "g1", "g2", "g3"))
-    top = kovalevskaya(1)
-    X = [to_flint(p.as_expr(), ctx) for p in top.vector_field()]
-    H = to_flint(top.H.as_expr(), ctx)
-    F3 = to_flint(top.integrals["F3"].as_expr(), ctx)
-    F1 = m1 * q1 + m2 * q2 + m3 * q3
-    Z1, Z2 = m1 + I_ * m2, m1 - I_ * m2
+    _ctx_, _G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2 = _level_objects()
     dZ1 = X[0] + I_ * X[1]
     X1 = Z1**2 / 2 + q1 + I_ * q2
     basis = [I_**2 + 1, q1**2 + q2**2 + q3**2 - 1]
