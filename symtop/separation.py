@@ -1110,7 +1110,7 @@ def solve_R_ansatz():
     R(z, z) of g2p4f1 must be this ρ (Kovalevskaya's construction: R(z1, z2) is the biquadratic
     polarization of ρ, s1,2 the roots of the quadratic built from it).
     """
-    _ctx_, _G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2 = _level_objects()
+    _, _G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2 = _level_objects()
     dZ1 = X[0] + I_ * X[1]
     X1 = Z1**2 / 2 + q1 + I_ * q2
     basis = [I_**2 + 1, q1**2 + q2**2 + q3**2 - 1]
