@@ -1,0 +1,75 @@
+"""Motion in absolute space (symtop.absolute; claims of Sections 2.3 and 3.3)."""
+
+from __future__ import annotations
+
+import re
+
+import mpmath as mp
+import pytest
+
+from symtop import absolute as ab
+from symtop import coverage, registry
+from symtop.claims import run
+
+IDS = [c.id for c in registry.all_claims() if c.method.startswith("numeric witness")
+       and c.section in ("2.3", "3.3")]
+
+
+def test_ids_present():
+    assert "sec2.3.delone.absolute" in IDS and "sec2.3.delone.absolute.c_nonzero" in IDS
+
+
+@pytest.mark.parametrize("cid", IDS)
+def test_status_and_digits(cid):
+    claim = registry.get(cid)
+    res = run(claim)
+    assert res.status == claim.expected == "witness-only", res.error
+    assert res.witness is not None and res.witness.digits >= 30
+    assert res.check.holds is None and res.check.certificate.kind == "none"
+
+
+@pytest.mark.parametrize("cid", IDS)
+def test_perturbation_makes_witness_disagree(cid):
+    claim = registry.get(cid)
+    assert not claim.witness(claim.perturb(claim.printed)).agrees
+
+
+@pytest.mark.parametrize("cid", IDS)
+def test_printed_text_is_in_the_seed(cid):
+    """The printed sentence is a verbatim piece of the seed (whitespace normalised)."""
+    text = re.fullmatch(r"\\text\{(.*)\}", registry.get(cid).printed_latex, re.DOTALL).group(1)
+    seed = " ".join(coverage.seed_text().split())
+    assert " ".join(text.split()) in seed
+
+
+def test_pendulum_period():
+    """Known answer: the Kovalevskaya class II pendulum M1 = M3 = 0, γ2 = 0 (x = 1):
+    θ̈ = −sin θ with γ = (cos θ, 0, sin θ), period 4K(sin²(θ0/2)); the body returns in space."""
+    with mp.workdps(40):
+        th = mp.mpf(1)
+        y0 = [0, 0, 0, mp.cos(th), 0, mp.sin(th)]
+        y0 += ab.horizontal_axis(y0[3:6])
+        r = ab.first_return(ab.Flow((1, 1, 2), (1, 0, 0), y0, 32))
+        exact = 4 * mp.ellipk(mp.sin(th / 2) ** 2)
+        assert abs(r.period - exact) < mp.mpf(10) ** -28
+        assert r.reduced_error < mp.mpf(10) ** -28 and r.closing_error < mp.mpf(10) ** -28
+
+
+def test_euler_top_turns_about_the_vertical():
+    """Known answer: an Euler top (r = 0) rotating uniformly about its axis 3 (M = (0, 0, 1),
+    a3 = 1/2, γ = e3): reduced state constant, so use the rotation of α: after time t the frame
+    has turned by ω3 t about the vertical (Δψ measured at a chosen time via the flow)."""
+    with mp.workdps(40):
+        y0 = [0, 0, 1, 0, 0, 1] + ab.horizontal_axis([0, 0, 1])
+        fl = ab.Flow((1, 1, "1/2"), (0, 0, 0), y0, 32)
+        y = fl(1)
+        # α̇ = α × ω with ω = (0, 0, 1/2): α rotates by −1/2 about e3 in body axes
+        ang = mp.atan2(y[7], y[6])
+        assert abs(ang + mp.mpf(1) / 2) < mp.mpf(10) ** -30
+
+
+def test_rational_distance():
+    d, p, q = ab.rational_distance(mp.mpf(3) / 7)
+    assert (p, q) == (3, 7) and d < mp.mpf(10) ** -30
+    d, _, _ = ab.rational_distance(mp.sqrt(2))
+    assert d > mp.mpf(10) ** -3
