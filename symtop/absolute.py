@@ -195,3 +195,30 @@ def delone_start(m, c, dps: int = 32) -> list:
         M3 = (c + m**3 / 2) / g3
         y = [m, mp.mpf(0), M3, g1, mp.mpf(0), g3]
         return y + horizontal_axis(y[3:6])
+
+
+def goryachev_start(h, M3, dps: int = 32) -> list:
+    """A point of a Goryachev solution (resh-gor, x = 1, (M, γ) = 0, f = 0) of energy h:
+    M2 = 0, M1 = m = √(2(h − M3²)), γ1 = M3², γ3 = −mM3, γ2 = √(1 − γ1² − γ3²) (b = m^{4/3});
+    then α ⊥ γ.  Energy H = ½(M1² + M2² + 4M3²) − γ1 = m²/2 + M3² = h."""
+    with mp.workdps(dps + 5):
+        h, M3 = mpf(h, dps + 5), mpf(M3, dps + 5)
+        m = mp.sqrt(2 * (h - M3**2))
+        g1, g3 = M3**2, -m * M3
+        g2 = mp.sqrt(1 - g1**2 - g3**2)
+        y = [m, mp.mpf(0), M3, g1, g2, g3]
+        return y + horizontal_axis(y[3:6])
+
+
+def gc_critical_start(branch: str, rho, c=0, dps: int = 32) -> list:
+    """A point of the Goryachev–Chaplygin periodic solution of branch II or III (x = 1) on
+    S = {M2 = γ2 = 0}: γ = (a, 0, b), M = ρ(−b, 0, a) (so (M, γ) = 0) with the rank-drop
+    relation of :func:`symtop.bifurcation.chaplygin_route2`, a = (ρ² + 1)/(3ρ² − 1) (II, ρ ≥ 1)
+    or a = (1 − ρ²)/(1 + 3ρ²) (III); for c ≠ 0 the point is moved to (M + cγ, γ) ((M, γ) = c)."""
+    with mp.workdps(dps + 5):
+        rho, c = mpf(rho, dps + 5), mpf(c, dps + 5)
+        a = (rho**2 + 1) / (3 * rho**2 - 1) if branch == "II" else (1 - rho**2) / (1 + 3 * rho**2)
+        b = mp.sqrt(1 - a**2)
+        g = [a, mp.mpf(0), b]
+        M = [-rho * b + c * a, mp.mpf(0), rho * a + c * b]
+        return M + g + horizontal_axis(g)
