@@ -222,3 +222,55 @@ def gc_critical_start(branch: str, rho, c=0, dps: int = 32) -> list:
         g = [a, mp.mpf(0), b]
         M = [-rho * b + c * a, mp.mpf(0), rho * a + c * b]
         return M + g + horizontal_axis(g)
+
+
+def bobylev_steklov_start(m, c, dps: int = 32) -> list:
+    """A point of the Bobylev–Steklov solution (Kovalevskaya top, x = 1): M1 = m, M2 = 0, M3 = 0,
+    γ1 = c/m, γ3 = 0, γ2 = √(1 − γ1²) ((M, γ) = c); then α ⊥ γ."""
+    with mp.workdps(dps + 5):
+        m, c = mpf(m, dps + 5), mpf(c, dps + 5)
+        g1 = c / m
+        y = [m, mp.mpf(0), mp.mpf(0), g1, mp.sqrt(1 - g1**2), mp.mpf(0)]
+        return y + horizontal_axis(y[3:6])
+
+
+@dataclass(frozen=True)
+class Stationary:
+    """A stationary point of the apex of body axis e1 in the fixed frame."""
+
+    t: mp.mpf
+    speed: mp.mpf  # |dP/dt| at t, P = (α1, β1, γ1) the apex of e1 in the fixed frame
+    height: mp.mpf  # γ1 = the vertical coordinate of P
+    reversal: mp.mpf  # cosine of the angle between the velocities at t − δ and t + δ
+
+
+def apex_velocity(flow: Flow, t) -> list:
+    """dP/dt for the apex P = (α1, β1, γ1) of body axis e1 in the fixed frame (β = γ × α)."""
+    y, d = flow(t), flow(t, derivative=True)
+    g, a, gd, ad = y[3:6], y[6:9], d[3:6], d[6:9]
+    bd = [u + v for u, v in zip(cross(gd, a), cross(g, ad))]
+    return [ad[0], bd[0], gd[0]]
+
+
+def stationary_points(flow: Flow, index: int, t_end, dt="1/8", delta="1/10000") -> list[Stationary]:
+    """Zeros in (0, t_end] of the state component ``index`` (sign changes on a grid of step dt,
+    Newton on the dense output), with the apex speed, height and velocity reversal there."""
+    with mp.workdps(flow.wp):
+        dt, t_end, delta = mpf(dt, flow.wp), mpf(t_end, flow.wp), mpf(delta, flow.wp)
+        out, t, v = [], dt, flow(dt)[index]
+        while t < t_end:
+            t_new = t + dt
+            v_new = flow(t_new)[index]
+            if v * v_new < 0:
+                s = t + dt * v / (v - v_new)
+                for _ in range(40):
+                    ds = flow(s)[index] / flow(s, derivative=True)[index]
+                    s -= ds
+                    if abs(ds) < mp.mpf(10) ** (-flow.dps):
+                        break
+                u0 = apex_velocity(flow, s)
+                um, up = apex_velocity(flow, s - delta), apex_velocity(flow, s + delta)
+                cos = sum(p * q for p, q in zip(um, up)) / (_norm(um) * _norm(up))
+                out.append(Stationary(+s, _norm(u0), +flow(s)[3], +cos))
+            t, v = t_new, v_new
+        return out

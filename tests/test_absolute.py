@@ -73,3 +73,18 @@ def test_rational_distance():
     assert (p, q) == (3, 7) and d < mp.mpf(10) ** -30
     d, _, _ = ab.rational_distance(mp.sqrt(2))
     assert d > mp.mpf(10) ** -3
+
+
+def test_pendulum_turning_points():
+    """Known answer for the stationary-point finder: the class II pendulum (θ0 = 1) stops at
+    t = T/2 (M2 = 0) with the centre of mass at height γ1 = cos θ0 and reverses there."""
+    with mp.workdps(40):
+        th = mp.mpf(1)
+        y0 = [0, 0, 0, mp.cos(th), 0, mp.sin(th)]
+        y0 += ab.horizontal_axis(y0[3:6])
+        fl = ab.Flow((1, 1, 2), (1, 0, 0), y0, 32)
+        half = 2 * mp.ellipk(mp.sin(th / 2) ** 2)
+        (p,) = ab.stationary_points(fl, 1, half + mp.mpf(1) / 2)
+        assert abs(p.t - half) < mp.mpf(10) ** -28
+        assert p.speed < mp.mpf(10) ** -28 and abs(p.height - mp.cos(th)) < mp.mpf(10) ** -28
+        assert p.reversal < -1 + mp.mpf(10) ** -6

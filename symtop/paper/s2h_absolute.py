@@ -96,6 +96,42 @@ def witness_quasiperiodic(fm: Formula) -> Witness:
                        f"c = {c}; " + "; ".join(parts))
 
 
+BS_CONV = ("x = 1 (A = diag(1, 1, 2), r = (1, 0, 0), μ = 1)", "|γ| = 1", "c = (M, γ)",
+           ("Bobylev–Steklov solution (M2 = 0, M1 = m) started at M3 = 0: γ = (c/m, √(1 − c²/m²), 0); "
+            "h = m²/2"),
+           ("centre of mass: the apex P = (α1, β1, γ1) of body axis e1 (r = (1, 0, 0)) in the fixed frame; "
+           "equator: γ1 = 0 (the height of P)"),
+           ("cusp witnessed as: |dP/dt| = 0 and dP/dt reverses (cosine of the velocities at t* ± 10⁻⁴ "
+            "< −1 + 10⁻⁶); the stationary points are the zeros of M3 in (0, 6]"))
+
+
+@cache
+def bs_stationary(m: str, c: str) -> tuple:
+    fl = ab.Flow(A_KOV, R_KOV, ab.bobylev_steklov_start(m, c, DPS), DPS)
+    return tuple(ab.stationary_points(fl, 2, 6))
+
+
+def witness_cusps(fm: Formula) -> Witness:
+    """At every stationary point of P in (0, 6] (at least two for each m): speed and height
+    γ1 ≤ 10^(8−dps), and the velocity reverses (a cusp)."""
+    c = _rat(fm["c"])
+    ms = [_rat(fm[k]) for k in fm if k.startswith("m")]
+    with mp.workdps(DPS):
+        tol = mp.mpf(10) ** (8 - DPS)
+        ok, worst, parts = True, mp.mpf(0), []
+        for m in ms:
+            pts = bs_stationary(m, c)
+            ok = ok and len(pts) >= 2
+            for p in pts:
+                worst = max(worst, p.speed, abs(p.height))
+                ok = ok and p.speed <= tol and abs(p.height) <= tol and p.reversal < -1 + mp.mpf(10) ** -6
+            parts.append(f"m = {m}: " + ", ".join(
+                f"t = {mp.nstr(p.t, 10)} (|v| = {mp.nstr(p.speed, 3)}, γ1 = {mp.nstr(p.height, 3)}, "
+                f"cos = {mp.nstr(p.reversal, 10)})" for p in pts))
+        return Witness("stationary points of the centre of mass (Taylor, dense output)", DPS,
+                       mp.nstr(worst, 5), mp.nstr(tol, 3), bool(ok), f"c = {c}; " + "; ".join(parts))
+
+
 CLAIMS = [
     Claim(
         id="sec2.3.delone.absolute", label=None, section="2.3",
@@ -126,4 +162,17 @@ CLAIMS = [
         method=f"numeric witness (mpmath, {DPS} digits); no exact decision",
         expected="witness-only", witness=witness_quasiperiodic,
         perturb=lambda fm: fm.replace(c=0)),
+    Claim(
+        id="sec2.3.BS.absolute.cusps", label=None, section="2.3",
+        title="Bobylev–Steklov at c = 0: the centre of mass has cusps on the equator",
+        printed_latex=r"\text{the center of mass describe the curves with cusps, which for all "
+                      r"energies are situated on the equator}",
+        printed=Formula(c=0, m1=1, m2=sp.Rational(1, 2)),
+        decide=_undecided("Cusps on the equator of the centre of mass, Bobylev–Steklov at c = 0"),
+        statement="For the Bobylev–Steklov solution at c = 0 the apex of the centre-of-mass axis "
+                  "in the fixed frame stops and reverses (a cusp) exactly on the equator γ1 = 0, at "
+                  "the two energies of the formula (h = m²/2 = 1/2, 1/8).",
+        conventions=BS_CONV, method=f"numeric witness (mpmath, {DPS} digits); no exact decision",
+        expected="witness-only", witness=witness_cusps,
+        perturb=lambda fm: fm.replace(c=sp.Rational(1, 2))),
 ]
