@@ -88,3 +88,15 @@ def test_pendulum_turning_points():
         assert abs(p.t - half) < mp.mpf(10) ** -28
         assert p.speed < mp.mpf(10) ** -28 and abs(p.height - mp.cos(th)) < mp.mpf(10) ** -28
         assert p.reversal < -1 + mp.mpf(10) ** -6
+
+
+def test_flow_agrees_with_core_integrator():
+    """The dedicated Taylor recursion (Flow) against numeric.trajectory on attitude_rhs (the rhs
+    built from numeric.euler_poisson_rhs), at t = 1/2 from a Delone start (c = 1/2)."""
+    from symtop import numeric
+
+    y0 = ab.delone_start("1/2", "1/2", 32)
+    fl = ab.Flow((1, 1, 2), (1, 0, 0), y0, 32)
+    (y_core,) = numeric.trajectory(ab.attitude_rhs((1, 1, 2), (1, 0, 0)), y0, ["1/2"], 32)
+    with mp.workdps(32):
+        assert max(abs(u - v) for u, v in zip(fl("1/2"), y_core)) < mp.mpf(10) ** -28
