@@ -226,7 +226,8 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
         if check.holds is False and claim.corrected is not None:
             ccheck = claim.decide(claim.corrected)
         wit = None
-        if claim.witness is not None and with_witness:
+        # an undecided claim has no status without its witness: run it even when witnesses are off
+        if claim.witness is not None and (with_witness or check.holds is None):
             target = claim.corrected if (check.holds is False and proven(ccheck)) else claim.printed
             wit = claim.witness(target)
         status = status_of(check, ccheck, wit)

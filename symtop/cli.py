@@ -125,7 +125,8 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("ids", nargs="*", metavar="ID")
     v.add_argument("--json", action="store_true", help="machine-readable output")
     v.add_argument("--latex", metavar="FILE", help="write the claims, results and certificates as a LaTeX document")
-    v.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
+    v.add_argument("--no-witness", action="store_true",
+                   help="skip the numeric witnesses of exactly decided claims")
     v.set_defaults(fn=cmd_verify)
     b = sub.add_parser("bracket", help="the e(3) (or κ-bundle) bracket of two polynomials")
     b.add_argument("f")

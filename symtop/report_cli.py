@@ -28,7 +28,8 @@ def register(sub) -> None:
     p.add_argument("--json", metavar="FILE", help="write JSON")
     p.add_argument("--pdf", action="store_true",
                    help="also compile the LaTeX (needs --latex and pdflatex); the PDF goes beside it")
-    p.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
+    p.add_argument("--no-witness", action="store_true",
+                   help="skip the numeric witnesses of exactly decided claims")
     p.add_argument("--no-recheck", action="store_true", help="do not re-check the certificates")
     p.add_argument("--no-times", action="store_true",
                    help="omit timings (a byte-stable report for diffs)")

@@ -43,3 +43,18 @@ def test_errors_are_results():
 
     r = run(Claim("t.err", None, "1", "t", "x", Formula(e=1), boom))
     assert r.status == "error" and "ZeroDivisionError" in r.error and not r.ok
+
+
+def test_undecided_claim_runs_its_witness_even_when_witnesses_are_off():
+    calls = []
+
+    def wit(f):
+        calls.append(f)
+        return AGREE
+
+    c = Claim("t.w", None, "1", "t", "x", Formula(e=1), lambda f: Check(None, cert.undecided("")),
+              witness=wit, expected="witness-only")
+    assert run(c, with_witness=False).status == "witness-only" and calls
+    d = Claim("t.d", None, "1", "t", "x", Formula(e=1), lambda f: OK, witness=wit)
+    calls.clear()
+    assert run(d, with_witness=False).status == "verified" and not calls
