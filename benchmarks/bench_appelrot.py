@@ -1,4 +1,4 @@
-"""Time of each proof of the Appelrot / Goryachev claims (symtop.paper.s2c_appelrot, s3c_…).
+"""Time of each proof of the Appelrot / Goryachev claims (symtop.paper.sec2_2_appelrot, s3c_…).
 
     python benchmarks/bench_appelrot.py [--baseline]
 
@@ -15,7 +15,10 @@ import argparse
 import time
 
 from symtop.claims import run
-from symtop.paper import s2c_appelrot, s3c_goryachev_solution
+from symtop.paper import (
+    sec2_2_appelrot as s2c_appelrot,
+    sec3_2_goryachev_solution as s3c_goryachev_solution,
+)
 
 
 def _t(fn):
@@ -26,7 +29,9 @@ def _t(fn):
 
 def table() -> float:
     claims = s2c_appelrot.CLAIMS + s3c_goryachev_solution.CLAIMS
-    print(f"{'claim':24s} {'status':10s} {'printed':>9s} {'corrected':>10s} {'witness':>9s} {'run':>8s}")
+    print(
+        f"{'claim':24s} {'status':10s} {'printed':>9s} {'corrected':>10s} {'witness':>9s} {'run':>8s}"
+    )
     total = 0.0
     for c in claims:
         chk, tp = _t(lambda c=c: c.decide(c.printed))
@@ -49,7 +54,7 @@ def baseline() -> None:
 
     from symtop.algebra.ideals import Reducer, time_derivative
     from symtop.algebra.rings import to_poly
-    from symtop.appelrot import KOVALEVSKAYA, invert, level_polys, polynomialize, setting
+    from symtop.theory.appelrot import KOVALEVSKAYA, invert, level_polys, polynomialize, setting
 
     S2 = s2c_appelrot
     cor = S2.CLAIMS[[c.id for c in S2.CLAIMS].index("g2p4f7")].corrected
@@ -58,11 +63,15 @@ def baseline() -> None:
     gens = [to_poly(r, R) for r in rels] + level_polys(R, S2.II_LEVELS)
     ders = [time_derivative(to_poly(r, R), field) for r in rels]
     print("\nclass II (g2p4f7 corrected), d/dt of both relations, powers ≤ 2:")
-    for label, kw in (("substitution + GB with cofactors", {"prefer": ("h", "k", "k2")}),
-                      ("GB with cofactors, no substitution", {"substitute": False})):
+    for label, kw in (
+        ("substitution + GB with cofactors", {"prefer": ("h", "k", "k2")}),
+        ("GB with cofactors, no substitution", {"substitute": False}),
+    ):
+
         def go(kw=kw):
             red = Reducer(gens, **kw)
             return [red.decide(d, 2).power for d in ders]
+
         try:
             out, t = _t(go)
             print(f"  {label:40s} {t:8.3f}s  powers {out}")

@@ -21,8 +21,8 @@ import time
 import sympy as sp
 
 from symtop.algebra.rings import PHASE, phase_ring
-from symtop.brackets import LiePoisson, tensor_jacobiator
-from symtop.tops import kovalevskaya
+from symtop.bodies.brackets import LiePoisson, tensor_jacobiator
+from symtop.bodies.tops import kovalevskaya
 
 
 def timeit(fn, min_time=0.3, max_reps=2000):
@@ -51,7 +51,9 @@ def main() -> int:
         ctx = flint.fmpq_mpoly_ctx.get(tuple(map(str, top.ring.symbols)), "lex")
 
         def conv(p):
-            return ctx.from_dict({m: flint.fmpq(int(c.numerator), int(c.denominator)) for m, c in p.terms()})
+            return ctx.from_dict(
+                {m: flint.fmpq(int(c.numerator), int(c.denominator)) for m, c in p.terms()}
+            )
 
         class _FR:
             def gens(self):
@@ -66,13 +68,27 @@ def main() -> int:
 
     X = sp.symbols(PHASE)
     He, Fe = H.as_expr(), F3.as_expr()
-    eps = {(0, 1): (2, 1), (1, 2): (0, 1), (2, 0): (1, 1), (1, 0): (2, -1), (2, 1): (0, -1), (0, 2): (1, -1)}
+    eps = {
+        (0, 1): (2, 1),
+        (1, 2): (0, 1),
+        (2, 0): (1, 1),
+        (1, 0): (2, -1),
+        (2, 1): (0, -1),
+        (0, 2): (1, -1),
+    }
 
     def tree_bracket(f, g, kap=0):
         r = 0
         for (i, j), (k, s) in eps.items():
             r += -s * X[k] * sp.diff(f, X[i]) * sp.diff(g, X[j])
-            r += -s * X[3 + k] * (sp.diff(f, X[i]) * sp.diff(g, X[3 + j]) - sp.diff(f, X[3 + j]) * sp.diff(g, X[i]))
+            r += (
+                -s
+                * X[3 + k]
+                * (
+                    sp.diff(f, X[i]) * sp.diff(g, X[3 + j])
+                    - sp.diff(f, X[3 + j]) * sp.diff(g, X[i])
+                )
+            )
             if kap:
                 r += -s * kap * X[k] * sp.diff(f, X[3 + i]) * sp.diff(g, X[3 + j])
         return sp.expand(r)
@@ -99,7 +115,14 @@ def main() -> int:
         rows.append(("Jacobi e(3)", "poissongeometry", t, bool(out)))
     except ImportError:
         pg_ok = False
-        rows.append(("{H, F3}", "poissongeometry (not installed: pip install poissongeometry)", float("nan"), None))
+        rows.append(
+            (
+                "{H, F3}",
+                "poissongeometry (not installed: pip install poissongeometry)",
+                float("nan"),
+                None,
+            )
+        )
 
     R0 = phase_ring()
     LP0 = LiePoisson(R0)
@@ -125,20 +148,44 @@ def main() -> int:
     kap = sp.Symbol("kappa")
 
     def jac_tree():
-        return all(sp.expand(tree_bracket(a, tree_bracket(b, c, kap), kap) + tree_bracket(b, tree_bracket(c, a, kap), kap)
-                             + tree_bracket(c, tree_bracket(a, b, kap), kap)) == 0
-                   for a, b, c in itertools.combinations(X, 3))
+        return all(
+            sp.expand(
+                tree_bracket(a, tree_bracket(b, c, kap), kap)
+                + tree_bracket(b, tree_bracket(c, a, kap), kap)
+                + tree_bracket(c, tree_bracket(a, b, kap), kap)
+            )
+            == 0
+            for a, b, c in itertools.combinations(X, 3)
+        )
 
     t, out = timeit(jac_tree, min_time=0.5, max_reps=5)
     rows.append(("Jacobi κ-bundle (20 triples)", "expression trees", t, out))
 
     # whole `symtop verify` of issue 2's claims (Section 1 and the integrals)
-    ids = ["Def1", "Def6", "Def3", "Def4", "Def5", "sec1.casimir-integrals", "sec2.euler", "sec2.lagrange",
-           "Def8", "sec3.HF"]
+    ids = [
+        "Def1",
+        "Def6",
+        "Def3",
+        "Def4",
+        "Def5",
+        "sec1.casimir-integrals",
+        "sec2.euler",
+        "sec2.lagrange",
+        "Def8",
+        "sec3.HF",
+    ]
     t0 = time.perf_counter()
-    rc = subprocess.run([sys.executable, "-m", "symtop.cli", "verify", *ids], capture_output=True).returncode
-    rows.append(("symtop verify (Section 1 + integrals, with witnesses)", "CLI, fresh process",
-                 time.perf_counter() - t0, rc == 0))
+    rc = subprocess.run(
+        [sys.executable, "-m", "symtop.cli", "verify", *ids], capture_output=True
+    ).returncode
+    rows.append(
+        (
+            "symtop verify (Section 1 + integrals, with witnesses)",
+            "CLI, fresh process",
+            time.perf_counter() - t0,
+            rc == 0,
+        )
+    )
 
     ref = {task: t for task, eng, t, _ in rows if eng == "poissongeometry"}
     print(f"{'task':54s} {'engine':26s} {'time':>12s} {'decided':>8s} {'vs poissongeometry':>19s}")

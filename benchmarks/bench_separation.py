@@ -28,7 +28,7 @@ def _peak_mb() -> float:
 
 def m_flint_core(q):
     """The flint part of the (z, ξ) route, warm (best of 5 after one call)."""
-    from symtop import separation as sep
+    from symtop.theory import separation as sep
 
     vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
     sep.kovalevskaya_zproof(sep.KOVALEVSKAYA_CORRECTED, vz)
@@ -43,35 +43,53 @@ def m_flint_core(q):
 
 def m_flint_cold(q):
     """The same, first call in a fresh process (flint contexts, conversions from sympy)."""
-    from symtop import separation as sep
+    from symtop.theory import separation as sep
 
     t0 = time.perf_counter()
     vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
     zp = sep.kovalevskaya_zproof(sep.KOVALEVSKAYA_CORRECTED, vz)
-    q.put(("symtop (z, ξ) route incl. Vieta, cold (first call)", time.perf_counter() - t0, _peak_mb(),
-           zp.holds))
+    q.put(
+        (
+            "symtop (z, ξ) route incl. Vieta, cold (first call)",
+            time.perf_counter() - t0,
+            _peak_mb(),
+            zp.holds,
+        )
+    )
 
 
 def m_flint_full(q):
     """decide_kovalevskaya on the corrected Formula, warm."""
-    from symtop import separation as sep
+    from symtop.theory import separation as sep
 
     sep.decide_kovalevskaya(sep.KOVALEVSKAYA_PRINTED)  # warm the caches (imports, contexts)
     t0 = time.perf_counter()
     chk = sep.decide_kovalevskaya(sep.KOVALEVSKAYA_CORRECTED)
-    q.put(("symtop (z, ξ) route: full decide + certificate", time.perf_counter() - t0, _peak_mb(),
-           chk.holds))
+    q.put(
+        (
+            "symtop (z, ξ) route: full decide + certificate",
+            time.perf_counter() - t0,
+            _peak_mb(),
+            chk.holds,
+        )
+    )
 
 
 def m_flint_state(q):
     """The state route, warm Vieta."""
-    from symtop import separation as sep
+    from symtop.theory import separation as sep
 
     sep.kovalevskaya_vieta(sep.KOVALEVSKAYA_CORRECTED)
     t0 = time.perf_counter()
     pr = sep.kovalevskaya_proof(sep.KOVALEVSKAYA_CORRECTED)
-    q.put(("symtop state route, flint (reduction by |γ|² = 1)", time.perf_counter() - t0, _peak_mb(),
-           pr.holds))
+    q.put(
+        (
+            "symtop state route, flint (reduction by |γ|² = 1)",
+            time.perf_counter() - t0,
+            _peak_mb(),
+            pr.holds,
+        )
+    )
 
 
 def m_sympy_ring(q):
@@ -80,7 +98,7 @@ def m_sympy_ring(q):
     from sympy.polys.domains import QQ
     from sympy.polys.rings import ring
 
-    from symtop import separation as sep
+    from symtop.theory import separation as sep
 
     vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
     t0 = time.perf_counter()
@@ -92,8 +110,13 @@ def m_sympy_ring(q):
 
     A, B, dl = P(vz.A), P(vz.B), P(vz.delta)
     rel = {k: P(sep.LEVEL_RELATIONS[k]) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
-    ak = [S * (A.diff(z) * dl - A * dl.diff(z)) - (B.diff(z) * dl - 2 * B * dl.diff(z)) for z in (z1, z2)]
-    L2 = ak[0] ** 2 * rel["dz1_sq"] + 2 * ak[0] * ak[1] * rel["dz1_dz2"] + ak[1] ** 2 * rel["dz2_sq"]
+    ak = [
+        S * (A.diff(z) * dl - A * dl.diff(z)) - (B.diff(z) * dl - 2 * B * dl.diff(z))
+        for z in (z1, z2)
+    ]
+    L2 = (
+        ak[0] ** 2 * rel["dz1_sq"] + 2 * ak[0] * ak[1] * rel["dz1_dz2"] + ak[1] ** 2 * rel["dz2_sq"]
+    )
     Pp = sp.Poly(sp.expand(sep.KOVALEVSKAYA_CORRECTED["P"].subs(kx)), sep.s)
     E = L2
     for j in range(Pp.degree() + 1):
@@ -112,8 +135,14 @@ def m_naive(q):
     H = (M1**2 + M2**2 + 2 * M3**2) / 2 - g1
     C = M1 * g1 + M2 * g2 + M3 * g3
     K = ((M1**2 - M2**2) / 2 + g1) ** 2 + (M1 * M2 + g2) ** 2
-    X = {M1: M2 * M3, M2: -M1 * M3 - g3, M3: g2, g1: 2 * M3 * g2 - M2 * g3, g2: M1 * g3 - 2 * M3 * g1,
-         g3: M2 * g1 - M1 * g2}
+    X = {
+        M1: M2 * M3,
+        M2: -M1 * M3 - g3,
+        M3: g2,
+        g1: 2 * M3 * g2 - M2 * g3,
+        g2: M1 * g3 - 2 * M3 * g1,
+        g3: M2 * g1 - M1 * g2,
+    }
 
     def R(a, b):
         return a**2 * b**2 / 4 - H / 2 * (a**2 + b**2) - C * (a + b) + K - 1
@@ -125,15 +154,22 @@ def m_naive(q):
     pi_ = sp.cancel((Rv**2 - D) / sp.expand(4 * (Z1 - Z2) ** 4))
     sd = sp.cancel(sum(sp.diff(sig, v) * f for v, f in X.items()))
     pd = sp.cancel(sum(sp.diff(pi_, v) * f for v, f in X.items()))
-    P = ((2 * s + H / 2) ** 2 - K / 4) * (4 * s**3 + 2 * H * s**2 + (H**2 / 4 - K / 4 + sp.Rational(1, 4)) * s
-                                          + C**2 / 16)
+    P = ((2 * s + H / 2) ** 2 - K / 4) * (
+        4 * s**3 + 2 * H * s**2 + (H**2 / 4 - K / 4 + sp.Rational(1, 4)) * s + C**2 / 16
+    )
     E = sp.expand((s * sd - pd) ** 2 - P)
     r = sp.rem(E, s**2 - sig * s + pi_, s)
     num = sp.numer(sp.together(r))
     num = sp.expand(num)
     red = sp.rem(num, g1**2 + g2**2 + g3**2 - 1, g1)
-    q.put(("naive SymPy expression trees (expand/cancel/rem)", time.perf_counter() - t0, _peak_mb(),
-           sp.expand(red) == 0))
+    q.put(
+        (
+            "naive SymPy expression trees (expand/cancel/rem)",
+            time.perf_counter() - t0,
+            _peak_mb(),
+            sp.expand(red) == 0,
+        )
+    )
 
 
 def _run(fn, timeout):
@@ -146,19 +182,34 @@ def _run(fn, timeout):
     if p.is_alive():
         p.terminate()
         p.join()
-        return (fn.__doc__ or fn.__name__).strip().splitlines()[0], None, None, f"timeout {timeout:.0f} s"
+        return (
+            (fn.__doc__ or fn.__name__).strip().splitlines()[0],
+            None,
+            None,
+            f"timeout {timeout:.0f} s",
+        )
     try:
         name, secs, mem, ok = q.get(timeout=5)
     except queue.Empty:
-        return fn.__name__, None, None, f"failed (exit {p.exitcode}, {time.perf_counter() - t0:.1f} s)"
+        return (
+            fn.__name__,
+            None,
+            None,
+            f"failed (exit {p.exitcode}, {time.perf_counter() - t0:.1f} s)",
+        )
     return name, secs, mem, "proven" if ok else "NOT zero"
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--timeout", type=float, default=120.0, help="timeout of the naive baseline (s)")
+    ap.add_argument(
+        "--timeout", type=float, default=120.0, help="timeout of the naive baseline (s)"
+    )
     args = ap.parse_args(argv)
-    rows = [_run(fn, 60) for fn in (m_flint_core, m_flint_cold, m_flint_full, m_flint_state, m_sympy_ring)]
+    rows = [
+        _run(fn, 60)
+        for fn in (m_flint_core, m_flint_cold, m_flint_full, m_flint_state, m_sympy_ring)
+    ]
     rows.append(_run(m_naive, args.timeout))
     print("Kovalevskaya, corrected g2p4f2: exact proof of the Abel–Jacobi identity")
     print(f"{'method':58s} {'compute':>12s} {'peak RSS':>10s}  result")
@@ -169,12 +220,18 @@ def main(argv=None) -> int:
     core = rows[0][1]
     naive = rows[-1][1]
     if core is not None:
-        print(f"\ntarget ≤ 100 ms compute: {'met' if core <= 0.1 else 'NOT met'} ({core * 1e3:.1f} ms)")
+        print(
+            f"\ntarget ≤ 100 ms compute: {'met' if core <= 0.1 else 'NOT met'} ({core * 1e3:.1f} ms)"
+        )
         if naive is not None:
-            print(f"speed-up over the expression-tree baseline: {naive / core:.0f}× (target ≥ 100×)")
+            print(
+                f"speed-up over the expression-tree baseline: {naive / core:.0f}× (target ≥ 100×)"
+            )
         else:
-            print(f"expression-tree baseline did not finish within {args.timeout:.0f} s: speed-up "
-                  f"> {args.timeout / core:.0f}×")
+            print(
+                f"expression-tree baseline did not finish within {args.timeout:.0f} s: speed-up "
+                f"> {args.timeout / core:.0f}×"
+            )
         mem = rows[0][2]
         print(f"peak memory of the proof process: {mem:.0f} MB (target ≤ 200 MB)")
     return 0

@@ -22,9 +22,9 @@ import time
 import sympy as sp
 
 from symtop.claims import run
-from symtop.paper import s2d_special_solutions as s2d
-from symtop.paper import s2e_dokshevich as s2e
-from symtop.paper import s2f_remarks as s2f
+from symtop.paper import sec2_2_special_solutions as s2d
+from symtop.paper import sec2_2_dokshevich as s2e
+from symtop.paper import sec2_3_remarks as s2f
 
 
 def _t(fn):
@@ -78,8 +78,12 @@ def part2() -> None:
     naive = res.subs({s2d.sn(arg, m): S, s2d.cn(arg, m): C, s2d.dn(arg, m): D})
     naive = naive.subs({C**2: 1 - S**2, D**2: 1 - m * S**2})
     tc, out = _t(lambda: sp.simplify(naive))
-    print(f"{'row 1 (cn): exact tower reduction, holds=' + str(chk.holds):58s} {tb:9.3f} {1.0:7.1f}")
-    print(f"{'row 1 (cn): sympy simplify on the tree, result=' + str(out == 0):58s} {tc:9.3f} {tc / tb:7.1f}")
+    print(
+        f"{'row 1 (cn): exact tower reduction, holds=' + str(chk.holds):58s} {tb:9.3f} {1.0:7.1f}"
+    )
+    print(
+        f"{'row 1 (cn): sympy simplify on the tree, result=' + str(out == 0):58s} {tc:9.3f} {tc / tb:7.1f}"
+    )
 
 
 def main() -> int:

@@ -18,10 +18,11 @@ try:
 except ImportError:  # running from a clone without installation
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from symtop import latex as L
-from symtop import registry, report
+from symtop.render import latex as L
+from symtop import registry
+from symtop.render import report
 from symtop.claims import run
-from symtop.coverage import headings, seed_text
+from symtop.render.coverage import headings, seed_text
 
 
 def _wrap(s: str, indent: str = "    ") -> str:
@@ -33,14 +34,17 @@ def _in(section: str, prefix: str) -> bool:
 
 
 def main(prefix: str, argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=f"Section {prefix} of Borisov & Mamaev (2001), checked.")
+    p = argparse.ArgumentParser(
+        description=f"Section {prefix} of Borisov & Mamaev (2001), checked."
+    )
     p.add_argument("--no-witness", action="store_true", help="skip the numeric witnesses")
     p.add_argument("--only", metavar="SUBSECTION", help="one subsection, e.g. 2.2")
     p.add_argument("--latex", metavar="FILE", help="also write the section's report as LaTeX")
     args = p.parse_args(argv)
     want = args.only or prefix
-    titles = {h.number: " ".join(re.sub(r"\\f\s*", "–", h.title).split())
-              for h in headings(seed_text())}
+    titles = {
+        h.number: " ".join(re.sub(r"\\f\s*", "–", h.title).split()) for h in headings(seed_text())
+    }
     claims = [c for c in registry.all_claims() if _in(c.section, want)]
     print(f"Section {want}: {titles.get(want, '')} — {len(claims)} claims\n")
     bad, current, results = [], None, []
@@ -73,22 +77,30 @@ def main(prefix: str, argv: list[str] | None = None) -> int:
         for key, title in (("certificate", "Certificate"), ("corrected_certificate", "Corrected")):
             d = e[key]
             if d:
-                re_ = {True: " Re-checked: yes.", False: " Re-check FAILED.", None: ""}[d["rechecked"]]
+                re_ = {True: " Re-checked: yes.", False: " Re-check FAILED.", None: ""}[
+                    d["rechecked"]
+                ]
                 print(_wrap(f"{title} ({d['kind']}): {d['summary']} [{d['shows']}]{re_}"))
         if r.witness:
             w = r.witness
-            print(_wrap(f"Witness ({w.method}, {w.digits} digits): max residual {w.max_residual}, "
-                        f"tolerance {w.tolerance}, {'agrees' if w.agrees else 'DISAGREES'}."))
+            print(
+                _wrap(
+                    f"Witness ({w.method}, {w.digits} digits): max residual {w.max_residual}, "
+                    f"tolerance {w.tolerance}, {'agrees' if w.agrees else 'DISAGREES'}."
+                )
+            )
         if r.error:
             print(_wrap("Error: " + r.error.splitlines()[0]))
         print()
         if not r.ok:
             bad.append(c.id)
     if args.latex:
-        from symtop.cli import _write_atomic
+        from symtop.cli.io import write_atomic
 
-        _write_atomic(args.latex, report.to_latex(report.build(claims, results)))
+        write_atomic(args.latex, report.to_latex(report.build(claims, results)))
         print(f"wrote {args.latex}")
-    print(f"{len(claims) - len(bad)}/{len(claims)} claims of section {want} have their expected status"
-          + (": unexpected " + ", ".join(bad) if bad else "."))
+    print(
+        f"{len(claims) - len(bad)}/{len(claims)} claims of section {want} have their expected status"
+        + (": unexpected " + ", ".join(bad) if bad else ".")
+    )
     return 1 if bad else 0

@@ -28,8 +28,8 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from .algebra.certificates import Certificate
-from .algebra.rings import expr_str
+from symtop.algebra.certificates import Certificate
+from symtop.algebra.rings import expr_str
 
 STATUSES = ("verified", "misprint", "fails", "witness-only", "error")
 
@@ -43,7 +43,9 @@ class Formula(Mapping):
 
     def __init__(self, items=(), **kw):
         pairs = list(items.items() if isinstance(items, Mapping) else items) + list(kw.items())
-        self._items = tuple((str(k), sp.sympify(v) if not isinstance(v, str) else v) for k, v in pairs)
+        self._items = tuple(
+            (str(k), sp.sympify(v) if not isinstance(v, str) else v) for k, v in pairs
+        )
         self._d = dict(self._items)
 
     def __getitem__(self, k):
@@ -59,30 +61,45 @@ class Formula(Mapping):
         return "Formula(" + ", ".join(f"{k}={expr_str(v)}" for k, v in self._items) + ")"
 
     def replace(self, **kw) -> Formula:
-        return Formula([(k, kw.get(k, v)) for k, v in self._items] +
-                       [(k, v) for k, v in kw.items() if k not in self._d])
+        return Formula(
+            [(k, kw.get(k, v)) for k, v in self._items]
+            + [(k, v) for k, v in kw.items() if k not in self._d]
+        )
 
     def sympy_str(self) -> str:
         """A string ``sympy.parse_expr`` reads: a single expression, or a Tuple of Eq."""
         if len(self._items) == 1:
             return expr_str(self._items[0][1])
-        parts = [f"Eq(Symbol('{k}'), {expr_str(v)})" if not isinstance(v, str) else repr(v)
-                 for k, v in self._items]
+        parts = [
+            f"Eq(Symbol('{k}'), {expr_str(v)})" if not isinstance(v, str) else repr(v)
+            for k, v in self._items
+        ]
         return "Tuple(" + ", ".join(parts) + ")"
 
     def latex(self) -> str:
         if len(self._items) == 1:
             return _latex(self._items[0][1])
         return r",\quad ".join(
-            f"{_name_latex(k)} = {_latex(v)}" for k, v in self._items if not isinstance(v, str))
+            f"{_name_latex(k)} = {_latex(v)}" for k, v in self._items if not isinstance(v, str)
+        )
 
 
 def _name_latex(k: str) -> str:
     return sp.latex(sp.Symbol(k))
 
 
-_TEX_SPECIAL = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&",
-                "#": r"\#", "_": r"\_", "%": r"\%", "^": r"\^{}", "~": r"\~{}"}
+_TEX_SPECIAL = {
+    "\\": r"\textbackslash{}",
+    "{": r"\{",
+    "}": r"\}",
+    "$": r"\$",
+    "&": r"\&",
+    "#": r"\#",
+    "_": r"\_",
+    "%": r"\%",
+    "^": r"\^{}",
+    "~": r"\~{}",
+}
 
 
 def _latex(v) -> str:
@@ -111,8 +128,14 @@ class Witness:
     detail: str = ""
 
     def to_dict(self) -> dict:
-        return dict(method=self.method, digits=self.digits, max_residual=self.max_residual,
-                    tolerance=self.tolerance, agrees=self.agrees, detail=self.detail)
+        return dict(
+            method=self.method,
+            digits=self.digits,
+            max_residual=self.max_residual,
+            tolerance=self.tolerance,
+            agrees=self.agrees,
+            detail=self.detail,
+        )
 
 
 def default_perturb(f: Formula) -> Formula:
@@ -186,13 +209,21 @@ class Result:
         return self.check.certificate if self.check else None
 
     def to_dict(self) -> dict:
-        d = dict(id=self.id, label=self.label, status=self.status, expected=self.expected,
-                 printed=self.printed, corrected=self.corrected,
-                 certificate=self.check.certificate.to_dict() if self.check else None,
-                 corrected_certificate=(self.corrected_check.certificate.to_dict()
-                                        if self.corrected_check else None),
-                 witness=self.witness.to_dict() if self.witness else None,
-                 seconds=round(self.seconds, 4), correction_note=self.correction_note)
+        d = dict(
+            id=self.id,
+            label=self.label,
+            status=self.status,
+            expected=self.expected,
+            printed=self.printed,
+            corrected=self.corrected,
+            certificate=self.check.certificate.to_dict() if self.check else None,
+            corrected_certificate=(
+                self.corrected_check.certificate.to_dict() if self.corrected_check else None
+            ),
+            witness=self.witness.to_dict() if self.witness else None,
+            seconds=round(self.seconds, 4),
+            correction_note=self.correction_note,
+        )
         if self.error:
             d["error"] = self.error
         return d
@@ -231,12 +262,35 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
             target = claim.corrected if (check.holds is False and proven(ccheck)) else claim.printed
             wit = claim.witness(target)
         status = status_of(check, ccheck, wit)
-        return Result(claim.id, claim.label, status, claim.expected, printed, corrected, check, ccheck,
-                      wit, time.perf_counter() - t0, correction_note=claim.correction_note)
+        return Result(
+            claim.id,
+            claim.label,
+            status,
+            claim.expected,
+            printed,
+            corrected,
+            check,
+            ccheck,
+            wit,
+            time.perf_counter() - t0,
+            correction_note=claim.correction_note,
+        )
     except Exception as exc:  # an error is a result, reported, never hidden
         err = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"
-        return Result(claim.id, claim.label, "error", claim.expected, printed, corrected, None, None,
-                      None, time.perf_counter() - t0, error=err, correction_note=claim.correction_note)
+        return Result(
+            claim.id,
+            claim.label,
+            "error",
+            claim.expected,
+            printed,
+            corrected,
+            None,
+            None,
+            None,
+            time.perf_counter() - t0,
+            error=err,
+            correction_note=claim.correction_note,
+        )
 
 
 def perturbed(claim: Claim) -> tuple[Formula, Check]:
@@ -246,5 +300,19 @@ def perturbed(claim: Claim) -> tuple[Formula, Check]:
     return f, claim.decide(f)
 
 
-__all__ = ["Claim", "Check", "Formula", "Result", "Witness", "run", "perturbed", "status_of",
-           "default_perturb", "STATUSES", "CERTIFYING", "proven", "field", "replace"]
+__all__ = [
+    "Claim",
+    "Check",
+    "Formula",
+    "Result",
+    "Witness",
+    "run",
+    "perturbed",
+    "status_of",
+    "default_perturb",
+    "STATUSES",
+    "CERTIFYING",
+    "proven",
+    "field",
+    "replace",
+]

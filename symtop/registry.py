@@ -1,4 +1,4 @@
-"""The registry: every claim of the paper, gathered from ``symtop/paper/*.py``.
+"""The registry: every claim of the paper, gathered from the modules of :mod:`symtop.paper`.
 
 Each module of :mod:`symtop.paper` defines ``CLAIMS`` (a list of
 :class:`~symtop.claims.Claim`) in the order of the paper.  Modules are read in
@@ -9,11 +9,9 @@ paper.  Ids are unique; a duplicate is an error at import time.
 from __future__ import annotations
 
 import difflib
-import importlib
-import pkgutil
 from functools import lru_cache
 
-from .claims import Claim
+from symtop.claims import Claim
 
 
 class UnknownClaim(KeyError):
@@ -28,18 +26,16 @@ class UnknownClaim(KeyError):
 
 @lru_cache(maxsize=1)
 def all_claims() -> tuple[Claim, ...]:
-    from . import paper
+    from symtop import paper
 
     out: list[Claim] = []
     seen: dict[str, str] = {}
-    for info in sorted(pkgutil.iter_modules(paper.__path__), key=lambda m: m.name):
-        if info.name.startswith("_"):
-            continue
-        mod = importlib.import_module(f"{paper.__name__}.{info.name}")
+    for mod in paper.MODULES:
+        name = mod.__name__.rsplit(".", 1)[-1]
         for c in getattr(mod, "CLAIMS", ()):
             if c.id in seen:
-                raise ValueError(f"duplicate claim id {c.id!r} in {info.name} and {seen[c.id]}")
-            seen[c.id] = info.name
+                raise ValueError(f"duplicate claim id {c.id!r} in {name} and {seen[c.id]}")
+            seen[c.id] = name
             out.append(c)
     return tuple(out)
 

@@ -1,4 +1,4 @@
-"""Motion in absolute space (symtop.absolute; claims of Sections 2.3 and 3.3)."""
+"""Motion in absolute space (symtop.bodies.absolute; claims of Sections 2.3 and 3.3)."""
 
 from __future__ import annotations
 
@@ -7,12 +7,16 @@ import re
 import mpmath as mp
 import pytest
 
-from symtop import absolute as ab
-from symtop import coverage, registry
+from symtop.bodies import absolute as ab
+from symtop.render import coverage
+from symtop import registry
 from symtop.claims import run
 
-IDS = [c.id for c in registry.all_claims() if c.method.startswith("numeric witness")
-       and c.section in ("2.3", "3.3")]
+IDS = [
+    c.id
+    for c in registry.all_claims()
+    if c.method.startswith("numeric witness") and c.section in ("2.3", "3.3")
+]
 
 
 def test_ids_present():
@@ -93,7 +97,7 @@ def test_pendulum_turning_points():
 def test_flow_agrees_with_core_integrator():
     """The dedicated Taylor recursion (Flow) against numeric.trajectory on attitude_rhs (the rhs
     built from numeric.euler_poisson_rhs), at t = 1/2 from a Delone start (c = 1/2)."""
-    from symtop import numeric
+    from symtop.bodies import numeric
 
     y0 = ab.delone_start("1/2", "1/2", 32)
     fl = ab.Flow((1, 1, 2), (1, 0, 0), y0, 32)

@@ -4,7 +4,7 @@ perturbations, and the side facts the corrections rest on."""
 import pytest
 import sympy as sp
 
-from symtop.appelrot import (
+from symtop.theory.appelrot import (
     GAMMA2,
     KOVALEVSKAYA,
     bobylev_steklov_ansatz,
@@ -14,8 +14,8 @@ from symtop.appelrot import (
     polynomialize,
 )
 from symtop.claims import Formula, perturbed, run
-from symtop.paper import s2c_appelrot as S2
-from symtop.paper import s3c_goryachev_solution as S3
+from symtop.paper import sec2_2_appelrot as S2
+from symtop.paper import sec3_2_goryachev_solution as S3
 
 CLAIMS = S2.CLAIMS + S3.CLAIMS
 IDS = [c.id for c in CLAIMS]
@@ -55,8 +55,9 @@ def test_delone_is_plain_membership_not_radical(results):
     assert "e1: 1, e2: 1" in s
 
 
-@pytest.mark.parametrize("rel", [S2.Eq(x * g2, -M1 * sp.sqrt(2 * z - M1)),
-                                 S2.Eq(x * g1, -M1 * sp.sqrt(2 * z - M1**2))])
+@pytest.mark.parametrize(
+    "rel", [S2.Eq(x * g2, -M1 * sp.sqrt(2 * z - M1)), S2.Eq(x * g1, -M1 * sp.sqrt(2 * z - M1**2))]
+)
 def test_g2p4f4_g2_needs_both_changes(rel):
     assert S2.decide_g2p4f4(Formula(g2=rel)).holds is False
 
@@ -65,7 +66,7 @@ def test_g2p4f4_zgamma_holds_at_x_equal_1():
     f = Formula(z=S2.Eq(z, sp.sqrt(g1**2 + g2**2)))
     assert S2.decide_g2p4f4(Formula(z=f["z"])).holds is False
     body = S2.Body((1, 1, 2), 1)
-    from symtop.appelrot import decide_on_set
+    from symtop.theory.appelrot import decide_on_set
 
     delone1 = [r.subs(x, 1) for r in S2.DELONE]
     levels1 = [lv.subs(x, 1) for lv in S2.DELONE_LEVELS]
@@ -92,16 +93,29 @@ def test_classII_ansatz_finds_alpha_2():
 
 def test_classII_first_relation_is_radical_only():
     cor = S2.CLAIMS[[cl.id for cl in S2.CLAIMS].index("g2p4f7")].corrected
-    assert decide_invariant(list(cor.values()), KOVALEVSKAYA, S2.II_LEVELS, max_power=1,
-                            prefer=("h", "k", "k2"), refute_at={"c": "1/2"}).holds is False
+    assert (
+        decide_invariant(
+            list(cor.values()),
+            KOVALEVSKAYA,
+            S2.II_LEVELS,
+            max_power=1,
+            prefer=("h", "k", "k2"),
+            refute_at={"c": "1/2"},
+        ).holds
+        is False
+    )
 
 
 def test_resh_gor_first_relation_is_radical_only():
     f = S3.CLAIMS[-1].printed
-    from symtop.appelrot import AREA, GORYACHEV_CHAPLYGIN
+    from symtop.theory.appelrot import AREA, GORYACHEV_CHAPLYGIN
 
-    assert decide_invariant(list(f.values()), GORYACHEV_CHAPLYGIN, (GAMMA2 - 1, AREA),
-                            max_power=1).holds is False
+    assert (
+        decide_invariant(
+            list(f.values()), GORYACHEV_CHAPLYGIN, (GAMMA2 - 1, AREA), max_power=1
+        ).holds
+        is False
+    )
 
 
 def test_polynomialize_squares_and_cubes():
@@ -118,11 +132,13 @@ def test_printed_classII_witness_disagrees():
 
 
 def test_kovalevskaya_F3_on_delone_vanishes():
-    assert sp.expand(kovalevskaya_F3(x).subs({g1: -(M1**2 - M2**2) / (2 * x), g2: -M1 * M2 / x})) == 0
+    assert (
+        sp.expand(kovalevskaya_F3(x).subs({g1: -(M1**2 - M2**2) / (2 * x), g2: -M1 * M2 / x})) == 0
+    )
 
 
 def test_vacuous_ideal_is_not_a_proof():
-    from symtop.appelrot import decide_on_set
+    from symtop.theory.appelrot import decide_on_set
 
     chk = decide_on_set([S2.Eq(M1, 5)], [S2.Eq(M1, 0), S2.Eq(M1, 1)], KOVALEVSKAYA)
     assert chk.holds is None and "VACUOUS" in chk.certificate.summary

@@ -1,4 +1,4 @@
-"""Tests for symtop.bifurcation (Figures k1, gb1; Sections 2.2, 2.3, 3.2)."""
+"""Tests for symtop.theory.bifurcation (Figures k1, gb1; Sections 2.2, 2.3, 3.2)."""
 
 from __future__ import annotations
 
@@ -7,11 +7,11 @@ import os
 import pytest
 import sympy as sp
 
-from symtop import bifurcation as B
+from symtop.theory import bifurcation as B
 from symtop.claims import perturbed, run
 from symtop.cli import main
-from symtop.paper import s2g_bifurcation as K
-from symtop.paper import s3d_gc_bifurcation as G
+from symtop.paper import sec2_2_bifurcation as K
+from symtop.paper import sec3_2_gc_bifurcation as G
 
 CLAIMS = K.CLAIMS + G.CLAIMS
 h, c, k2, f, s = B.h, B.c, B.k2, B.f, B.s
@@ -43,7 +43,7 @@ def test_routes_agree_kovalevskaya():
 
 
 def test_route1_printed_P_disagrees():
-    from symtop.separation import KOVALEVSKAYA_P_PRINTED
+    from symtop.theory.separation import KOVALEVSKAYA_P_PRINTED
 
     r1 = B.kovalevskaya_route1(KOVALEVSKAYA_P_PRINTED)
     r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
@@ -51,7 +51,7 @@ def test_route1_printed_P_disagrees():
 
 
 def test_perturbed_P_changes_diagram():
-    from symtop.separation import kovalevskaya_P
+    from symtop.theory.separation import kovalevskaya_P
 
     P = sp.expand(kovalevskaya_P(h, c, k2))
     Pp = sp.expand(P + s**2 * k2 / 8)  # one coefficient changed
@@ -114,7 +114,7 @@ def test_diagram_bad_input_writes_nothing(tmp_path):
 
 
 def test_sampled_points_on_exact_branches():
-    from symtop.bifurcation_cli import chaplygin_curves, kovalevskaya_curves
+    from symtop.cli.diagram import chaplygin_curves, kovalevskaya_curves
 
     r1 = B.kovalevskaya_route1()
     cv = 1.15

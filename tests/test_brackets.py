@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symtop.algebra.rings import phase_ring
-from symtop.brackets import LiePoisson, tensor_jacobiator
+from symtop.bodies.brackets import LiePoisson, tensor_jacobiator
 
 R = phase_ring("kappa")
 X = R.gens[:6]
@@ -58,8 +58,17 @@ def test_structure_constants_match_def3():
 def test_broken_bracket_fails_jacobi():
     """A wrong structure constant is caught by the Jacobiator (the check can fail)."""
     M1, M2, M3, g1, g2, g3 = X
-    Pi = {(0, 1): -M3, (1, 2): -M1, (0, 2): M2, (0, 4): -g3, (0, 5): g2, (1, 3): g3,
-          (1, 5): -g1, (2, 3): -g2, (2, 4): g1}
+    Pi = {
+        (0, 1): -M3,
+        (1, 2): -M1,
+        (0, 2): M2,
+        (0, 4): -g3,
+        (0, 5): g2,
+        (1, 3): g3,
+        (1, 5): -g1,
+        (2, 3): -g2,
+        (2, 4): g1,
+    }
     assert tensor_jacobiator(Pi, X) == {}
     bad = {**Pi, (0, 1): -2 * M3}
     assert tensor_jacobiator(bad, X) != {}
@@ -76,7 +85,7 @@ def test_casimirs_central_for_symbolic_kappa():
 
 
 def test_vector_field_is_bracket_with_H():
-    from symtop.tops import kovalevskaya
+    from symtop.bodies.tops import kovalevskaya
 
     top = kovalevskaya()
     vf = top.vector_field()
@@ -88,14 +97,15 @@ def test_vector_field_is_bracket_with_H():
 
 def test_flint_backend_agrees():
     flint = pytest.importorskip("flint")
-    from symtop.tops import kovalevskaya
+    from symtop.bodies.tops import kovalevskaya
 
     top = kovalevskaya()
     ctx = flint.fmpq_mpoly_ctx.get(tuple(map(str, top.ring.symbols)), "lex")
 
     def conv(p):
-        return ctx.from_dict({m: flint.fmpq(int(c.numerator), int(c.denominator))
-                              for m, c in p.terms()})
+        return ctx.from_dict(
+            {m: flint.fmpq(int(c.numerator), int(c.denominator)) for m, c in p.terms()}
+        )
 
     class FlintRing:
         def gens(self):

@@ -50,8 +50,11 @@ def test_perturbation_fails(claim):
         assert chk.holds is False, f"perturbed formula {f} still decided {chk.holds}"
 
 
-@pytest.mark.parametrize("claim", [c for c in CLAIMS if c.witness is not None],
-                         ids=[c.id for c in CLAIMS if c.witness is not None])
+@pytest.mark.parametrize(
+    "claim",
+    [c for c in CLAIMS if c.witness is not None],
+    ids=[c.id for c in CLAIMS if c.witness is not None],
+)
 def test_witness_agrees(claim):
     target = claim.corrected if claim.expected == "misprint" else claim.printed
     w = claim.witness(target)

@@ -12,7 +12,9 @@ from symtop import cli, registry
 
 
 def run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "symtop.cli", *args], capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "symtop.cli", *args], capture_output=True, text=True
+    )
 
 
 def test_verify_json_contract(capsys):
@@ -20,15 +22,27 @@ def test_verify_json_contract(capsys):
     data = json.loads(capsys.readouterr().out)
     assert set(data) == {"claims", "summary"}
     for c in data["claims"]:
-        assert {"id", "label", "status", "expected", "printed", "corrected", "certificate",
-                "seconds"} <= set(c)
+        assert {
+            "id",
+            "label",
+            "status",
+            "expected",
+            "printed",
+            "corrected",
+            "certificate",
+            "seconds",
+        } <= set(c)
         sympy.parse_expr(c["printed"])  # the contract: formulas SymPy reads
         if c["corrected"] is not None:
             sympy.parse_expr(c["corrected"])
     st = {c["id"]: c["status"] for c in data["claims"]}
     # a label selects every claim carrying it: Def5 and Def5.kappa
-    assert st == {"Def8": "verified", "sec3.HF": "misprint", "Def5": "verified",
-                  "Def5.kappa": "verified"}
+    assert st == {
+        "Def8": "verified",
+        "sec3.HF": "misprint",
+        "Def5": "verified",
+        "Def5.kappa": "verified",
+    }
     hf = next(c for c in data["claims"] if c["id"] == "sec3.HF")
     assert hf["certificate"]["kind"] == "nonzero"
     assert hf["corrected_certificate"]["kind"] == "ideal"

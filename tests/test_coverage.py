@@ -11,12 +11,16 @@ from pathlib import Path
 
 import pytest
 
-from symtop import coverage as cv
+from symtop.render import coverage as cv
 from symtop import registry
 
-EXPECTED_EQUATIONS = (["Def1", "Def2", "Def3", "Def4", "Def5", "Def6", "Def8"]
-                      + [f"g2p4f{i}" for i in range(1, 14)] + ["g2p4f*"]
-                      + [f"g2p4f{i}" for i in range(14, 20)] + ["g2p5f1", "g2p5f2", "resh-gor"])
+EXPECTED_EQUATIONS = (
+    ["Def1", "Def2", "Def3", "Def4", "Def5", "Def6", "Def8"]
+    + [f"g2p4f{i}" for i in range(1, 14)]
+    + ["g2p4f*"]
+    + [f"g2p4f{i}" for i in range(14, 20)]
+    + ["g2p5f1", "g2p5f2", "resh-gor"]
+)
 
 
 @pytest.fixture(scope="module")
@@ -40,8 +44,14 @@ def test_equation_bodies_and_sections():
     eq = {s.label: s for s in cv.seed_labels() if s.kind == "equation"}
     assert eq["Def4"].latex.startswith("H = \\frac {1} {2}") and "\\label" not in eq["Def4"].latex
     assert eq["g2p4f*"].latex.startswith("k^2=1+tc")
-    assert (eq["Def1"].section, eq["Def8"].section, eq["g2p4f1"].section, eq["g2p4f7"].section,
-            eq["g2p5f1"].section, eq["resh-gor"].section) == ("1.1", "2", "2.1", "2.2", "3.1", "3.3")
+    assert (
+        eq["Def1"].section,
+        eq["Def8"].section,
+        eq["g2p4f1"].section,
+        eq["g2p4f7"].section,
+        eq["g2p5f1"].section,
+        eq["resh-gor"].section,
+    ) == ("1.1", "2", "2.1", "2.2", "3.1", "3.3")
     nums = [h.number for h in cv.headings()]
     assert nums == ["1", "1.1", "2", "2.1", "2.2", "2.3", "2.4", "3", "3.1", "3.2", "3.3"]
 
@@ -66,8 +76,9 @@ def test_a_label_without_claims_is_reported():
 
 
 def test_bad_unlabelled_entries_are_problems():
-    bad = cv.UNLABELLED + (cv.Unlabelled("ghost", "no such display", r"\nonexistent{42}",
-                                         claims=("no.such.claim",)),)
+    bad = cv.UNLABELLED + (
+        cv.Unlabelled("ghost", "no such display", r"\nonexistent{42}", claims=("no.such.claim",)),
+    )
     probs = cv.coverage(registry.all_claims(), unlabelled=bad).problems
     assert any("'ghost'" in p and "0 displays" in p for p in probs)
     assert any("'no.such.claim'" in p for p in probs)
@@ -106,6 +117,7 @@ def test_seed_found_as_package_data():
 
 def test_seed_found_without_package_data(monkeypatch, tmp_path):
     """Installed without the package data: fall back to ../shared/seed/ beside the repository."""
+
     class NoData:
         @staticmethod
         def files(pkg):
@@ -126,6 +138,7 @@ def test_seed_notes(cov):
 
 # --- the honest completeness tests (fail while formulas lack claims) --------------------------
 
+
 def test_every_labelled_equation_has_a_claim(cov):
     missing = [e.key for e in cov.missing(("equation",))]
     assert not missing, f"labelled equations of the seed without a claim: {missing}"
@@ -140,8 +153,12 @@ def test_labelled_claim_quoting_a_display_covers_it():
     """g2p5f2 quotes P1, P2 (printed in an \\alig display after it): the display is covered."""
     d = next(d for d in cv.displays() if "P_1 (u)" in d.latex)
     body = d.latex.replace(r"\alig {", "", 1).rsplit("}", 1)[0]
-    c = dataclasses.replace(registry.get("Def8"), id="x.quote", label="g2p5f2",
-                            printed_latex=r"\frac{du}{\sqrt{P_1(u)}}=0, \\ " + body)
+    c = dataclasses.replace(
+        registry.get("Def8"),
+        id="x.quote",
+        label="g2p5f2",
+        printed_latex=r"\frac{du}{\sqrt{P_1(u)}}=0, \\ " + body,
+    )
     e = {e.key: e for e in cv.coverage([c]).entries}
     assert "x.quote" in e["GC.P1P2"].claims
     other = dataclasses.replace(c, printed_latex=body.replace("h-x", "h+2x"))
@@ -151,7 +168,11 @@ def test_labelled_claim_quoting_a_display_covers_it():
 def test_quotes():
     disp = r"\t {I}. & f=0, \q h > -1, & & \\[8pt] \t {II}. & h =\frac 32 t^2+1, & f=t^3, & t\in (-\infty, \, + \infty)"
     assert cv.quotes(r"\t {I}. & f=0, \q h > -1, \\ \t {II}. & h =\frac 32 t^2+1, & f=t^3", disp)
-    assert not cv.quotes(r"\t {I}. & f=0, \q h > -1, \\ \t {II}. & h =\frac 32 t^2-1, & f=t^3", disp)
+    assert not cv.quotes(
+        r"\t {I}. & f=0, \q h > -1, \\ \t {II}. & h =\frac 32 t^2-1, & f=t^3", disp
+    )
     assert not cv.quotes(r"f=0", disp)  # a fragment is not a quote of the display
-    assert not cv.quotes(r"\dot\vfi^2=2 (x-k\cos\vfi) \cos\vfi, \q k > 0.",
-                         r"\dot\vfi^2=2 (x- (k+c^2) \cos\vfi) \cos\vfi.")
+    assert not cv.quotes(
+        r"\dot\vfi^2=2 (x-k\cos\vfi) \cos\vfi, \q k > 0.",
+        r"\dot\vfi^2=2 (x- (k+c^2) \cos\vfi) \cos\vfi.",
+    )

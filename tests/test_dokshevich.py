@@ -7,9 +7,9 @@ from functools import cache
 
 import sympy as sp
 
-from symtop import dokshevich as dk
+from symtop.theory import dokshevich as dk
 from symtop.claims import run
-from symtop.paper import s2e_dokshevich as mod
+from symtop.paper import sec2_2_dokshevich as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
 
@@ -38,7 +38,9 @@ def test_s1_line_needs_the_unit_sphere_and_s2_line_is_a_misprint():
     assert c.decide(c.printed).holds is False and c.decide(c.corrected).holds is True
     # the other natural guesses fail
     for alt in (-4, 2):
-        f = c.printed.replace(rhs=-2 * mod.L3 * mod.s1 + alt * (mod.k2 - mod.x**2) * mod.s3 * mod.L1)
+        f = c.printed.replace(
+            rhs=-2 * mod.L3 * mod.s1 + alt * (mod.k2 - mod.x**2) * mod.s3 * mod.L1
+        )
         assert c.decide(f).holds is False
 
 

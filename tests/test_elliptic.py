@@ -113,13 +113,18 @@ def test_sech_ode():
 def test_evaluate_is_restricted_to_rational_expressions():
     K = FracField(("p", "q"), QQ)
     p, q = sp.symbols("p q")
-    assert evaluate((p + q / 2) ** 2 / q, {p: K.gens[0], q: K.gens[1]}, K) == \
-        (K.gens[0] + K.gens[1] / 2) ** 2 / K.gens[1]
+    assert (
+        evaluate((p + q / 2) ** 2 / q, {p: K.gens[0], q: K.gens[1]}, K)
+        == (K.gens[0] + K.gens[1] / 2) ** 2 / K.gens[1]
+    )
     with pytest.raises(ValueError):
         evaluate(sp.sin(p), {p: K.gens[0]}, K)
     r = sp.Symbol("r")
     Kr = FracField(("p", "r"), QQ)
-    assert evaluate(1 / sp.sqrt(p**2 + 1), {p: Kr.gens[0], sp.sqrt(p**2 + 1): Kr.gens[1]}, Kr) == 1 / Kr.gens[1]
+    assert (
+        evaluate(1 / sp.sqrt(p**2 + 1), {p: Kr.gens[0], sp.sqrt(p**2 + 1): Kr.gens[1]}, Kr)
+        == 1 / Kr.gens[1]
+    )
     del r
 
 

@@ -16,7 +16,7 @@ from symtop.algebra.ideals import (
     time_derivative,
 )
 from symtop.algebra.rings import phase_ring, ring_of
-from symtop.brackets import LiePoisson
+from symtop.bodies.brackets import LiePoisson
 
 R = ring_of(("x", "y", "z", "t"))
 x, y, z, t = R.gens
@@ -138,7 +138,11 @@ def test_extended_groebner_passes_the_s_polynomial_test(cs):
 
     Rg = PolyRing(("x", "y", "z"), QQ, "grevlex")
     X, Y, Z = Rg.gens
-    gens = [X**2 + cs[0] * Y * Z + cs[1], X * Y + cs[2] * Z**2 + cs[3] * X, Y**2 + cs[4] * X * Z + cs[5]]
+    gens = [
+        X**2 + cs[0] * Y * Z + cs[1],
+        X * Y + cs[2] * Z**2 + cs[3] * X,
+        Y**2 + cs[4] * X * Z + cs[5],
+    ]
     G, T = extended_groebner(gens)
     assert is_groebner(G, Rg)
     for g, rep in zip(G, T):

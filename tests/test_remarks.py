@@ -7,7 +7,7 @@ from functools import cache
 import sympy as sp
 
 from symtop.claims import run
-from symtop.paper import s2f_remarks as mod
+from symtop.paper import sec2_3_remarks as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
 

@@ -16,14 +16,15 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from symtop import cli, registry, report
-from symtop import latex as L
+from symtop import cli, registry
+from symtop.render import report
+from symtop.render import latex as L
 from symtop.algebra.certificates import Certificate
 from symtop.claims import Check, Claim, Formula, Result, Witness, run
-from symtop.coverage import coverage
-from symtop.decide import identity
-from symtop.latex_normalize import canonical_math, normalize_latex
-from symtop.report_cli import compile_latex, pdflatex
+from symtop.render.coverage import coverage
+from symtop.bodies.decide import identity
+from symtop.render.latex_normalize import canonical_math, normalize_latex
+from symtop.cli.report import compile_latex, pdflatex
 
 DATA = Path(__file__).parent / "data"
 a, b = sp.symbols("a b")
@@ -46,23 +47,63 @@ def _wit(f: Formula) -> Witness:
 
 
 FAKE = [
-    Claim(id="fake.verified", label="Def4", section="1.1", title="A square (γ² → 1)",
-          printed_latex=r"(a+b)^2=a^2+2ab+b^2", printed=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2),
-          decide=_decide, witness=_wit, statement="The binomial formula; μ = 1, |γ| = 1 ⇒ γ₁² ≤ 1.",
-          conventions=("a, b symbolic",), method="identity"),
-    Claim(id="fake.misprint", label="g2p4f7", section="2.2", title="A misprinted square",
-          printed_latex=r"(a+b)^2=a^2+ab+b^2", printed=Formula(E=(a + b) ** 2 - a**2 - a * b - b**2),
-          corrected=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2), decide=_decide,
-          correction_note=r"ab \to 2ab", expected="misprint", method="identity"),
-    Claim(id="fake.fails", label=None, section="3", title="A false identity",
-          printed_latex=r"\text{it is claimed that $a = b$}", printed=Formula(E=a - b), decide=_decide,
-          expected="fails"),
-    Claim(id="fake.witness", label=None, section="3.2", title="Only witnessed",
-          printed_latex=r"\ch u\,\th u = \sh u", printed=Formula(E=a), decide=_undecided,
-          witness=_wit, expected="witness-only"),
-    Claim(id="fake.error", label=None, section="3.3", title="Broken decider",
-          printed_latex=r"\pt{H}{M} = \arr[cc]{1 & 2}", printed=Formula(E=a), decide=_boom,
-          expected="error"),
+    Claim(
+        id="fake.verified",
+        label="Def4",
+        section="1.1",
+        title="A square (γ² → 1)",
+        printed_latex=r"(a+b)^2=a^2+2ab+b^2",
+        printed=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2),
+        decide=_decide,
+        witness=_wit,
+        statement="The binomial formula; μ = 1, |γ| = 1 ⇒ γ₁² ≤ 1.",
+        conventions=("a, b symbolic",),
+        method="identity",
+    ),
+    Claim(
+        id="fake.misprint",
+        label="g2p4f7",
+        section="2.2",
+        title="A misprinted square",
+        printed_latex=r"(a+b)^2=a^2+ab+b^2",
+        printed=Formula(E=(a + b) ** 2 - a**2 - a * b - b**2),
+        corrected=Formula(E=(a + b) ** 2 - a**2 - 2 * a * b - b**2),
+        decide=_decide,
+        correction_note=r"ab \to 2ab",
+        expected="misprint",
+        method="identity",
+    ),
+    Claim(
+        id="fake.fails",
+        label=None,
+        section="3",
+        title="A false identity",
+        printed_latex=r"\text{it is claimed that $a = b$}",
+        printed=Formula(E=a - b),
+        decide=_decide,
+        expected="fails",
+    ),
+    Claim(
+        id="fake.witness",
+        label=None,
+        section="3.2",
+        title="Only witnessed",
+        printed_latex=r"\ch u\,\th u = \sh u",
+        printed=Formula(E=a),
+        decide=_undecided,
+        witness=_wit,
+        expected="witness-only",
+    ),
+    Claim(
+        id="fake.error",
+        label=None,
+        section="3.3",
+        title="Broken decider",
+        printed_latex=r"\pt{H}{M} = \arr[cc]{1 & 2}",
+        printed=Formula(E=a),
+        decide=_boom,
+        expected="error",
+    ),
 ]
 
 
@@ -74,9 +115,19 @@ def fake():
 
 def _unrun(c: Claim) -> Result:
     """A result that renders the claim's own text and formulas without deciding it."""
-    return Result(c.id, c.label, c.expected, c.expected, c.printed.sympy_str(),
-                  c.corrected.sympy_str() if c.corrected is not None else None,
-                  None, None, None, 0.0, correction_note=c.correction_note)
+    return Result(
+        c.id,
+        c.label,
+        c.expected,
+        c.expected,
+        c.printed.sympy_str(),
+        c.corrected.sympy_str() if c.corrected is not None else None,
+        None,
+        None,
+        None,
+        0.0,
+        correction_note=c.correction_note,
+    )
 
 
 @pytest.fixture(scope="session")
@@ -98,11 +149,17 @@ def full_run():
 
 # --- content -------------------------------------------------------------------------------
 
+
 def test_statuses_are_computed(fake):
     _, _results, rep = fake
     st = {e["id"]: e["status"] for s in rep["sections"] for e in s["claims"]}
-    assert st == {"fake.verified": "verified", "fake.misprint": "misprint", "fake.fails": "fails",
-                  "fake.witness": "witness-only", "fake.error": "error"}
+    assert st == {
+        "fake.verified": "verified",
+        "fake.misprint": "misprint",
+        "fake.fails": "fails",
+        "fake.witness": "witness-only",
+        "fake.error": "error",
+    }
     assert rep["summary"]["all_as_expected"] and rep["summary"]["total"] == 5
 
 
@@ -166,6 +223,7 @@ def test_three_formats_carry_the_same_claims(fake):
 
 # --- LaTeX ---------------------------------------------------------------------------------
 
+
 def test_latex_regression(fake):
     """The fake report's LaTeX, normalised, against the fixture (SYMTOP_REGEN=1 rewrites it)."""
     _, _, rep = fake
@@ -178,7 +236,9 @@ def test_latex_regression(fake):
 
 def test_normaliser_forgives_printing_not_content():
     base = r"\begin{gather*}H = \frac{M_{1}^{2}}{2} + M_{3}^{2} - g_{1} x,\quad F = \left(M_{1} + x\right)^{2}\end{gather*}"
-    reordered = r"\begin{gather*}H = - g_1 x + M_3^2+\frac{M_1^2}{2},\quad F = (x+M_{1} )^{2}\end{gather*}"
+    reordered = (
+        r"\begin{gather*}H = - g_1 x + M_3^2+\frac{M_1^2}{2},\quad F = (x+M_{1} )^{2}\end{gather*}"
+    )
     sign = base.replace("- g_{1} x", "+ g_{1} x")
     expo = base.replace("M_{3}^{2}", "M_{3}^{3}")
     assert normalize_latex(base) == normalize_latex(reordered)
@@ -201,7 +261,9 @@ def test_unicode_is_made_compile_safe():
 def test_printed_formula_wrappers():
     assert "aligned" in L.printed(r"a&=b\\c&=d")
     assert "gathered" in L.printed(r"a=b\\c=d")
-    assert L.printed(r"\begin{aligned}a&=b\end{aligned}").count(r"\begin{aligned}") == 1  # not wrapped twice
+    assert (
+        L.printed(r"\begin{aligned}a&=b\end{aligned}").count(r"\begin{aligned}") == 1
+    )  # not wrapped twice
     assert L.printed(r"\text{Functions $F_1$ are integrals.}").startswith(r"\begin{quote}")
 
 
@@ -213,7 +275,9 @@ def test_malformed_printed_latex_is_shown_as_source():
 
 
 def test_running_text_with_inline_math_is_prose():
-    assert L.printed(r"For $c^2=2$, the branches merge").startswith(r"\begin{quote}\itshape For $c^2=2$")
+    assert L.printed(r"For $c^2=2$, the branches merge").startswith(
+        r"\begin{quote}\itshape For $c^2=2$"
+    )
     mixed = L.printed(r"k^2=0, $h>c^2$")  # neither text nor a display: shown as source
     assert "equation" not in mixed and r"\texttt{" in mixed
     assert L.printed(r"\text{For $c=0$, a} ; \text{b}").startswith(r"\begin{equation*}")
@@ -226,8 +290,11 @@ def test_preamble_defines_the_seed_macros():
     assert r"\providecommand{\foo}" in pre
 
 
-needs_tex = pytest.mark.skipif(pdflatex() is None, reason="pdflatex is not installed "
-                               "(apt-get install texlive-latex-base texlive-latex-recommended)")
+needs_tex = pytest.mark.skipif(
+    pdflatex() is None,
+    reason="pdflatex is not installed "
+    "(apt-get install texlive-latex-base texlive-latex-recommended)",
+)
 
 
 @needs_tex
@@ -249,10 +316,13 @@ def test_full_report_compiles(full_run):
 @pytest.mark.slow
 def test_full_report_misprints_are_the_computed_ones(full_run):
     _, results, rep = full_run
-    assert {m["claim"] for m in rep["misprints"]} == {r.id for r in results if r.status == "misprint"}
+    assert {m["claim"] for m in rep["misprints"]} == {
+        r.id for r in results if r.status == "misprint"
+    }
 
 
 # --- the whole registry --------------------------------------------------------------------
+
 
 def test_full_report_lists_every_claim(full):
     claims, _results, rep = full
@@ -269,10 +339,23 @@ def test_full_report_lists_every_claim(full):
 
 # --- the CLI -------------------------------------------------------------------------------
 
+
 def test_cli_report_writes_three_files(tmp_path, capsys):
     files = [tmp_path / n for n in ("r.tex", "r.md", "r.json")]
-    rc = cli.main(["report", "Def8", "sec3.HF", "--no-witness", "--latex", str(files[0]),
-                   "--markdown", str(files[1]), "--json", str(files[2])])
+    rc = cli.main(
+        [
+            "report",
+            "Def8",
+            "sec3.HF",
+            "--no-witness",
+            "--latex",
+            str(files[0]),
+            "--markdown",
+            str(files[1]),
+            "--json",
+            str(files[2]),
+        ]
+    )
     assert rc == 0
     data = json.loads(files[2].read_text())
     assert [m["claim"] for m in data["misprints"]] == ["sec3.HF"]
@@ -294,8 +377,12 @@ def test_cli_report_unexpected_status_exits_1(tmp_path, monkeypatch):
 
 def test_cli_report_bad_input_writes_nothing(tmp_path):
     ok = tmp_path / "r.md"
-    assert cli.main(["report", "Def8", "--markdown", str(ok), "--latex",
-                     str(tmp_path / "nope" / "r.tex")]) == 2
+    assert (
+        cli.main(
+            ["report", "Def8", "--markdown", str(ok), "--latex", str(tmp_path / "nope" / "r.tex")]
+        )
+        == 2
+    )
     assert cli.main(["report", "Def9", "--markdown", str(ok)]) == 2
     assert cli.main(["report", "Def8", "--markdown", str(ok), "--json", str(ok)]) == 2
     assert cli.main(["report", "Def8", "--pdf", "--markdown", str(ok)]) == 2
@@ -312,8 +399,13 @@ def test_proof_script_runs():
     script = Path(__file__).parent.parent / "proofs" / "section1.py"
     if not script.exists():
         pytest.skip("proofs/section1.py not present")
-    p = subprocess.run([shutil.which("python") or "python", str(script), "--no-witness"],
-                       capture_output=True, text=True, timeout=120, check=False)
+    p = subprocess.run(
+        [shutil.which("python") or "python", str(script), "--no-witness"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     assert "Def1" in p.stdout and "verified" in p.stdout
 
@@ -338,8 +430,9 @@ def test_cli_report_coverage_only(capsys):
 def test_claims_follow_the_seed_and_sections_list_what_lacks_a_claim():
     late = dataclasses.replace(FAKE[0], id="fake.f12", label="g2p4f12", section="2.2")
     early = dataclasses.replace(FAKE[0], id="fake.f7", label="g2p4f7", section="2.2")
-    text = dataclasses.replace(FAKE[0], id="fake.text", label=None, section="2.2",
-                               printed_latex=r"\text{a remark}")
+    text = dataclasses.replace(
+        FAKE[0], id="fake.text", label=None, section="2.2", printed_latex=r"\text{a remark}"
+    )
     claims = [late, text, early]  # registry order; the paper has g2p4f7 (line 431) first
     rep = report.build(claims, [run(c) for c in claims], coverage(claims))
     sec = next(s for s in rep["sections"] if s["number"] == "2.2")
@@ -353,14 +446,32 @@ def test_json_contract(fake):
     js = json.loads(report.to_json(fake[2]))
     assert set(js) == {"title", "generator", "summary", "sections", "misprints", "coverage"}
     assert {"total", "as_expected", "all_as_expected", "by_status", "unexpected", "seconds"} <= set(
-        js["summary"])
+        js["summary"]
+    )
     e = next(e for s in js["sections"] for e in s["claims"] if e["id"] == "fake.misprint")
-    assert {"id", "label", "section", "printed_latex", "printed", "printed_tex", "corrected",
-            "corrected_tex", "changes", "status", "expected", "ok", "certificate",
-            "corrected_certificate", "witness", "seconds", "error"} <= set(e)
+    assert {
+        "id",
+        "label",
+        "section",
+        "printed_latex",
+        "printed",
+        "printed_tex",
+        "corrected",
+        "corrected_tex",
+        "changes",
+        "status",
+        "expected",
+        "ok",
+        "certificate",
+        "corrected_certificate",
+        "witness",
+        "seconds",
+        "error",
+    } <= set(e)
     assert sp.parse_expr(e["printed"]) != sp.parse_expr(e["corrected"])  # SymPy reads them
     assert {"label", "claim", "printed_latex", "corrected", "changes", "note", "proof"} <= set(
-        js["misprints"][0])
+        js["misprints"][0]
+    )
     stable = report.build(FAKE, fake[1], None, times=False)
     assert report.to_json(stable) == report.to_json(report.build(FAKE, fake[1], None, times=False))
-    assert "seconds\": 0." not in report.to_json(stable)
+    assert 'seconds": 0.' not in report.to_json(stable)

@@ -8,10 +8,10 @@ import mpmath as mp
 import pytest
 import sympy as sp
 
-from symtop import separation as sep
+from symtop.theory import separation as sep
 from symtop.claims import run
-from symtop.paper import s2b_kovalevskaya_variables as kv
-from symtop.paper import s3b_chaplygin_variables as gc
+from symtop.paper import sec2_1_kovalevskaya_variables as kv
+from symtop.paper import sec3_1_chaplygin_variables as gc
 
 s, z1, z2, h, c, k2 = sep.s, sep.z1, sep.z2, sep.h, sep.c, sep.k2
 CORR, PRINTED = sep.KOVALEVSKAYA_CORRECTED, sep.KOVALEVSKAYA_PRINTED
@@ -21,8 +21,15 @@ def _claim(mod, cid):
     return next(cl for cl in mod.CLAIMS if cl.id == cid)
 
 
-@pytest.mark.parametrize("cid,expected", [("g2p4f1", "verified"), ("g2p4f1.level", "verified"),
-                                          ("g2p4f2", "misprint"), ("g2p4f2.ansatz", "misprint")])
+@pytest.mark.parametrize(
+    "cid,expected",
+    [
+        ("g2p4f1", "verified"),
+        ("g2p4f1.level", "verified"),
+        ("g2p4f2", "misprint"),
+        ("g2p4f2.ansatz", "misprint"),
+    ],
+)
 def test_g2p4_statuses(cid, expected):
     r = run(_claim(kv, cid), with_witness=False)
     assert r.error is None, r.error
@@ -32,8 +39,9 @@ def test_g2p4_statuses(cid, expected):
         assert r.certificate.recheck()
 
 
-@pytest.mark.parametrize("cid,expected", [("g2p5f1", "verified"), ("g2p5f2", "misprint"),
-                                          ("g2p5f2.time", "misprint")])
+@pytest.mark.parametrize(
+    "cid,expected", [("g2p5f1", "verified"), ("g2p5f2", "misprint"), ("g2p5f2.time", "misprint")]
+)
 def test_g2p5_statuses(cid, expected):
     r = run(_claim(gc, cid), with_witness=False)
     assert r.error is None, r.error
@@ -43,6 +51,7 @@ def test_g2p5_statuses(cid, expected):
 
 
 # --- g2p4f2: the printed statement fails, the corrected one is proven -------------------------
+
 
 def test_g2p4f2_printed_fails_with_counterexample():
     chk = sep.decide_kovalevskaya(PRINTED)
@@ -67,16 +76,24 @@ def test_g2p4f2_direct_route_agrees():
     assert sep.decide_kovalevskaya_direct(CORR).holds is True
 
 
-@pytest.mark.parametrize("name,form", [
-    ("P: s^4 coefficient + 1", CORR.replace(P=sp.expand(CORR["P"]) + s**4)),
-    ("P: c²/16 -> c²/8", CORR.replace(P=((2 * s + h / 2) ** 2 - k2 / 4) * (
-        4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 4 + sp.Rational(1, 4)) * s + c**2 / 8))),
-    ("R: h/2 -> h/3", CORR.replace(R=sep.R_corrected(z1, z2).subs(h, sp.Rational(2, 3) * h))),
-    ("R: k² -> k²/4 only", CORR.replace(R=sep.R_printed(z1, z2).subs(c, -c))),
-    ("R: -c -> +c only", CORR.replace(R=sep.R_corrected(z1, z2).subs(c, -c))),
-    ("radicand sign", CORR.replace(radicand=-sep.R1_ * sep.R2_)),
-    ("time scale 2", CORR.replace(tau=2)),
-])
+@pytest.mark.parametrize(
+    "name,form",
+    [
+        ("P: s^4 coefficient + 1", CORR.replace(P=sp.expand(CORR["P"]) + s**4)),
+        (
+            "P: c²/16 -> c²/8",
+            CORR.replace(
+                P=((2 * s + h / 2) ** 2 - k2 / 4)
+                * (4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 4 + sp.Rational(1, 4)) * s + c**2 / 8)
+            ),
+        ),
+        ("R: h/2 -> h/3", CORR.replace(R=sep.R_corrected(z1, z2).subs(h, sp.Rational(2, 3) * h))),
+        ("R: k² -> k²/4 only", CORR.replace(R=sep.R_printed(z1, z2).subs(c, -c))),
+        ("R: -c -> +c only", CORR.replace(R=sep.R_corrected(z1, z2).subs(c, -c))),
+        ("radicand sign", CORR.replace(radicand=-sep.R1_ * sep.R2_)),
+        ("time scale 2", CORR.replace(tau=2)),
+    ],
+)
 def test_g2p4f2_perturbations_fail(name, form):
     assert sep.decide_kovalevskaya(form).holds is False, name
 
@@ -100,7 +117,9 @@ def test_g2p4f2_asymmetric_R_is_undecided():
 def test_printed_text_holds_under_kovalevskaya_normalization():
     """The printed R and P are exactly the corrected ones read with k² := 4F3 and c := −(M, γ)."""
     sub = {k2: 4 * k2, c: -c}
-    assert sp.expand(sep.R_printed(z1, z2).subs(sub, simultaneous=True) - sep.R_corrected(z1, z2)) == 0
+    assert (
+        sp.expand(sep.R_printed(z1, z2).subs(sub, simultaneous=True) - sep.R_corrected(z1, z2)) == 0
+    )
     assert sp.expand(sep.KOVALEVSKAYA_P_PRINTED.subs(sub, simultaneous=True) - CORR["P"]) == 0
 
 
@@ -110,6 +129,7 @@ def test_printed_P_differs_only_in_k2_over_16():
 
 
 # --- the ansatz ---------------------------------------------------------------------------
+
 
 def test_ansatz_printed_R_has_no_quintic():
     a = sep.solve_P_ansatz(sep.R_printed(z1, z2))
@@ -128,6 +148,7 @@ def test_ansatz_claim_perturbation_fails():
 
 # --- the steps in between (g2p4f1) --------------------------------------------------------
 
+
 @pytest.mark.parametrize("R", [sep.R_printed(z1, z2), sep.R_corrected(z1, z2)])
 def test_R2_minus_R1R2_divisible_by_z1_minus_z2_squared(R):
     num = sp.expand(R**2 - R.subs(z2, z1) * R.subs(z1, z2))
@@ -140,8 +161,11 @@ def test_quadratic_claim_perturbations():
     assert kv.decide_quadratic(f).holds is True
     assert kv.decide_quadratic(f.replace(R=sep.R_corrected(z1, z2))).holds is True
     assert kv.decide_quadratic(kv._perturb_quadratic(f)).holds is False
-    bad = f.replace(quadratic=4 * (z1 - z2) ** 2 * s**2 - 3 * sep.R_ * s
-                    + (sep.R_**2 - sep.R1_ * sep.R2_) / (z1 - z2) ** 2)
+    bad = f.replace(
+        quadratic=4 * (z1 - z2) ** 2 * s**2
+        - 3 * sep.R_ * s
+        + (sep.R_**2 - sep.R1_ * sep.R2_) / (z1 - z2) ** 2
+    )
     assert kv.decide_quadratic(bad).holds is False
 
 
@@ -161,6 +185,7 @@ def test_vieta_in_z():
 
 # --- witnesses ----------------------------------------------------------------------------
 
+
 def test_g2p4f2_witness_corrected_agrees_printed_does_not():
     w = kv.abel_jacobi_witness(CORR)
     assert w.digits >= 30 and w.agrees, w
@@ -175,18 +200,25 @@ def test_g2p5f2_witness_corrected_agrees_printed_does_not():
 
 # --- Goryachev–Chaplygin ------------------------------------------------------------------
 
+
 def test_g2p5f2_time_factor_is_four():
     T = sp.Symbol("T")
     g = gc.time_factor_ansatz(sep.CHAPLYGIN_PRINTED)
     assert sp.Poly(g.monic().as_expr() - (T**2 - 16), T).is_zero
 
 
-@pytest.mark.parametrize("name,form", [
-    ("P1: u^6 coefficient", sep.CHAPLYGIN_CORRECTED.replace(P1=sp.expand(sep.P1_PRINTED) + sep.u**6)),
-    ("P2: sign of f", sep.CHAPLYGIN_CORRECTED.replace(P2=sep.P2_PRINTED.subs(sep.f, -sep.f))),
-    ("first equation sign", sep.CHAPLYGIN_CORRECTED.replace(b1=1)),
-    ("time factor 2", sep.CHAPLYGIN_CORRECTED.replace(c2=2)),
-])
+@pytest.mark.parametrize(
+    "name,form",
+    [
+        (
+            "P1: u^6 coefficient",
+            sep.CHAPLYGIN_CORRECTED.replace(P1=sp.expand(sep.P1_PRINTED) + sep.u**6),
+        ),
+        ("P2: sign of f", sep.CHAPLYGIN_CORRECTED.replace(P2=sep.P2_PRINTED.subs(sep.f, -sep.f))),
+        ("first equation sign", sep.CHAPLYGIN_CORRECTED.replace(b1=1)),
+        ("time factor 2", sep.CHAPLYGIN_CORRECTED.replace(c2=2)),
+    ],
+)
 def test_g2p5f2_perturbations_fail(name, form):
     assert sep.decide_chaplygin(form).holds is False, name
 
@@ -197,6 +229,7 @@ def test_g2p5f2_P2_is_P1_at_minus_v():
 
 
 # --- the public API -----------------------------------------------------------------------
+
 
 def test_kovalevskaya_P_is_the_proven_one():
     assert sp.expand(sep.kovalevskaya_P(h, c, k2) - CORR["P"]) == 0
@@ -246,8 +279,13 @@ def test_g2p4f1_R_claim():
     assert cl.decide(cl.perturb(cl.corrected)).holds is False
 
 
-@pytest.mark.parametrize("name,R", [("only k²/4 -> k²", sep.R_corrected(z1, z2).subs(c, -c)),
-                                    ("only +c -> -c", sep.R_printed(z1, z2).subs(c, -c))])
+@pytest.mark.parametrize(
+    "name,R",
+    [
+        ("only k²/4 -> k²", sep.R_corrected(z1, z2).subs(c, -c)),
+        ("only +c -> -c", sep.R_printed(z1, z2).subs(c, -c)),
+    ],
+)
 def test_both_changes_of_R_are_needed(name, R):
     """Neither change of R alone admits any quintic P of the ansatz class."""
     assert sep.solve_P_ansatz(R).verdict == "inconsistent", name

@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 
 from symtop.claims import run
-from symtop.paper import s2d_special_solutions as mod
+from symtop.paper import sec2_2_special_solutions as mod
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
 x, k = sp.symbols("x k")

@@ -28,11 +28,23 @@ def test_run_decides_printed_then_corrected():
 
     def decide(f):
         p = sp.expand(f["e"] - (a + 1) ** 2)
-        return Check(p == 0, cert.Certificate("identity" if p == 0 else "nonzero", "expand", ("a",),
-                                              residue=str(p)))
+        return Check(
+            p == 0,
+            cert.Certificate("identity" if p == 0 else "nonzero", "expand", ("a",), residue=str(p)),
+        )
 
-    c = Claim("t.x", None, "1", "test", r"(a+1)^2 = a^2 + 1", Formula(e=a**2 + 1), decide,
-              corrected=Formula(e=a**2 + 2 * a + 1), correction_note="lost 2a", expected="misprint")
+    c = Claim(
+        "t.x",
+        None,
+        "1",
+        "test",
+        r"(a+1)^2 = a^2 + 1",
+        Formula(e=a**2 + 1),
+        decide,
+        corrected=Formula(e=a**2 + 2 * a + 1),
+        correction_note="lost 2a",
+        expected="misprint",
+    )
     r = run(c)
     assert r.status == "misprint" and r.ok and r.check.holds is False and r.corrected_check.holds
 
@@ -52,8 +64,17 @@ def test_undecided_claim_runs_its_witness_even_when_witnesses_are_off():
         calls.append(f)
         return AGREE
 
-    c = Claim("t.w", None, "1", "t", "x", Formula(e=1), lambda f: Check(None, cert.undecided("")),
-              witness=wit, expected="witness-only")
+    c = Claim(
+        "t.w",
+        None,
+        "1",
+        "t",
+        "x",
+        Formula(e=1),
+        lambda f: Check(None, cert.undecided("")),
+        witness=wit,
+        expected="witness-only",
+    )
     assert run(c, with_witness=False).status == "witness-only" and calls
     d = Claim("t.d", None, "1", "t", "x", Formula(e=1), lambda f: OK, witness=wit)
     calls.clear()

@@ -24,8 +24,8 @@ from dataclasses import asdict, dataclass, field
 
 import sympy as sp
 
-from .parse import parse_formula, parse_in_ring
-from .rings import expr_str, field_of, poly_str, ring_of
+from symtop.algebra.parse import parse_formula, parse_in_ring
+from symtop.algebra.rings import expr_str, field_of, poly_str, ring_of
 
 _SHOW = 400  # characters of a long polynomial shown in human output
 
@@ -159,12 +159,18 @@ def nonnegative(parts, variables, summary: str, strict: bool = False) -> Certifi
     that is not one-signed this way gives a ``none`` certificate (nothing shown)."""
     names = tuple(str(v) for v in variables) or ("_t",)
     text = "Tuple(" + ", ".join(expr_str(sp.sympify(e)) for e in parts) + ")"
-    c = Certificate("sign", summary + f" Each part is {'>' if strict else '≥'} 0 for "
-                    f"{', '.join(names)} ≥ 0: numerator and denominator have coefficients of one sign.",
-                    names, target=text, power=1 if strict else 0)
+    c = Certificate(
+        "sign",
+        summary + f" Each part is {'>' if strict else '≥'} 0 for "
+        f"{', '.join(names)} ≥ 0: numerator and denominator have coefficients of one sign.",
+        names,
+        target=text,
+        power=1 if strict else 0,
+    )
     if not c.recheck():
-        return Certificate("none", summary + " (a part is not one-signed by its coefficients)", names,
-                           target=text)
+        return Certificate(
+            "none", summary + " (a part is not one-signed by its coefficients)", names, target=text
+        )
     return c
 
 
@@ -192,7 +198,9 @@ def membership(target, generators, cofactors, summary: str, power: int = 1) -> C
     for c, g in zip(cofactors, generators):
         rhs += c * g
     if lhs != rhs:
-        raise ArithmeticError("cofactors do not certify membership; refusing to issue a certificate")
+        raise ArithmeticError(
+            "cofactors do not certify membership; refusing to issue a certificate"
+        )
     return Certificate(
         "ideal",
         summary,

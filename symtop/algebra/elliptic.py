@@ -39,7 +39,7 @@ from sympy.polys.domains import QQ
 from sympy.polys.fields import FracElement, FracField
 from sympy.polys.rings import PolyElement, PolyRing
 
-from . import certificates as cert
+from symtop.algebra import certificates as cert
 
 # --------------------------------------------------------------------------- functions
 
@@ -143,8 +143,11 @@ class dn(_Jacobi):
 def jacobi_mp(kind: str, u, m, dps: int = 40):
     """mpmath value of sn/cn/dn(u | m) at ``dps`` digits (u, m: mpf or exact strings)."""
     with mp.workdps(dps):
-        return mp.ellipfun(kind, mp.mpf(u) if not isinstance(u, mp.mpf) else u,
-                           m=mp.mpf(m) if not isinstance(m, mp.mpf) else m)
+        return mp.ellipfun(
+            kind,
+            mp.mpf(u) if not isinstance(u, mp.mpf) else u,
+            m=mp.mpf(m) if not isinstance(m, mp.mpf) else m,
+        )
 
 
 # --------------------------------------------------------------------------- exact reduction
@@ -162,7 +165,9 @@ class Tower:
 
     @classmethod
     def of(cls, ring: PolyRing, rules: Mapping[str, object]) -> Tower:
-        rs = tuple((str(k), ring(v) if not isinstance(v, PolyElement) else v) for k, v in rules.items())
+        rs = tuple(
+            (str(k), ring(v) if not isinstance(v, PolyElement) else v) for k, v in rules.items()
+        )
         names = [str(s) for s in ring.symbols]
         for k, r in rs:
             i = names.index(k)
@@ -226,8 +231,13 @@ class Derivation:
     @classmethod
     def of(cls, K: FracField, images: Mapping[str, object]) -> Derivation:
         names = [str(s) for s in K.symbols]
-        return cls(K, tuple((names.index(k), K(v) if not isinstance(v, FracElement) else v)
-                            for k, v in images.items()))
+        return cls(
+            K,
+            tuple(
+                (names.index(k), K(v) if not isinstance(v, FracElement) else v)
+                for k, v in images.items()
+            ),
+        )
 
     def __call__(self, f: FracElement) -> FracElement:
         gens = self.field.gens
@@ -239,8 +249,9 @@ class Derivation:
         return out
 
 
-def elliptic_field(params: Sequence[str] = (), extra: Sequence[str] = ()
-                   ) -> tuple[FracField, PolyRing]:
+def elliptic_field(
+    params: Sequence[str] = (), extra: Sequence[str] = ()
+) -> tuple[FracField, PolyRing]:
     """Q(params, extra, S, C, D) and its polynomial ring (same generator order)."""
     names = tuple(params) + tuple(extra) + ("S", "C", "D")
     return FracField(names, QQ), PolyRing(names, QQ, "lex")
@@ -262,8 +273,9 @@ def jacobi_tower(R: PolyRing, m, extra: Mapping[str, object] | None = None) -> T
     return Tower.of(R, rules)
 
 
-def hyperbolic_field(params: Sequence[str] = (), extra: Sequence[str] = ()
-                     ) -> tuple[FracField, PolyRing]:
+def hyperbolic_field(
+    params: Sequence[str] = (), extra: Sequence[str] = ()
+) -> tuple[FracField, PolyRing]:
     """Q(params, extra, sh, ch) and its polynomial ring."""
     names = tuple(params) + tuple(extra) + ("sh", "ch")
     return FracField(names, QQ), PolyRing(names, QQ, "lex")
@@ -295,8 +307,11 @@ def evaluate(expr, mapping: Mapping, K):
     """
     e = sp.sympify(expr)
     if e in mapping:
-        return K(mapping[e]) if not hasattr(mapping[e], "ring") and not hasattr(mapping[e], "field") \
+        return (
+            K(mapping[e])
+            if not hasattr(mapping[e], "ring") and not hasattr(mapping[e], "field")
             else mapping[e]
+        )
     if e.is_Rational:
         return K(QQ(int(e.p), int(e.q)))
     if e.is_Add:
@@ -320,8 +335,9 @@ def evaluate(expr, mapping: Mapping, K):
     raise ValueError(f"cannot evaluate {e!r}: not a rational expression in the given atoms")
 
 
-def stacked(parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str,
-            tag: str = "e") -> tuple[bool, cert.Certificate]:
+def stacked(
+    parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str, tag: str = "e"
+) -> tuple[bool, cert.Certificate]:
     """One certificate for several numerators at once.
 
     ``parts``: (name, polynomial) pairs in one ring; ``tower_or_reduce``: a
@@ -352,11 +368,16 @@ def stacked(parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str,
         cof = [a + e * up(b) for a, b in zip(cof, c)]
         legend.append((tags[i], name + (": holds" if nf == 0 else ": FAILS")))
     if nfs == 0:
-        c = cert.membership(target, [up(r) for r in rels], cof,
-                            summary + " Parts stacked with free tags " + ", ".join(tags) + ".")
+        c = cert.membership(
+            target,
+            [up(r) for r in rels],
+            cof,
+            summary + " Parts stacked with free tags " + ", ".join(tags) + ".",
+        )
         return True, cert.Certificate(**{**c.__dict__, "extra": tuple(legend)})
-    c = cert.nonzero(nfs, summary + " Normal forms of the parts, stacked with free tags "
-                     + ", ".join(tags) + ":")
+    c = cert.nonzero(
+        nfs, summary + " Normal forms of the parts, stacked with free tags " + ", ".join(tags) + ":"
+    )
     return False, cert.Certificate(**{**c.__dict__, "extra": tuple(legend)})
 
 

@@ -38,8 +38,8 @@ from sympy.polys.domains import QQ
 from sympy.polys.monomials import monomial_div, monomial_lcm
 from sympy.polys.rings import PolyElement, PolyRing
 
-from . import certificates as cert
-from .certificates import Certificate
+from symtop.algebra import certificates as cert
+from symtop.algebra.certificates import Certificate
 
 __all__ = [
     "GroebnerTooLarge",
@@ -77,8 +77,9 @@ class Membership:
 
     def certificate(self, summary: str) -> Certificate:
         if self.holds:
-            return cert.membership(self.target, list(self.generators), list(self.cofactors), summary,
-                                   power=self.power)
+            return cert.membership(
+                self.target, list(self.generators), list(self.cofactors), summary, power=self.power
+            )
         return cert.nonzero(self.remainder, summary)
 
 
@@ -267,8 +268,13 @@ class Reducer:
     """The ideal of ``generators`` prepared once: substitutions, then a Gröbner basis with
     cofactors of what is left.  :meth:`decide` then costs one division per power."""
 
-    def __init__(self, generators: Sequence[PolyElement], prefer: Sequence[str] = (),
-                 substitute: bool = True, max_basis: int = 200):
+    def __init__(
+        self,
+        generators: Sequence[PolyElement],
+        prefer: Sequence[str] = (),
+        substitute: bool = True,
+        max_basis: int = 200,
+    ):
         self.generators = tuple(generators)
         R = self.generators[0].ring
         self.ring = R
@@ -285,15 +291,18 @@ class Reducer:
         for k, v, value, dq in steps:
             self._gens_at.append(stage[k])
             x = R.gens[v]
-            stage = [s if (i == k or s.degree(x) <= 0) else s.compose(x, value)
-                     for i, s in enumerate(stage)]
+            stage = [
+                s if (i == k or s.degree(x) <= 0) else s.compose(x, value)
+                for i, s in enumerate(stage)
+            ]
         self.steps = steps
         self.eliminated = tuple(names[v] for _k, v, _val, _d in steps)
         self.rest = [i for i in range(len(gens)) if i not in used and cur[i]]
         self._Rg = _grevlex(R)
         if self.rest:
-            self.G, self.T = extended_groebner([cur[i].set_ring(self._Rg) for i in self.rest],
-                                               max_basis=max_basis)
+            self.G, self.T = extended_groebner(
+                [cur[i].set_ring(self._Rg) for i in self.rest], max_basis=max_basis
+            )
         else:
             self.G, self.T = [], []
 
@@ -331,15 +340,22 @@ class Reducer:
         for p in range(1, max_power + 1):
             cof, rem = self.reduce(target**p)
             if rem == 0:
-                return Membership(True, target, self.generators, tuple(cof), p, None, self.eliminated)
+                return Membership(
+                    True, target, self.generators, tuple(cof), p, None, self.eliminated
+                )
             if first is None:
                 first = rem
         return Membership(False, target, self.generators, None, max_power, first, self.eliminated)
 
 
-def membership(target: PolyElement, generators: Sequence[PolyElement], max_power: int = 1,
-               prefer: Sequence[str] = (), substitute: bool = True, max_basis: int = 200
-               ) -> Membership:
+def membership(
+    target: PolyElement,
+    generators: Sequence[PolyElement],
+    max_power: int = 1,
+    prefer: Sequence[str] = (),
+    substitute: bool = True,
+    max_basis: int = 200,
+) -> Membership:
     """Decide ``target**p ∈ (generators)`` for p = 1..max_power, with cofactors.
 
     ``prefer``: names of variables to eliminate first by substitution (parameters such
@@ -380,7 +396,7 @@ class Invariance:
 
     def check(self, summary: str):
         """The decision as a :class:`symtop.claims.Check` (holds, bundled certificate)."""
-        from ..claims import Check
+        from symtop.claims import Check
 
         return Check(self.holds, self.certificate(summary))
 
@@ -389,13 +405,21 @@ class Invariance:
             return bundle(self.results, summary)
         bad = next(m for m in self.results if not m.holds)
         i = self.results.index(bad)
-        return cert.nonzero(bad.remainder, summary + f" Relation #{i + 1} fails: normal form of its "
-                            f"time derivative modulo the ideal (powers 1..{bad.power} tried):")
+        return cert.nonzero(
+            bad.remainder,
+            summary + f" Relation #{i + 1} fails: normal form of its "
+            f"time derivative modulo the ideal (powers 1..{bad.power} tried):",
+        )
 
 
-def invariant(relations: Sequence[PolyElement], field: Sequence[PolyElement],
-              levels: Sequence[PolyElement] = (), max_power: int = 1, prefer: Sequence[str] = (),
-              max_basis: int = 200) -> Invariance:
+def invariant(
+    relations: Sequence[PolyElement],
+    field: Sequence[PolyElement],
+    levels: Sequence[PolyElement] = (),
+    max_power: int = 1,
+    prefer: Sequence[str] = (),
+    max_basis: int = 200,
+) -> Invariance:
     """Is {f_i = 0} invariant under ``field`` on the given levels?
 
     For every relation f the derivative ḟ (along ``field``) is tested for membership
@@ -423,7 +447,7 @@ def bundle(results: Sequence[Membership], summary: str) -> Certificate:
     while set(tags) & set(names):
         tags = [t + "_" for t in tags]
     S = PolyRing(tuple(names) + tuple(tags), QQ, R.order)
-    E = S.gens[len(names):]
+    E = S.gens[len(names) :]
     gens = [g.set_ring(S) for g in results[0].generators]
     target = S.zero
     cof = [S.zero] * len(gens)
@@ -434,6 +458,11 @@ def bundle(results: Sequence[Membership], summary: str) -> Certificate:
         for j, q in enumerate(m.cofactors):
             cof[j] += e * q.set_ring(S)
     powers = ", ".join(f"{t}: {m.power}" for t, m in zip(tags, results))
-    c = cert.membership(target, gens, cof, summary + f" (Bundled with tags {', '.join(tags)}; "
-                        f"powers {powers}.)", power=1)
+    c = cert.membership(
+        target,
+        gens,
+        cof,
+        summary + f" (Bundled with tags {', '.join(tags)}; powers {powers}.)",
+        power=1,
+    )
     return c

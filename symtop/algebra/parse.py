@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
-from .rings import PHASE
+from symtop.algebra.rings import PHASE
 
 MAX_LENGTH = 20_000
 MAX_EXPONENT = 200
@@ -40,9 +40,15 @@ FUNCTIONS: Mapping[str, object] = {
 }
 CONSTANTS: Mapping[str, sp.Expr] = {"I": sp.I, "pi": sp.pi, "E": sp.E}
 ALIASES = {
-    "gamma1": "g1", "gamma2": "g2", "gamma3": "g3",
-    "γ1": "g1", "γ2": "g2", "γ3": "g3",
-    "mu": "mu", "μ": "mu", "κ": "kappa",
+    "gamma1": "g1",
+    "gamma2": "g2",
+    "gamma3": "g3",
+    "γ1": "g1",
+    "γ2": "g2",
+    "γ3": "g3",
+    "mu": "mu",
+    "μ": "mu",
+    "κ": "kappa",
 }
 
 _BINOPS = {
@@ -82,7 +88,9 @@ def _tree(text, max_length):
         # '^' is power, as in LaTeX (Python's '^' has the wrong precedence)
         return ast.parse(text.strip().replace("^", "**"), mode="eval").body
     except (SyntaxError, RecursionError, MemoryError) as exc:
-        raise FormulaError(f"cannot parse {text[:80]!r}: {getattr(exc, 'msg', type(exc).__name__)}") from None
+        raise FormulaError(
+            f"cannot parse {text[:80]!r}: {getattr(exc, 'msg', type(exc).__name__)}"
+        ) from None
 
 
 def parse_in_ring(text: str, ring, max_length: int = 50_000_000):
@@ -168,8 +176,12 @@ class _Walker:
             raise FormulaError("only plain function names may be called")
         name = node.func.id
         if name == "Symbol":  # Symbol('gamma'): how symtop prints names SymPy also uses
-            if (len(node.args) != 1 or node.keywords or not isinstance(node.args[0], ast.Constant)
-                    or not isinstance(node.args[0].value, str)):
+            if (
+                len(node.args) != 1
+                or node.keywords
+                or not isinstance(node.args[0], ast.Constant)
+                or not isinstance(node.args[0].value, str)
+            ):
                 raise FormulaError("Symbol takes one string argument")
             return self.v_Name(ast.Name(id=node.args[0].value))
         if name not in self.funcs:
@@ -230,7 +242,7 @@ def parse_polynomial(text: str, ring):
 
     Errors name the unknown symbol, or the non-polynomial part.
     """
-    from .rings import to_poly
+    from symtop.algebra.rings import to_poly
 
     names = [str(s) for s in ring.symbols]
     expr = parse_formula(text, names)

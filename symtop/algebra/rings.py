@@ -79,11 +79,15 @@ def to_poly(expr, R: PolyRing) -> PolyElement:
     expr = sp.sympify(expr)
     unknown = {s.name for s in expr.free_symbols} - {str(g) for g in R.symbols}
     if unknown:
-        raise ValueError(f"unknown symbol(s) {sorted(unknown)}; ring has {[str(s) for s in R.symbols]}")
+        raise ValueError(
+            f"unknown symbol(s) {sorted(unknown)}; ring has {[str(s) for s in R.symbols]}"
+        )
     try:
         return R.from_expr(expr)
     except Exception as exc:  # sympy raises several types for non-polynomials
-        raise ValueError(f"not a polynomial over Q in {[str(s) for s in R.symbols]}: {expr}") from exc
+        raise ValueError(
+            f"not a polynomial over Q in {[str(s) for s in R.symbols]}: {expr}"
+        ) from exc
 
 
 def to_expr(p: PolyElement) -> sp.Expr:

@@ -1,0 +1,44 @@
+"""Deciders shared by the paper's claims: commuting integrals, polynomial identities,
+membership in a principal ideal.  Each returns a :class:`~symtop.claims.Check`
+whose certificate records exactly what was computed.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from symtop.algebra import certificates as cert
+from symtop.algebra.rings import expr_str, ring_for, to_poly
+from symtop.bodies.brackets import LiePoisson
+from symtop.claims import Check
+
+
+def identity(expr, summary: str, params: tuple[str, ...] = ()) -> Check:
+    """``expr`` (a SymPy polynomial) is the zero polynomial over Q."""
+    R = ring_for(expr, params=params)
+    p = to_poly(sp.expand(expr), R)
+    c = cert.identity_of(expr_str(expr), p, summary)
+    return Check(p == 0, c)
+
+
+def commutes(H, F, summary: str, kappa: bool = False) -> Check:
+    """{F, H} = 0 identically on the Lie–Poisson algebra (e(3), or the κ-bundle)."""
+    R = ring_for(H, F, params=("kappa",) if kappa else ())
+    LP = LiePoisson(R, R.gens[[str(s) for s in R.symbols].index("kappa")] if kappa else 0)
+    b = LP.bracket(to_poly(F, R), to_poly(H, R))
+    return Check(
+        b == 0,
+        cert.identity(b, summary + f" Computed {{F, H}} in Q[{', '.join(map(str, R.symbols))}]."),
+    )
+
+
+def commutes_modulo(H, F, g, summary: str) -> Check:
+    """{F, H} = q·g for a polynomial cofactor q (exact division), i.e. F is an integral on g = 0."""
+    R = ring_for(H, F, g)
+    LP = LiePoisson(R)
+    b = LP.bracket(to_poly(F, R), to_poly(H, R))
+    gp = to_poly(g, R)
+    q, r = b.div([gp])
+    if r == 0:
+        return Check(True, cert.membership(b, [gp], [q[0]], summary))
+    return Check(False, cert.nonzero(r, summary + " Remainder of {F, H} on division by g:"))

@@ -1,0 +1,146 @@
+"""``symtop report``: the verification report as Markdown, LaTeX and JSON.
+
+    symtop report [--latex out.tex] [--markdown out.md] [--json out.json] [--pdf]
+                  [--no-witness] [--no-recheck] [--no-times] [ID …]
+    symtop report --coverage          # the coverage table only, without running claims
+
+With no file option the Markdown is printed.  Every file is written atomically,
+and only after every claim has been run and every output rendered (and, with
+``--pdf``, compiled), so a failing command writes nothing.  Exit code: 0 when
+every claim has its expected status, 1 otherwise, 2 for bad input.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+
+def register(sub) -> None:
+    """Add the ``report`` sub-command to the ``symtop`` argparse subparsers."""
+    p = sub.add_parser("report", help="the verification report (Markdown, LaTeX, JSON)")
+    p.add_argument("ids", nargs="*", metavar="ID", help="claims or labels (all by default)")
+    p.add_argument("--latex", metavar="FILE", help="write a standalone LaTeX document")
+    p.add_argument("--markdown", metavar="FILE", help="write Markdown")
+    p.add_argument("--json", metavar="FILE", help="write JSON")
+    p.add_argument(
+        "--pdf",
+        action="store_true",
+        help="also compile the LaTeX (needs --latex and pdflatex); the PDF goes beside it",
+    )
+    p.add_argument(
+        "--no-witness",
+        action="store_true",
+        help="skip the numeric witnesses of exactly decided claims",
+    )
+    p.add_argument("--no-recheck", action="store_true", help="do not re-check the certificates")
+    p.add_argument(
+        "--no-times", action="store_true", help="omit timings (a byte-stable report for diffs)"
+    )
+    p.add_argument(
+        "--coverage",
+        action="store_true",
+        help="only the coverage table (no claim is run); exit 1 if a formula lacks a claim",
+    )
+    p.set_defaults(fn=cmd_report)
+
+
+def pdflatex() -> str | None:
+    return shutil.which("pdflatex")
+
+
+def compile_latex(tex: str, runs: int = 2, timeout: float = 120) -> bytes:
+    """Compile ``tex`` with pdflatex in a scratch directory; the PDF bytes (raises on failure)."""
+    exe = pdflatex()
+    if exe is None:
+        raise RuntimeError("pdflatex is not installed")
+    with tempfile.TemporaryDirectory(prefix="symtop-tex-") as d:
+        path = os.path.join(d, "report.tex")
+        with open(path, "w", encoding="utf-8") as fh:
+            fh.write(tex)
+        for _ in range(runs):
+            p = subprocess.run(
+                [exe, "-interaction=nonstopmode", "-halt-on-error", "report.tex"],
+                cwd=d,
+                capture_output=True,
+                text=True,
+                encoding="utf-8",
+                errors="replace",
+                timeout=timeout,
+                check=False,
+            )
+            if p.returncode != 0:
+                lines = [ln for ln in p.stdout.splitlines() if ln.startswith("!")]
+                i = p.stdout.find("\n!")
+                ctx = p.stdout[i : i + 600] if i >= 0 else p.stdout[-600:]
+                raise RuntimeError("pdflatex failed: " + (lines[0] if lines else "") + "\n" + ctx)
+        with open(os.path.join(d, "report.pdf"), "rb") as fh:
+            return fh.read()
+
+
+def cmd_report(args) -> int:
+    from symtop import registry
+    from symtop.claims import run
+    from symtop.cli.io import UsageError, write_atomic, write_bytes_atomic
+    from symtop.render.coverage import SeedNotFound, coverage
+    from symtop.render.report import build, coverage_markdown, to_json, to_latex, to_markdown
+
+    if args.coverage:
+        if args.ids or args.latex or args.markdown or args.json or args.pdf:
+            raise UsageError("--coverage takes no ids and no output files")
+        try:
+            cov = coverage(registry.all_claims())
+        except SeedNotFound as exc:
+            raise UsageError(str(exc)) from None
+        sys.stdout.write("\n".join(coverage_markdown(cov.to_dict())) + "\n")
+        return 0 if not cov.missing() and not cov.problems else 1
+    outs = [f for f in (args.latex, args.markdown, args.json) if f]
+    if len(set(map(os.path.abspath, outs))) != len(outs):
+        raise UsageError("the same file is named for two outputs")
+    for f in outs:
+        d = os.path.dirname(os.path.abspath(f))
+        if not os.path.isdir(d):
+            raise UsageError(f"directory does not exist: {d}")
+        if os.path.isdir(f):
+            raise UsageError(f"is a directory: {f}")
+    if args.pdf and not args.latex:
+        raise UsageError("--pdf needs --latex FILE")
+    if args.pdf and pdflatex() is None:
+        raise UsageError("--pdf: pdflatex is not installed")
+    claims = registry.select(args.ids)  # UnknownClaim → exit 2 (handled by cli.main)
+    try:
+        cov = coverage(registry.all_claims())
+    except SeedNotFound as exc:
+        raise UsageError(str(exc)) from None
+    results = [run(c, with_witness=not args.no_witness) for c in claims]
+    rep = build(claims, results, cov, recheck=not args.no_recheck, times=not args.no_times)
+    rendered: list[tuple[str, str]] = []
+    if args.latex:
+        rendered.append((args.latex, to_latex(rep)))
+    if args.markdown:
+        rendered.append((args.markdown, to_markdown(rep)))
+    if args.json:
+        rendered.append((args.json, to_json(rep)))
+    pdf = None
+    if args.pdf:
+        try:
+            pdf = compile_latex(rendered[0][1])
+        except (RuntimeError, subprocess.TimeoutExpired) as exc:
+            raise UsageError(str(exc)) from None
+    for path, text in rendered:
+        write_atomic(path, text)
+    if pdf is not None:
+        write_bytes_atomic(os.path.splitext(args.latex)[0] + ".pdf", pdf)
+    if not outs:
+        sys.stdout.write(to_markdown(rep))
+    else:
+        s = rep["summary"]
+        print(
+            f"{s['as_expected']}/{s['total']} claims have their expected status; wrote "
+            + ", ".join(outs + ([os.path.splitext(args.latex)[0] + ".pdf"] if pdf else [])),
+            file=sys.stderr,
+        )
+    return 0 if rep["summary"]["all_as_expected"] else 1

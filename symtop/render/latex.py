@@ -1,0 +1,597 @@
+"""LaTeX for claims and results (expression trees are for display only).
+
+* :func:`preamble` — a standalone amsmath preamble in which the seed's own
+  formulas compile: the seed's ``\\let`` abbreviations are read from the seed
+  itself, the few macros of the journal class (``\\ch``, ``\\th``, ``\\tg``,
+  ``\\pt``, ``\\arr``, ``\\alig``, ``\\const``, …) are defined here, and any
+  other macro a printed formula uses gets a harmless ``\\providecommand``.
+* :func:`text` — plain text (which may hold Unicode: γ, ², →) made
+  compile-safe: specials escaped, Unicode mapped to LaTeX.
+* :func:`printed` / :func:`formula` — a printed formula of the seed and a
+  SymPy transcription as display math.
+* :func:`document` — the full report as LaTeX (used by ``symtop verify --latex``).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections.abc import Iterable
+
+import sympy as sp
+
+from symtop.claims import Claim, Formula, Result
+
+# --- Unicode -----------------------------------------------------------------------------------
+
+_GREEK = {
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "varepsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ϑ": "vartheta",
+    "ι": "iota",
+    "κ": "kappa",
+    "ϰ": "varkappa",
+    "λ": "lambda",
+    "μ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "ϱ": "varrho",
+    "σ": "sigma",
+    "ς": "varsigma",
+    "τ": "tau",
+    "υ": "upsilon",
+    "φ": "varphi",
+    "ϕ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Γ": "Gamma",
+    "Δ": "Delta",
+    "Θ": "Theta",
+    "Λ": "Lambda",
+    "Ξ": "Xi",
+    "Π": "Pi",
+    "Σ": "Sigma",
+    "Υ": "Upsilon",
+    "Φ": "Phi",
+    "Ψ": "Psi",
+    "Ω": "Omega",
+    "ϵ": "epsilon",
+}
+_MATH = {
+    "→": r"\to",
+    "←": r"\leftarrow",
+    "↦": r"\mapsto",
+    "⇒": r"\Rightarrow",
+    "⇐": r"\Leftarrow",
+    "⇔": r"\Leftrightarrow",
+    "↔": r"\leftrightarrow",
+    "≤": r"\le",
+    "≥": r"\ge",
+    "≠": r"\ne",
+    "≈": r"\approx",
+    "≡": r"\equiv",
+    "∈": r"\in",
+    "∉": r"\notin",
+    "×": r"\times",
+    "·": r"\cdot",
+    "⋅": r"\cdot",
+    "∘": r"\circ",
+    "±": r"\pm",
+    "∓": r"\mp",
+    "√": r"\surd",
+    "∂": r"\partial",
+    "∞": r"\infty",
+    "∑": r"\sum",
+    "∏": r"\prod",
+    "∫": r"\int",
+    "⊂": r"\subset",
+    "⊆": r"\subseteq",
+    "⊃": r"\supset",
+    "∪": r"\cup",
+    "∩": r"\cap",
+    "∖": r"\setminus",
+    "∅": r"\emptyset",
+    "∀": r"\forall",
+    "∃": r"\exists",
+    "¬": r"\neg",
+    "∧": r"\wedge",
+    "∨": r"\vee",
+    "⊗": r"\otimes",
+    "⊕": r"\oplus",
+    "∇": r"\nabla",
+    "ℝ": r"\mathbb{R}",
+    "ℂ": r"\mathbb{C}",
+    "ℚ": r"\mathbb{Q}",
+    "ℤ": r"\mathbb{Z}",
+    "ℕ": r"\mathbb{N}",
+    "∼": r"\sim",
+    "≪": r"\ll",
+    "≫": r"\gg",
+    "⟨": r"\langle",
+    "⟩": r"\rangle",
+    "‖": r"\|",
+    "∥": r"\parallel",
+    "⊥": r"\perp",
+    "°": r"^\circ",
+    "∠": r"\angle",
+    "⊙": r"\odot",
+    "≔": r":=",
+    "∮": r"\oint",
+    "≃": r"\simeq",
+    "≅": r"\cong",
+    "⋯": r"\cdots",
+    "⋮": r"\vdots",
+    "∗": r"\ast",
+    "∣": r"\mid",
+    "⟶": r"\longrightarrow",
+    "⟹": r"\Longrightarrow",
+    "⟺": r"\Longleftrightarrow",
+    "↑": r"\uparrow",
+    "↓": r"\downarrow",
+    "⌊": r"\lfloor",
+    "⌋": r"\rfloor",
+    "⌈": r"\lceil",
+    "⌉": r"\rceil",
+    "∙": r"\bullet",
+    "⁄": "/",
+    "‑": "-",
+    "≲": r"\lesssim",
+    "≳": r"\gtrsim",
+    "∤": r"\nmid",
+    "½": r"\tfrac{1}{2}",
+    "⅓": r"\tfrac{1}{3}",
+    "¼": r"\tfrac{1}{4}",
+    "¾": r"\tfrac{3}{4}",
+    "⅔": r"\tfrac{2}{3}",
+    "∝": r"\propto",
+    "ℓ": r"\ell",
+    "ħ": r"\hbar",
+    "′": r"'",
+    "″": r"''",
+    "−": "-",
+}
+_SUP = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ", "0123456789+-=()ni"))
+_SUB = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₖₗₘₙₚₛₜ", "0123456789+-=()aeoxklmnpst"))
+_TEXT = {
+    "–": "--",
+    "—": "---",
+    "‘": "`",
+    "’": "'",
+    "“": "``",
+    "”": "''",
+    "…": r"\ldots{}",
+    "\u00a0": "~",
+    "\u2009": r"\,",
+    "\u202f": r"\,",
+    "•": r"\textbullet{}",
+    "§": r"\S{}",
+    "✓": r"\ensuremath{\checkmark}",
+    "✗": r"\ensuremath{\times}",
+}
+# Latin letters with accents are left to inputenc (utf8) and T1 fonts.
+_LATIN1_OK = set("àáâãäåæçèéêëìíîïñòóôõöøùúûüýÿÀÁÂÃÄÅÆÇÈÉÊËÌÍÎÏÑÒÓÔÕÖØÙÚÛÜÝßšŠžŽčČřŘ")
+
+
+_ACCENT = {
+    "\u0307": "dot",
+    "\u0308": "ddot",
+    "\u0302": "hat",
+    "\u0303": "tilde",
+    "\u0304": "bar",
+    "\u0301": "acute",
+    "\u0300": "grave",
+    "\u0306": "breve",
+    "\u030c": "check",
+    "\u20d7": "vec",
+}
+
+
+def _accented(base: str, marks: str) -> str | None:
+    """``\\dot{M}`` for M + U+0307 etc. (math), or None if a mark is unknown."""
+    b = base if ord(base) < 128 else _unicode_math(base)
+    if b is None or any(m not in _ACCENT for m in marks):
+        return None
+    for m in marks:
+        b = "\\" + _ACCENT[m] + "{" + b + "}"
+    return b
+
+
+def _unicode_math(ch: str) -> str | None:
+    """The LaTeX (math) for one non-ASCII character, or None."""
+    if ch in _GREEK:
+        return "\\" + _GREEK[ch]
+    if ch in _MATH:
+        return _MATH[ch]
+    if ch in _SUP:
+        return "^{" + _SUP[ch] + "}"
+    if ch in _SUB:
+        return "_{" + _SUB[ch] + "}"
+    return None
+
+
+def unicode_to_latex(s: str, math: bool = False, unknown: list[str] | None = None) -> str:
+    """Map every non-ASCII character of ``s`` to LaTeX (text mode unless ``math``).
+
+    A character with no mapping becomes ``[U+XXXX]`` (and is appended to ``unknown``),
+    so the output always compiles.
+    """
+    out: list[str] = []
+    i = 0
+    while i < len(s):
+        ch = s[i]
+        # a letter with dots or other accents (ẋ, Ṁ, φ̇, ω̈): \dot{…}, \ddot{…}
+        j = i + 1
+        while j < len(s) and s[j] in _ACCENT:
+            j += 1
+        base, marks = ch, s[i + 1 : j]
+        if not marks and ord(ch) >= 128 and ch not in _LATIN1_OK:
+            d = unicodedata.normalize("NFD", ch)
+            if len(d) > 1 and all(m in _ACCENT for m in d[1:]):
+                base, marks = d[0], d[1:]
+        if marks:
+            acc = _accented(base, marks)
+            if acc is not None:
+                out.append(acc if math else r"\ensuremath{" + acc + "}")
+                i = j
+                continue
+        if ord(ch) < 128:
+            out.append(ch)
+            i += 1
+            continue
+        # runs of superscripts/subscripts become one group: M² → M^{2}, x₁₂ → x_{12}
+        for table, mark in ((_SUP, "^"), (_SUB, "_")):
+            if ch in table:
+                j = i
+                while j < len(s) and s[j] in table:
+                    j += 1
+                grp = mark + "{" + "".join(table[c] for c in s[i:j]) + "}"
+                out.append(grp if math else r"\ensuremath{" + grp + "}")
+                i = j
+                break
+        else:
+            m = _unicode_math(ch)
+            if m is not None:
+                out.append(
+                    m + ("" if not m[-1].isalpha() else " ") if math else r"\ensuremath{" + m + "}"
+                )
+            elif not math and ch in _TEXT:
+                out.append(_TEXT[ch])
+            elif not math and ch in _LATIN1_OK:
+                out.append(ch)
+            elif math and ch in _TEXT:
+                out.append(r"\text{" + _TEXT[ch] + "}")
+            else:
+                if unknown is not None:
+                    unknown.append(ch)
+                out.append(f"[U+{ord(ch):04X}]")
+            i += 1
+    return "".join(out)
+
+
+_SPECIAL = {
+    "\\": r"\textbackslash{}",
+    "&": r"\&",
+    "%": r"\%",
+    "$": r"\$",
+    "#": r"\#",
+    "_": r"\_",
+    "{": r"\{",
+    "}": r"\}",
+    "~": r"\textasciitilde{}",
+    "^": r"\textasciicircum{}",
+    "<": r"\textless{}",
+    ">": r"\textgreater{}",
+    "|": r"\textbar{}",
+}
+
+
+def text(s: str, unknown: list[str] | None = None) -> str:
+    """Plain text → compile-safe LaTeX (specials escaped, Unicode mapped)."""
+    s = "".join(_SPECIAL.get(ch, ch) for ch in s)
+    return unicode_to_latex(s, math=False, unknown=unknown)
+
+
+def tt(s: str, limit: int | None = None) -> str:
+    """A machine string (SymPy syntax) in typewriter type, breakable after operators."""
+    if limit is not None and len(s) > limit:
+        s = s[:limit] + f" … [{len(s) - limit} more characters]"
+    body = text(s)
+    body = re.sub(r"([+*,=/-]|\\textasciicircum\{\}|\\\}|\\\{)", r"\1\\allowbreak{}", body)
+    body = body.replace(r"\textbackslash{}", r"\allowbreak{}\textbackslash{}")
+    return r"\texttt{" + body + "}"
+
+
+# --- the preamble ----------------------------------------------------------------------------
+
+# Macros of the journal class rcdj that the seed uses but does not define.
+CLASS_MACROS = r"""
+\def\f{--}\def\1{-}\def\2{--}
+\def\ch{\cosh}\def\sh{\sinh}\def\th{\tanh}\def\cth{\coth}\def\tg{\tan}\def\ctg{\cot}
+\def\arctg{\arctan}
+\def\const{\mathrm{const}}\def\diag{\mathop{\mathrm{diag}}}
+\def\bM{{\boldsymbol M}}\def\No{No.~}
+\def\pt#1#2{\frac{\partial #1}{\partial #2}}
+\def\arr[#1]#2{\begin{array}{#1}#2\end{array}}
+\def\alig#1{\begin{aligned}#1\end{aligned}}
+\def\eq[#1]#2{#2}\def\eqc[#1]#2{\begin{gathered}#2\end{gathered}}
+\def\eqa[#1]#2{\begin{aligned}#2\end{aligned}}
+\def\cn{\operatorname{cn}}\def\sn{\operatorname{sn}}\def\dn{\operatorname{dn}}
+"""
+
+_LET = re.compile(r"\\let\s*(\\[A-Za-z]+)\s*=?\s*(\\[A-Za-z]+)")
+# Names a \providecommand fallback must never touch.
+_NEVER = {
+    "begin",
+    "end",
+    "left",
+    "right",
+    "frac",
+    "text",
+    "mathrm",
+    "operatorname",
+    "def",
+    "let",
+    "providecommand",
+    "newcommand",
+    "renewcommand",
+    "label",
+    "ref",
+    "eqref",
+    "item",
+}
+
+
+def seed_lets(seed: str | None = None) -> list[str]:
+    """The seed's ``\\let`` abbreviations (``\\let\\bs=\\boldsymbol`` …), read from the seed."""
+    if seed is None:
+        try:
+            from symtop.render.coverage import seed_text
+
+            seed = seed_text()
+        except FileNotFoundError:
+            seed = ""
+    head = seed.split(r"\begin{document}", 1)[-1].split(r"\maketitle", 1)[0]
+    return [f"\\let{a}={b}" for a, b in _LET.findall(head)]
+
+
+def macros_used(latex_sources: Iterable[str]) -> list[str]:
+    names: set[str] = set()
+    for s in latex_sources:
+        names.update(re.findall(r"\\([A-Za-z]+)", s))
+    return sorted(names - _NEVER)
+
+
+def preamble(title: str, formulas: Iterable[str] = (), seed: str | None = None) -> str:
+    lets = seed_lets(seed)
+    lines = [
+        r"\documentclass[a4paper,10pt]{article}",
+        r"\usepackage[T1]{fontenc}",
+        r"\usepackage[utf8]{inputenc}",
+        r"\usepackage{amsmath,amssymb}",
+        r"\usepackage[margin=2cm]{geometry}",
+        r"\usepackage{longtable,array}",
+        r"\setlength{\emergencystretch}{3em}\allowdisplaybreaks",
+        "% the seed's own abbreviations (read from the seed)",
+    ]
+    for i in range(0, len(lets), 4):
+        lines.append(" ".join(lets[i : i + 4]))
+    lines.append("% macros of the journal class used by the seed")
+    lines.append(CLASS_MACROS.strip())
+    defined = set(re.findall(r"\\def\\([A-Za-z]+)", CLASS_MACROS))
+    defined |= {ln.split("=")[0][5:] for ln in lets}
+    used = [n for n in macros_used(formulas) if n not in defined]
+    if used:
+        lines.append("% any other macro of a printed formula: shown by name if undefined")
+        lines += [f"\\providecommand{{\\{n}}}{{\\ensuremath{{\\mathrm{{{n}}}}}}}" for n in used]
+    lines += [r"\title{" + title + "}", r"\date{}"]
+    return "\n".join(lines) + "\n"
+
+
+# --- formulas --------------------------------------------------------------------------------
+
+
+def _top_level(s: str) -> str:
+    """``s`` with environments and brace groups removed (to see its top-level ``&`` / ``\\\\``)."""
+    prev = None
+    while prev != s:
+        prev = s
+        s = re.sub(
+            r"\\begin\s*\{(\w+\*?)\}(?:(?!\\begin\s*\{).)*?\\end\s*\{\1\}", " ", s, flags=re.DOTALL
+        )
+    prev = None
+    while prev != s:
+        prev = s
+        s = re.sub(r"(?<!\\)\{[^{}]*(?<!\\)\}", " ", s)
+    return s
+
+
+_SEP = re.compile(r",\s*\\(?:(?:qquad|quad|qq|q)(?![a-zA-Z])|\s)\s*")
+
+
+def _break_rows(body: str) -> str:
+    """A long one-line formula broken into rows at its top-level ``,\\quad`` separators."""
+    depth, env, out, i = 0, 0, [], 0
+    while i < len(body):
+        if body.startswith("\\begin", i):
+            env += 1
+        elif body.startswith("\\end", i):
+            env -= 1
+        ch = body[i]
+        if ch in "{}" and (i == 0 or body[i - 1] != "\\"):
+            depth += 1 if ch == "{" else -1
+        m = _SEP.match(body, i) if depth == 0 and env == 0 else None
+        if m:
+            out.append(",\\\\ ")
+            i = m.end()
+            continue
+        out.append(ch)
+        i += 1
+    return "".join(out)
+
+
+def _prose(latex: str) -> str | None:
+    """The text of a printed "formula" that is one ``\\text{…}`` group (a sentence), or None."""
+    s = latex.strip().rstrip(".").rstrip()
+    m = re.match(r"\\text\s*\{", s)
+    if not m:
+        return None
+    depth = 0
+    for i in range(m.end() - 1, len(s)):
+        if s[i] in "{}" and s[i - 1] != "\\":
+            depth += 1 if s[i] == "{" else -1
+            if depth == 0:
+                return s[m.end() : i] if i == len(s) - 1 else None
+    return None
+
+
+def _balanced(s: str) -> bool:
+    d = 0
+    for i, ch in enumerate(s):
+        if ch in "{}" and (i == 0 or s[i - 1] != "\\"):
+            d += 1 if ch == "{" else -1
+            if d < 0:
+                return False
+    return d == 0
+
+
+def well_formed(latex: str) -> bool:
+    """A formula that can stand inside a display: balanced braces and environments, no ``$$``,
+    no display or sectioning commands of its own."""
+    if (
+        not _balanced(latex)
+        or "$$" in latex
+        or re.search(
+            r"\\(?:\[|\]|section|subsection|paragraph|par(?![a-z])|begin\s*\{(?:equation|document)"
+            r"|end\s*\{(?:equation|document))",
+            latex,
+        )
+    ):
+        return False
+    begins = re.findall(r"\\begin\s*\{([^}]*)\}", latex)
+    ends = re.findall(r"\\end\s*\{([^}]*)\}", latex)
+    return sorted(begins) == sorted(ends) and latex.count("$") % 2 == 0
+
+
+def _without_text_groups(s: str) -> str:
+    """``s`` without its ``\\text{…}`` / ``\\mbox{…}`` groups (where ``$`` is legitimate)."""
+    out, i = [], 0
+    while i < len(s):
+        m = re.match(r"\\(?:text|mbox|textrm|textit)\s*\{", s[i:])
+        if m:
+            depth, j = 0, i + m.end() - 1
+            while j < len(s):
+                if s[j] in "{}" and s[j - 1] != "\\":
+                    depth += 1 if s[j] == "{" else -1
+                    if depth == 0:
+                        break
+                j += 1
+            i = j + 1
+            continue
+        out.append(s[i])
+        i += 1
+    return "".join(out)
+
+
+def printed(latex: str) -> str:
+    """A printed formula of the seed as a display (a prose ``\\text{…}`` as a quotation);
+    LaTeX that cannot stand in a display is shown as source."""
+    latex = re.sub(r"\\label\s*\{[^}]*\}", "", latex)
+    if not well_formed(latex):
+        return (
+            "\\begin{quote}\\small (not a well-formed formula; the source:) "
+            + tt(latex, limit=1500)
+            + "\n\\end{quote}"
+        )
+    prose = _prose(latex)
+    if prose is None and "$" in _without_text_groups(latex):
+        # running text with inline math ("For $c^2=2$, the branches …"): prose, unless math
+        # stands outside the dollars (then it can be neither text nor a display: show the source)
+        head = latex.split("$", 1)[0]
+        if re.search(r"[\^_]|\\(?:frac|sqrt|le|ge|cdot|times)(?![a-zA-Z])", head):
+            return (
+                "\\begin{quote}\\small (text and formula mixed; the source:) "
+                + tt(latex, limit=1500)
+                + "\n\\end{quote}"
+            )
+        prose = latex
+    if prose is not None:
+        return "\\begin{quote}\\itshape " + unicode_to_latex(prose) + "\n\\end{quote}"
+    body = unicode_to_latex(latex.strip(), math=True)
+    if len(body) > 150 and "\\\\" not in _top_level(body):
+        body = _break_rows(body)
+    top = _top_level(body)
+    if "&" in top:
+        body = "\\begin{aligned}" + body + "\\end{aligned}"
+    elif "\\\\" in top:
+        body = "\\begin{gathered}" + body + "\\end{gathered}"
+    return "\\begin{equation*}\n" + body + "\n\\end{equation*}"
+
+
+_NAME_OK = re.compile(r"^[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)?$")
+LONG = 4000  # characters of LaTeX beyond which a transcribed expression is summarised
+
+
+def _name(k: str) -> str:
+    if _NAME_OK.match(k):
+        return sp.latex(sp.Symbol(k))
+    return r"\text{" + text(k) + "}"
+
+
+def expr(v) -> str:
+    """One value of a Formula as LaTeX."""
+    if isinstance(v, str):
+        return r"\text{" + text(v) + "}"
+    s = sp.latex(v)
+    if len(s) > LONG:
+        n = len(sp.Add.make_args(sp.expand(v))) if isinstance(v, sp.Expr) else 0
+        return (
+            r"\text{[" + (f"{n} terms, " if n else "") + f"{len(s)} characters of \\LaTeX; "
+            r"the SymPy form is in the JSON report]}"
+        )
+    return s
+
+
+def formula(f: Formula, width: int = 150) -> str:
+    """A transcription: ``name = expr`` items, packed into rows of a ``gather*``."""
+    items = [(_name(k) + " = " + expr(f[k])) if len(f) > 1 else expr(f[k]) for k in f]
+    rows: list[str] = []
+    cur = ""
+    for it in items:
+        if cur and len(cur) + len(it) > width:
+            rows.append(cur)
+            cur = it
+        else:
+            cur = cur + r",\quad " + it if cur else it
+    if cur:
+        rows.append(cur)
+    return "\\begin{gather*}\n" + " \\\\\n".join(rows) + "\n\\end{gather*}"
+
+
+def claim_identity(claim: Claim, result: Result | None = None) -> str:
+    """One claim as a LaTeX block: the printed formula, its status, the corrected one."""
+    lines = [
+        f"% {claim.id}" + (f" (label {claim.label})" if claim.label else ""),
+        printed(claim.printed_latex),
+        formula(claim.printed),
+    ]
+    if claim.corrected is not None and (result is None or result.status == "misprint"):
+        lines += ["% corrected:", formula(claim.corrected)]
+    if result is not None:
+        lines.insert(1, f"% status: {result.status} (expected {result.expected})")
+    return "\n".join(lines)
+
+
+def document(claims: list[Claim], results: list[Result]) -> str:
+    """The full report (see :mod:`symtop.render.report`) as a standalone LaTeX document."""
+    from symtop.render.report import build, to_latex
+
+    return to_latex(build(claims, results))
