@@ -11,7 +11,6 @@ grey = non-physical region.  The LaTeX of every branch equation is in the legend
 from __future__ import annotations
 
 import math
-import os
 
 TOP_H = 4.0  # drawn energy range above the vertex
 
@@ -57,7 +56,7 @@ def kovalevskaya_curves(c: float, hmax: float | None = None, n: int = 600) -> li
         }
     )
     # III: h = c² + k, 0 ≤ k ≤ 1/(2c²) (c ≠ 0), unbounded for c = 0
-    kmax = 1 / (2 * c * c) if c != 0 else hmax
+    kmax = 1 / (2 * c * c) if c * c > 0 else hmax  # c·c may underflow to 0
     kmax = min(kmax, hmax - c * c)
     ks = [i * kmax / n for i in range(n + 1)]
     out.append(
@@ -142,7 +141,7 @@ def _style(stable):
     return {True: "-", False: "--", None: ":"}[stable]
 
 
-def draw_kovalevskaya(c: float, path: str) -> None:
+def draw_kovalevskaya(c: float, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -188,11 +187,11 @@ def draw_kovalevskaya(c: float, path: str) -> None:
     ax.set_title(f"Kovalevskaya, c = {c:g} (x = 1)")
     ax.legend(fontsize=6, loc="lower right")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, format="png")
     plt.close(fig)
 
 
-def draw_chaplygin(path: str) -> None:
+def draw_chaplygin(path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -223,27 +222,24 @@ def draw_chaplygin(path: str) -> None:
     ax.set_title("Goryachev–Chaplygin, (M, γ) = 0 (x = 1)")
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, format="png")
     plt.close(fig)
 
 
 def cmd_diagram(args) -> int:
-    from symtop.cli.io import UsageError
+    import io
+
+    from symtop.cli.io import check_output, write_bytes_atomic
 
     out = args.output
-    d = os.path.dirname(os.path.abspath(out))
-    if not os.path.isdir(d):
-        raise UsageError(f"directory does not exist: {d}")
-    if not out.lower().endswith(".png"):
-        raise UsageError("the output file must end in .png")
-    tmp = os.path.join(d, ".symtop-diagram-" + os.path.basename(out))
-    try:
-        _draw(args, tmp)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
-    os.replace(tmp, out)
+    check_output(out, "-o", suffix=".png")  # before any work
+    c = _c_value(args)
+    buf = io.BytesIO()
+    if args.top == "kovalevskaya":
+        draw_kovalevskaya(abs(c), buf)  # the diagram depends on c² only
+    else:
+        draw_chaplygin(buf)
+    write_bytes_atomic(out, buf.getvalue())  # own mkstemp temporary, atomic rename
     print(f"wrote {out}")
     from symtop.theory import bifurcation as B
 
@@ -253,23 +249,23 @@ def cmd_diagram(args) -> int:
     return 0
 
 
-def _draw(args, tmp: str) -> None:
+def _c_value(args) -> float | None:
+    """The validated ``--c`` (a finite number with |c| ≤ 10; none for Goryachev–Chaplygin)."""
     from symtop.cli.io import UsageError
 
-    if args.top == "kovalevskaya":
-        if args.c is None:
-            raise UsageError("kovalevskaya needs --c")
-        try:
-            c = float(args.c)
-        except ValueError:
-            raise UsageError(f"--c must be a number, got {args.c!r}") from None
-        if not math.isfinite(c) or abs(c) > 10:
-            raise UsageError("--c must be a finite number with |c| ≤ 10")
-        draw_kovalevskaya(abs(c), tmp)  # the diagram depends on c² only
-    else:
+    if args.top != "kovalevskaya":
         if args.c is not None:
             raise UsageError("goryachev-chaplygin lives on (M, γ) = 0: no --c")
-        draw_chaplygin(tmp)
+        return None
+    if args.c is None:
+        raise UsageError("kovalevskaya needs --c")
+    try:
+        c = float(args.c.strip())
+    except ValueError:
+        raise UsageError(f"--c must be a number, got {args.c!r}") from None
+    if not math.isfinite(c) or abs(c) > 10:
+        raise UsageError(f"--c must be a finite number with |c| ≤ 10, got {args.c!r}")
+    return c
 
 
 def register(sub) -> None:

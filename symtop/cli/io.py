@@ -1,35 +1,190 @@
-"""What every sub-command shares: the usage error (exit 2) and atomic writing.
+"""What every sub-command shares: the usage error (exit 2), output checks and atomic writing.
 
-A file is written to a ``tempfile.mkstemp`` file in its target directory and renamed
-into place, so a reader never sees half of it and a planted name is never followed.
+Outputs are all-or-nothing:
+
+* :func:`check_output` validates a path before any work is done (its directory exists, is a
+  directory and is writable; the path itself is not a directory);
+* every file is written to a fresh ``tempfile.mkstemp`` file in its target directory (``O_EXCL``:
+  a planted name or symlink is never followed, two writers never share a temporary) and renamed
+  into place with ``os.replace`` (atomic: a reader or a concurrent writer never sees half a file);
+* :class:`Outputs` stages several files and renames them only when all are complete; temporaries
+  are removed in ``finally`` (so also on ``KeyboardInterrupt`` and on SIGTERM, which
+  :func:`symtop.cli.main` turns into an exception) and by :func:`remove_staged` (the watchdog's
+  last resort);
+* files get the mode the umask gives (``0o666 & ~umask``), not ``mkstemp``'s 0600;
+* an ``OSError`` while writing becomes a :class:`UsageError` naming the path (exit 2).
 """
 
 from __future__ import annotations
 
 import os
 import tempfile
+import threading
+from typing import Self
 
-__all__ = ["UsageError", "write_atomic", "write_bytes_atomic"]
+__all__ = [
+    "Outputs",
+    "UsageError",
+    "check_output",
+    "remove_staged",
+    "write_atomic",
+    "write_bytes_atomic",
+]
+
+PREFIX = ".symtop-"
+
+_STAGED: set[str] = set()  # temporaries that exist right now (for the watchdog's cleanup)
+_LOCK = threading.Lock()
 
 
 class UsageError(Exception):
     """Bad input from the command line: reported as ``symtop: error: …``, exit 2."""
 
 
+def _umask() -> int:
+    with _LOCK:
+        m = os.umask(0o022)
+        os.umask(m)
+    return m
+
+
+def check_output(path: str, what: str = "output", suffix: str | None = None) -> str:
+    """Validate an output path before any work; return its absolute form.
+
+    Raises :class:`UsageError` when the name is empty, ends in a separator, names a directory,
+    has a missing or non-directory parent, the parent is not writable, or (with ``suffix``) the
+    name does not end in ``suffix``.
+    """
+    if not isinstance(path, str) or not path or "\0" in path:
+        raise UsageError(f"{what}: not a file name: {path!r}")
+    if path.endswith(("/", os.sep)):
+        raise UsageError(f"{what}: {path!r} names a directory, not a file")
+    if suffix is not None and not path.lower().endswith(suffix):
+        raise UsageError(f"{what}: the file must end in {suffix}: {path!r}")
+    full = os.path.abspath(path)
+    d = os.path.dirname(full)
+    if not os.path.exists(d):
+        raise UsageError(f"{what}: directory does not exist: {d}")
+    if not os.path.isdir(d):
+        raise UsageError(f"{what}: not a directory: {d}")
+    if os.path.isdir(full):
+        raise UsageError(f"{what}: is a directory: {path}")
+    if not os.access(d, os.W_OK | os.X_OK):
+        raise UsageError(f"{what}: directory is not writable: {d}")
+    return full
+
+
+def check_outputs(paths: list[tuple[str, str]]) -> list[str]:
+    """Validate several ``(what, path)`` outputs; no two may name the same file."""
+    full = [check_output(p, what) for what, p in paths]
+    real = [os.path.realpath(f) for f in full]
+    if len(set(real)) != len(real):
+        raise UsageError("the same file is named for two outputs")
+    return full
+
+
+def _stage(path: str, data: bytes) -> str:
+    """Write ``data`` to a fresh temporary beside ``path``; return the temporary's name."""
+    full = os.path.abspath(path)
+    d = os.path.dirname(full)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=PREFIX, suffix=".tmp")
+    except OSError as exc:
+        raise UsageError(f"cannot write {path}: {exc.strerror or exc}") from None
+    with _LOCK:
+        _STAGED.add(tmp)
+    try:
+        try:
+            os.fchmod(fd, 0o666 & ~_umask())
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+                fh.flush()
+                os.fsync(fh.fileno())
+        except OSError as exc:
+            raise UsageError(f"cannot write {path}: {exc.strerror or exc}") from None
+    except BaseException:
+        _unlink(tmp)
+        raise
+    return tmp
+
+
+def _unlink(tmp: str) -> None:
+    try:
+        os.unlink(tmp)
+    except FileNotFoundError:
+        pass
+    except OSError:
+        pass
+    with _LOCK:
+        _STAGED.discard(tmp)
+
+
+def _commit(tmp: str, path: str) -> None:
+    try:
+        os.replace(tmp, path)
+    except OSError as exc:
+        _unlink(tmp)
+        raise UsageError(f"cannot write {path}: {exc.strerror or exc}") from None
+    with _LOCK:
+        _STAGED.discard(tmp)
+
+
+def remove_staged() -> None:
+    """Remove every temporary this process has staged and not yet renamed (signal-safe enough)."""
+    with _LOCK:
+        staged = list(_STAGED)
+    for tmp in staged:
+        _unlink(tmp)
+
+
+class Outputs:
+    """Stage several files; :meth:`commit` renames all of them, or (on any error) none.
+
+        with Outputs() as out:
+            out.add("a.md", text)
+            out.add("b.pdf", data)
+            out.commit()
+
+    Leaving the ``with`` block without :meth:`commit` (an exception, an interrupt) removes the
+    temporaries and writes nothing.  The renames of a commit are each atomic; a failure in the
+    middle of a commit (a disk pulled out) leaves the earlier files renamed and is reported.
+    """
+
+    def __init__(self) -> None:
+        self.staged: list[tuple[str, str]] = []
+        self.written: list[str] = []
+
+    def add(self, path: str, data: str | bytes) -> None:
+        if isinstance(data, str):
+            data = data.encode("utf-8")
+        check_output(path)
+        self.staged.append((_stage(path, data), path))
+
+    def commit(self) -> list[str]:
+        while self.staged:
+            tmp, path = self.staged[0]
+            _commit(tmp, path)
+            self.staged.pop(0)
+            self.written.append(path)
+        return self.written
+
+    def discard(self) -> None:
+        for tmp, _ in self.staged:
+            _unlink(tmp)
+        self.staged.clear()
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.discard()
+
+
 def write_bytes_atomic(path: str, data: bytes) -> None:
     """Write ``data`` to ``path`` through a fresh temporary in the same directory."""
-    d = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(d):
-        raise UsageError(f"directory does not exist: {d}")
-    fd, tmp = tempfile.mkstemp(dir=d, prefix=".symtop-")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with Outputs() as out:
+        out.add(path, data)
+        out.commit()
 
 
 def write_atomic(path: str, text: str) -> None:
