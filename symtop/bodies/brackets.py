@@ -1,16 +1,19 @@
-"""Lie–Poisson brackets on e(3) and its so(4)/so(3,1) deformation (Def3).
+"""Lie–Poisson brackets assembled from the structure constants of a phase space (Def3).
 
-    {M_i, M_j} = -ε_ijk M_k,   {M_i, γ_j} = -ε_ijk γ_k,   {γ_i, γ_j} = -κ ε_ijk M_k.
+On e(3) and its κ-bundle (Def3)
 
-κ = 0 is the paper's e(3); κ > 0 gives so(4), κ < 0 gives so(3,1) (the bundle the
-paper mentions).  The bracket of two functions is assembled from the twelve
-nonzero structure entries and partial derivatives,
+    {M_i, M_j} = -ε_ijk M_k,   {M_i, γ_j} = -ε_ijk γ_k,   {γ_i, γ_j} = -κ ε_ijk M_k,
 
-    {f, g} = Σ_ab {x_a, x_b} ∂_a f ∂_b g,
+(κ = 0: the paper's e(3); κ > 0: so(4); κ < 0: so(3,1)), and on e(3) ⊕ R³ for a top in
+two fields (see :mod:`symtop.bodies.spaces`).  The bracket of two functions is
 
-on elements of a sparse sympy ``PolyRing`` (or ``FracField`` for rational
-functions) whose first six generators are ``M1, M2, M3, g1, g2, g3``.  The same
-code runs on python-flint ``fmpq_mpoly`` elements (used by the benchmarks).
+    {f, g} = Σ_{a<b} Π_ab (∂_a f ∂_b g − ∂_b f ∂_a g),
+
+with the entries Π_ab = {x_a, x_b} taken from :attr:`PhaseSpace.structure`, grouped by the
+variable they produce so that each is multiplied once.  It runs on elements of a sparse
+sympy ``PolyRing`` (all partial derivatives in one pass over the terms), a ``FracField``,
+or python-flint ``fmpq_mpoly`` (used by the benchmarks).  The phase variables are found
+in the ring by name, so they need not be its first generators.
 """
 
 from __future__ import annotations
@@ -18,17 +21,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
-from symtop.algebra.rings import PHASE
+from sympy.polys.rings import PolyElement
 
-# ε_ijk for (i, j) with i != j: the k and the sign
-_EPS = {
-    (0, 1): (2, 1),
-    (1, 2): (0, 1),
-    (2, 0): (1, 1),
-    (1, 0): (2, -1),
-    (2, 1): (0, -1),
-    (0, 2): (1, -1),
-}
+from symtop.bodies.spaces import PhaseSpace, space
+
+__all__ = ["LiePoisson", "tensor_jacobiator"]
+
+# The legacy engine: e(3) with the κ-entries scaled by the ``kappa`` argument.
+_LEGACY = space("kappa")
 
 
 def _diff(p, i, gens):
@@ -42,57 +42,139 @@ def _is_zero(p) -> bool:
     return p == 0
 
 
+def _ring_gens(ring) -> tuple:
+    g = getattr(ring, "gens", None)
+    return tuple(g() if callable(g) else g)
+
+
 @dataclass(frozen=True)
 class LiePoisson:
-    """The bracket on ``ring`` (PolyRing, FracField or a flint context's generators).
+    """The Lie–Poisson bracket of ``space`` on ``ring``.
 
-    ``kappa``: an element of the ring (a number or the generator ``kappa``).
+    ``ring``: a sympy PolyRing or FracField, or an object whose ``gens()`` are python-flint
+    polynomials, holding the space's variables (and its parameters, when κ is one).
+    ``kappa``: without ``space`` (the original API), e(3)'s κ-bundle with this κ (a number
+    or a ring element; 0 is e(3)); the ring's first six generators must then be
+    ``M1 M2 M3 g1 g2 g3``.  With ``space``, κ comes from the space.
     """
 
     ring: object
     kappa: object = 0
+    space: PhaseSpace | None = None
 
     @cached_property
     def gens(self) -> tuple:
-        g = getattr(self.ring, "gens", None)
-        gens = tuple(g() if callable(g) else g)
-        names = [str(s) for s in gens[:6]]
-        if names != list(PHASE):
-            raise ValueError(f"the first six generators must be {PHASE}, got {names}")
+        """All generators of the ring."""
+        gens = _ring_gens(self.ring)
+        if self.space is None:
+            names = [str(s) for s in gens[:6]]
+            if names != list(_LEGACY.variables):
+                raise ValueError(
+                    f"the first six generators must be {_LEGACY.variables}, got {names}"
+                )
         return gens
 
     @cached_property
-    def structure(self) -> tuple[tuple[int, int, object], ...]:
-        """The nonzero entries (a, b, {x_a, x_b}) of the Poisson tensor."""
-        x = self.gens
+    def _space(self) -> PhaseSpace:
+        return _LEGACY if self.space is None else self.space
+
+    @cached_property
+    def index(self) -> tuple[int, ...]:
+        """Positions in the ring of the space's variables."""
+        names = [str(s) for s in self.gens]
+        missing = [v for v in self._space.variables if v not in names]
+        if missing:
+            raise ValueError(f"the ring {names} lacks the phase variables {missing}")
+        return tuple(names.index(v) for v in self._space.variables)
+
+    def _param(self, p: str):
+        if self.space is None:
+            return self.kappa
+        names = [str(s) for s in self.gens]
+        if p not in names:
+            raise ValueError(f"the ring lacks the parameter {p!r} of the bracket")
+        return self.gens[names.index(p)]
+
+    @cached_property
+    def groups(self) -> tuple[tuple[object, tuple[tuple[int, int, int], ...]], ...]:
+        """The tensor grouped by entry value: ``(C, ((a, b, ±1), ...))`` meaning
+        Π_ab = ±C for each listed pair (a < b, positions in :attr:`variables`)."""
+        x = [self.gens[i] for i in self.index]
+        by_key: dict = {}
+        for a, b, c, p, k in self._space.structure:
+            coef = abs(c)
+            key = (k, p, coef)
+            by_key.setdefault(key, []).append((a, b, 1 if c > 0 else -1))
         out = []
-        for (i, j), (k, s) in _EPS.items():
-            out.append((i, j, -s * x[k]))  # {M_i, M_j}
-            out.append((i, 3 + j, -s * x[3 + k]))  # {M_i, γ_j}
-            out.append((3 + j, i, s * x[3 + k]))  # {γ_j, M_i} = -{M_i, γ_j}
-            if not _is_zero(self.kappa):
-                out.append((3 + i, 3 + j, -s * self.kappa * x[k]))  # {γ_i, γ_j}
+        for (k, p, coef), pairs in sorted(by_key.items(), key=lambda t: (t[0][0], str(t[0][1]))):
+            C = x[k]
+            if p is not None:
+                P = self._param(p)
+                if _is_zero(P):
+                    continue
+                C = P * C
+            if coef != 1:
+                C = C * _coef(coef, C)
+            out.append((C, tuple(pairs)))
         return tuple(out)
+
+    @cached_property
+    def structure(self) -> tuple[tuple[int, int, object], ...]:
+        """The nonzero entries (a, b, {x_a, x_b}) of the Poisson tensor, both orders
+        (a, b are positions in :attr:`index`, i.e. in the space's variables)."""
+        out = []
+        for C, pairs in self.groups:
+            for a, b, s in pairs:
+                out.append((a, b, C if s > 0 else -C))
+                out.append((b, a, -C if s > 0 else C))
+        return tuple(out)
+
+    @property
+    def n(self) -> int:
+        return len(self.index)
 
     def gradient(self, f) -> list:
-        return [_diff(f, a, self.gens) for a in range(6)]
+        """∂f/∂x_a for the phase variables x_a (in the space's order)."""
+        if isinstance(f, PolyElement):
+            return _poly_gradient(f, self.index)
+        return [_diff(f, i, self.gens) for i in self.index]
 
     def bracket(self, f, g):
+        """{f, g}."""
         df, dg = self.gradient(f), self.gradient(g)
-        r = 0 * f
-        for a, b, c in self.structure:
-            if not _is_zero(df[a]) and not _is_zero(dg[b]):
-                r += c * df[a] * dg[b]
-        return r
+        r = None
+        for C, pairs in self.groups:
+            s = None
+            for a, b, sg in pairs:
+                fa, fb, ga, gb = df[a], df[b], dg[a], dg[b]
+                t = fa * gb if (fa and gb) else None
+                if fb and ga:
+                    u = fb * ga
+                    t = -u if t is None else t - u
+                if t is None:
+                    continue
+                if sg < 0:
+                    t = -t
+                s = t if s is None else s + t
+            if s is not None:
+                r = C * s if r is None else r + C * s
+        return 0 * f if r is None else r
 
     def vector_field(self, H) -> tuple:
-        """The Hamiltonian vector field: ẋ_a = {x_a, H} (Def2)."""
+        """The Hamiltonian vector field: ẋ_a = {x_a, H} (Def2), for the space's variables."""
         dH = self.gradient(H)
-        out = [0 * H for _ in range(6)]
-        for a, b, c in self.structure:
-            if not _is_zero(dH[b]):
-                out[a] += c * dH[b]
-        return tuple(out)
+        out: list = [None] * self.n
+        for C, pairs in self.groups:
+            for a, b, sg in pairs:
+                # ẋ_a gets Π_ab ∂_b H, ẋ_b gets Π_ba ∂_a H = −Π_ab ∂_a H
+                if dH[b]:
+                    t = C * dH[b] if sg > 0 else -(C * dH[b])
+                    out[a] = t if out[a] is None else out[a] + t
+                if dH[a]:
+                    t = -(C * dH[a]) if sg > 0 else C * dH[a]
+                    out[b] = t if out[b] is None else out[b] + t
+        zero = 0 * H
+        return tuple(zero if v is None else v for v in out)
 
     def derivative(self, F, H):
         """dF/dt along the flow of H: {F, H}."""
@@ -102,22 +184,64 @@ class LiePoisson:
         """dF/dt = Σ ∂_a F · field_a for a given vector field (not necessarily Hamiltonian)."""
         dF = self.gradient(F)
         r = 0 * F
-        for a in range(6):
+        for a in range(self.n):
             if not _is_zero(dF[a]) and not _is_zero(field[a]):
                 r += dF[a] * field[a]
         return r
 
     def casimirs(self) -> tuple:
-        """The two Casimirs: (M, γ) and γ² + κ M² (Def5 at κ = 0)."""
-        M1, M2, M3, g1, g2, g3 = self.gens[:6]
-        return (
-            M1 * g1 + M2 * g2 + M3 * g3,
-            g1**2 + g2**2 + g3**2 + self.kappa * (M1**2 + M2**2 + M3**2),
-        )
+        """The Casimirs in the ring: (M, γ) and γ² + κ M² on the κ-bundle (Def5 at κ = 0);
+        α², β², (α, β) on e(3) ⊕ R³."""
+        x = [self.gens[i] for i in self.index]
+        if self._space.name == "e3xr3":
+            M, a, b = x[:3], x[3:6], x[6:9]
+            return (_dot(a, a), _dot(b, b), _dot(a, b))
+        M, g = x[:3], x[3:6]
+        if self.space is None:
+            k = self.kappa
+        elif isinstance(self._space.kappa, str):
+            k = self._param(self._space.kappa)
+        else:
+            k = _coef(self._space.kappa, x[0])
+        return (_dot(M, g), _dot(g, g) + k * _dot(M, M))
 
     def jacobiator(self, f, g, h):
         b = self.bracket
         return b(f, b(g, h)) + b(g, b(h, f)) + b(h, b(f, g))
+
+    def tensor(self) -> dict:
+        """Π as ``{(a, b): {x_a, x_b}}`` for a < b (positions in the space's variables)."""
+        return {(a, b): c for a, b, c in self.structure if a < b}
+
+
+def _coef(c, like):
+    """The rational ``c`` as a coefficient acceptable to ``like``'s ring."""
+    if c.denominator == 1:
+        return int(c.numerator)
+    ring = getattr(like, "ring", None)
+    if ring is not None:
+        return ring.domain.convert(c.numerator) / ring.domain.convert(c.denominator)
+    import flint
+
+    return flint.fmpq(c.numerator, c.denominator)
+
+
+def _dot(u, v):
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def _poly_gradient(f: PolyElement, index: tuple[int, ...]) -> list:
+    """All first partials of ``f`` with respect to the generators at ``index``, one pass."""
+    R = f.ring
+    outs = [R.zero for _ in index]
+    pos = list(enumerate(index))
+    for e, c in f.items():
+        for j, i in pos:
+            n = e[i]
+            if n:
+                # e ↦ e − 1_i is injective, so no two terms of f land on one monomial
+                outs[j][e[:i] + (n - 1,) + e[i + 1 :]] = c * n
+    return outs
 
 
 def tensor_jacobiator(Pi: dict, gens: tuple) -> dict:
