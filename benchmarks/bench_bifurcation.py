@@ -15,9 +15,9 @@ import time
 
 import sympy as sp
 
-from symtop.theory import bifurcation as B
 from symtop.cli.diagram import draw_chaplygin, draw_kovalevskaya
-from symtop.theory.separation import kovalevskaya_P
+from symtop.theory import bifurcation as B
+from symtop.theory.kovalevskaya_variables import kovalevskaya_P
 
 
 def timed(fn, *a):

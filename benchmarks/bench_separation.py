@@ -28,14 +28,14 @@ def _peak_mb() -> float:
 
 def m_flint_core(q):
     """The flint part of the (z, ξ) route, warm (best of 5 after one call)."""
-    from symtop.theory import separation as sep
+    from symtop.theory import kovalevskaya_variables as kv
 
-    vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
-    sep.kovalevskaya_zproof(sep.KOVALEVSKAYA_CORRECTED, vz)
+    vz = kv.kovalevskaya_vieta_z(kv.KOVALEVSKAYA)
+    kv.kovalevskaya_zproof(kv.KOVALEVSKAYA, vz)
     best, ok = float("inf"), True
     for _ in range(5):
         t0 = time.perf_counter()
-        zp = sep.kovalevskaya_zproof(sep.KOVALEVSKAYA_CORRECTED, vz)
+        zp = kv.kovalevskaya_zproof(kv.KOVALEVSKAYA, vz)
         best = min(best, time.perf_counter() - t0)
         ok = ok and zp.holds
     q.put(("symtop (z, ξ) route, flint: proof core (warm, best of 5)", best, _peak_mb(), ok))
@@ -43,11 +43,11 @@ def m_flint_core(q):
 
 def m_flint_cold(q):
     """The same, first call in a fresh process (flint contexts, conversions from sympy)."""
-    from symtop.theory import separation as sep
+    from symtop.theory import kovalevskaya_variables as kv
 
     t0 = time.perf_counter()
-    vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
-    zp = sep.kovalevskaya_zproof(sep.KOVALEVSKAYA_CORRECTED, vz)
+    vz = kv.kovalevskaya_vieta_z(kv.KOVALEVSKAYA)
+    zp = kv.kovalevskaya_zproof(kv.KOVALEVSKAYA, vz)
     q.put(
         (
             "symtop (z, ξ) route incl. Vieta, cold (first call)",
@@ -60,11 +60,12 @@ def m_flint_cold(q):
 
 def m_flint_full(q):
     """decide_kovalevskaya on the corrected Formula, warm."""
-    from symtop.theory import separation as sep
+    from symtop.paper import sec2_1_kovalevskaya_variables as p21
+    from symtop.theory import kovalevskaya_variables as kv
 
-    sep.decide_kovalevskaya(sep.KOVALEVSKAYA_PRINTED)  # warm the caches (imports, contexts)
+    kv.decide_kovalevskaya(p21.KOVALEVSKAYA_PRINTED)  # warm the caches (imports, contexts)
     t0 = time.perf_counter()
-    chk = sep.decide_kovalevskaya(sep.KOVALEVSKAYA_CORRECTED)
+    chk = kv.decide_kovalevskaya(kv.KOVALEVSKAYA)
     q.put(
         (
             "symtop (z, ξ) route: full decide + certificate",
@@ -77,11 +78,11 @@ def m_flint_full(q):
 
 def m_flint_state(q):
     """The state route, warm Vieta."""
-    from symtop.theory import separation as sep
+    from symtop.theory import kovalevskaya_variables as kv
 
-    sep.kovalevskaya_vieta(sep.KOVALEVSKAYA_CORRECTED)
+    kv.kovalevskaya_vieta(kv.KOVALEVSKAYA)
     t0 = time.perf_counter()
-    pr = sep.kovalevskaya_proof(sep.KOVALEVSKAYA_CORRECTED)
+    pr = kv.kovalevskaya_proof(kv.KOVALEVSKAYA)
     q.put(
         (
             "symtop state route, flint (reduction by |γ|² = 1)",
@@ -98,18 +99,18 @@ def m_sympy_ring(q):
     from sympy.polys.domains import QQ
     from sympy.polys.rings import ring
 
-    from symtop.theory import separation as sep
+    from symtop.theory import kovalevskaya_variables as kv
 
-    vz = sep.kovalevskaya_vieta_z(sep.KOVALEVSKAYA_CORRECTED)
+    vz = kv.kovalevskaya_vieta_z(kv.KOVALEVSKAYA)
     t0 = time.perf_counter()
     Rg, S, z1, z2, *_ = ring("S,z1,z2,xi1,xi2,h,c", QQ, "lex")
-    kx = {sep.k2: sep.xi1 * sep.xi2}
+    kx = {kv.k2: kv.xi1 * kv.xi2}
 
     def P(e):
         return Rg.from_expr(sp.expand(sp.sympify(e).subs(kx)))
 
     A, B, dl = P(vz.A), P(vz.B), P(vz.delta)
-    rel = {k: P(sep.LEVEL_RELATIONS[k]) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
+    rel = {k: P(kv.LEVEL_RELATIONS[k]) for k in ("dz1_sq", "dz2_sq", "dz1_dz2", "Phi")}
     ak = [
         S * (A.diff(z) * dl - A * dl.diff(z)) - (B.diff(z) * dl - 2 * B * dl.diff(z))
         for z in (z1, z2)
@@ -117,10 +118,10 @@ def m_sympy_ring(q):
     L2 = (
         ak[0] ** 2 * rel["dz1_sq"] + 2 * ak[0] * ak[1] * rel["dz1_dz2"] + ak[1] ** 2 * rel["dz2_sq"]
     )
-    Pp = sp.Poly(sp.expand(sep.KOVALEVSKAYA_CORRECTED["P"].subs(kx)), sep.s)
+    Pp = sp.Poly(sp.expand(kv.KOVALEVSKAYA["P"].subs(kx)), kv.s)
     E = L2
     for j in range(Pp.degree() + 1):
-        E -= P(Pp.coeff_monomial(sep.s**j)) * S**j * dl ** (6 - j)
+        E -= P(Pp.coeff_monomial(kv.s**j)) * S**j * dl ** (6 - j)
     quad = S**2 - A * S + B
     r = E.rem([quad, rel["Phi"]])
     q.put(("(z, ξ) route, sympy PolyRing", time.perf_counter() - t0, _peak_mb(), r == 0))

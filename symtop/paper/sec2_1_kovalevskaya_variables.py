@@ -1,11 +1,11 @@
 """Section 2.1: Kovalevskaya's variables (g2p4f1) and the Abel–Jacobi form (g2p4f2).
 
 Normalization (the paper's own): Def8 with x = 1, μ = 1, |γ| = 1, h = H, c = F1 = (M, γ),
-k² = F3.  The exact machinery is in :mod:`symtop.theory.separation`; this module holds the claims
+k² = F3.  The exact machinery is in :mod:`symtop.theory.kovalevskaya_variables`; this module holds the claims
 (printed beside corrected) and their numeric witnesses.
 
 Found by computation: the printed g2p4f1–g2p4f2 fail in this normalization.  The ansatz
-(:func:`symtop.theory.separation.solve_P_ansatz`, a general quintic with weighted-polynomial
+(:func:`symtop.theory.kovalevskaya_ansatz.solve_P_ansatz`, a general quintic with weighted-polynomial
 coefficients, which also covers affine changes of s and rescalings of t) has *no* solution
 for the printed R; the level relation ż1² = R(z1) − ½ξ1(z1 − z2)² (:data:`LEVEL_RELATIONS`)
 shows the diagonal R(z, z) must be ¼z⁴ − hz² − 2cz + k² − 1, whose Kovalevskaya polarization
@@ -18,11 +18,12 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from symtop.bodies import numeric
-from symtop.theory import separation as sep
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import poly_str, ring_of, to_poly
+from symtop.bodies import numeric
 from symtop.claims import Check, Claim, Formula, Witness
+from symtop.theory import kovalevskaya_ansatz as ka
+from symtop.theory import kovalevskaya_variables as kov
 
 LATEX_F1 = r"""s_1=\frac{R-\sqrt{R_1R_2}}{2(z_1-z_2)^2},\q
  s_2=\frac{R+\sqrt{R_1R_2}}{2(z_1-z_2)^2},\\
@@ -49,15 +50,46 @@ CONVENTIONS = (
     "z1,2 = M1 ± i M2",
     "relations decided in squared form (ṡ_i (s1 − s2))² = τ² P(s_i)",
 )
-s, z1, z2, h, c, k2 = sep.s, sep.z1, sep.z2, sep.h, sep.c, sep.k2
-R_, R1_, R2_, W_ = sep.R_, sep.R1_, sep.R2_, sep.W_
+s, z1, z2, h, c, k2 = kov.s, kov.z1, kov.z2, kov.h, kov.c, kov.k2
+R_, R1_, R2_, W_ = kov.R_, kov.R1_, kov.R2_, kov.W_
+_Q = sp.Rational
+
+
+def R_printed(a, b):
+    """g2p4f1's R(z1, z2) as printed."""
+    return a**2 * b**2 / 4 - h / 2 * (a**2 + b**2) + c * (a + b) + k2 / 4 - 1
+
+
+KOVALEVSKAYA_P_PRINTED = ((2 * s + h / 2) ** 2 - k2 / 16) * (
+    4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 16 + _Q(1, 4)) * s + c**2 / 16
+)
+"""The quintic printed after g2p4f2 (a sympy expression in s, h, c, k2)."""
+
+KOVALEVSKAYA_PRINTED = Formula(
+    R=R_printed(z1, z2),
+    s1=(R_ - W_) / (2 * (z1 - z2) ** 2),
+    s2=(R_ + W_) / (2 * (z1 - z2) ** 2),
+    radicand=R1_ * R2_,
+    P=KOVALEVSKAYA_P_PRINTED,
+    tau=1,
+)
+"""g2p4f1 + g2p4f2 as printed: ds_i/√P(s_i) = τ dt/(s_i − s_j), τ = 1, W² = R1R2.  The proven
+statement, stated whole, is :data:`symtop.theory.kovalevskaya_variables.KOVALEVSKAYA`."""
+
+KOVALEVSKAYA_CORRECTION = (
+    r"g2p4f1: R = ... + c(z_1+z_2) + \frac{k^2}{4} - 1 \to "
+    r"R = ... - c(z_1+z_2) + k^2 - 1;  P(s): \frac{k^2}{16} \to \frac{k^2}{4} "
+    r"(both places).  Equivalently the printed text holds verbatim if its "
+    r"k^2 means 4F_3 and its c means -(M, \gamma).  No affine change of s and no "
+    r"rescaling of t is needed."
+)
 
 # --- the quadratic (g2p4f1: R² − R1R2 divisible by (z1 − z2)², Vieta, reality) -----------------
 
 QUADRATIC = Formula(
-    R=sep.R_printed(z1, z2),
-    s1=sep.S1_PRINTED,
-    s2=sep.S2_PRINTED,
+    R=R_printed(z1, z2),
+    s1=kov.S1,
+    s2=kov.S2,
     radicand=R1_ * R2_,
     quadratic=4 * (z1 - z2) ** 2 * s**2 - 4 * R_ * s + (R_**2 - R1_ * R2_) / (z1 - z2) ** 2,
 )
@@ -173,7 +205,7 @@ T_SAMPLES = ("1/10", "1/5", "3/10", "2/5")
 
 
 def _state_s(f: Formula, y, hv, cv, kv):
-    return sep.kovalevskaya_s(y, h=hv, c=cv, k2=kv, form=f)
+    return kov.kovalevskaya_s(y, h=hv, c=cv, k2=kv, form=f)
 
 
 def abel_jacobi_witness(f: Formula, dps: int = numeric.DIGITS) -> Witness:
@@ -184,7 +216,7 @@ def abel_jacobi_witness(f: Formula, dps: int = numeric.DIGITS) -> Witness:
     rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
     with mp.workdps(dps):
         y0 = [numeric.mpf(v, dps) for v in Y0]
-        hv, cv, kv = sep.kovalevskaya_integrals(y0)
+        hv, cv, kv = kov.kovalevskaya_integrals(y0)
         times = [numeric.mpf(t, dps) for t in T_SAMPLES]
         ys = numeric.trajectory(rhs, y0, times, dps)
         P = sp.lambdify((s, h, c, k2), f["P"], modules="mpmath")
@@ -238,7 +270,7 @@ def _perturb_P(f: Formula) -> Formula:
 
 def decide_ansatz(f: Formula) -> Check:
     """Is the Formula's P the unique solution of the exact P-ansatz for the Formula's R?"""
-    a = sep.solve_P_ansatz(f["R"], f["tau"])
+    a = ka.solve_P_ansatz(f["R"], f["tau"])
     base = (
         f"Ansatz P(s) = Σ_j p_j s^j, p_j = unknown rational combinations of h^a c^b k^(2d) of weight "
         f"≤ 10 − 2j ({a.unknowns} unknowns); E(S) reduced modulo (S² − AS + B, Φ), every coefficient "
@@ -269,8 +301,8 @@ def decide_ansatz(f: Formula) -> Check:
 
 
 def decide_R_diagonal(f: Formula) -> Check:
-    """R(z, z) of the Formula equals the quartic ρ found by :func:`symtop.theory.separation.solve_R_ansatz`."""
-    rho, lam, rank, n = sep.solve_R_ansatz()
+    """R(z, z) of the Formula equals the quartic ρ found by :func:`symtop.theory.kovalevskaya_ansatz.solve_R_ansatz`."""
+    rho, lam, rank, n = ka.solve_R_ansatz()
     zz = sp.Symbol("z")
     base = (
         f"Ansatz ż1² = ρ(z1) − λ ξ1 (z1 − z2)² on every level of |γ| = 1 (x = 1), ρ with {n - 1} "
@@ -308,9 +340,9 @@ CLAIMS = [
         section="2.1",
         title="The R of g2p4f1 is built on the quartic of Kovalevskaya's level relation (exact ansatz)",
         printed_latex=LATEX_F1,
-        printed=Formula(R=sep.R_printed(z1, z2)),
-        corrected=Formula(R=sep.R_corrected(z1, z2)),
-        correction_note=sep.KOVALEVSKAYA_CORRECTION,
+        printed=Formula(R=R_printed(z1, z2)),
+        corrected=Formula(R=kov.R_proven(z1, z2)),
+        correction_note=KOVALEVSKAYA_CORRECTION,
         decide=decide_R_diagonal,
         perturb=lambda f: f.replace(R=f["R"].subs(h, sp.Rational(2, 3) * h)),
         statement="The diagonal R(z, z) equals the unique quartic ρ with ż1² = ρ(z1) − λξ1(z1 − z2)² on every "
@@ -327,8 +359,8 @@ CLAIMS = [
         title="Kovalevskaya's level relations for ż1², ż1ż2, ż2² (the lemma the proof of g2p4f2 uses)",
         printed_latex=r"\text{(derived) } \dot z_1^2 = \tfrac14 z_1^4 - h z_1^2 - 2cz_1 + k^2 - 1 - "
         r"\tfrac12\xi_1(z_1-z_2)^2,\ \xi_{1,2} = \tfrac12 z_{1,2}^2 + \gamma_1 \pm i\gamma_2",
-        printed=sep.LEVEL_RELATIONS,
-        decide=sep.decide_level_relations,
+        printed=kov.LEVEL_RELATIONS,
+        decide=kov.decide_level_relations,
         statement="On every level h = H, c = (M, γ) of |γ| = 1 (x = 1): ż1², ż2², ż1ż2 equal the polynomials "
         "of LEVEL_RELATIONS in z1, z2, ξ1, ξ2, h, c; Φ = 0; F3 = ξ1ξ2.",
         conventions=CONVENTIONS,
@@ -341,10 +373,10 @@ CLAIMS = [
         section="2.1",
         title="Kovalevskaya's variables bring Def1 to the Abel–Jacobi form with the quintic P(s)",
         printed_latex=LATEX_F2,
-        printed=sep.KOVALEVSKAYA_PRINTED,
-        corrected=sep.KOVALEVSKAYA_CORRECTED,
-        correction_note=sep.KOVALEVSKAYA_CORRECTION,
-        decide=sep.decide_kovalevskaya,
+        printed=KOVALEVSKAYA_PRINTED,
+        corrected=kov.KOVALEVSKAYA,
+        correction_note=KOVALEVSKAYA_CORRECTION,
+        decide=kov.decide_kovalevskaya,
         perturb=_perturb_P,
         witness=abel_jacobi_witness,
         statement="Along Def1 (x = 1), on every level h = H, c = (M, γ), k² = F3 of |γ| = 1: "
@@ -360,9 +392,9 @@ CLAIMS = [
         section="2.1",
         title="Which quintic P makes the variables of g2p4f1 separate (exact ansatz)",
         printed_latex=LATEX_F2,
-        printed=sep.KOVALEVSKAYA_PRINTED,
-        corrected=sep.KOVALEVSKAYA_CORRECTED,
-        correction_note=sep.KOVALEVSKAYA_CORRECTION,
+        printed=KOVALEVSKAYA_PRINTED,
+        corrected=kov.KOVALEVSKAYA,
+        correction_note=KOVALEVSKAYA_CORRECTION,
         decide=decide_ansatz,
         perturb=_perturb_P,
         statement="For the Formula's R there is exactly one quintic P in the ansatz class (weighted-"

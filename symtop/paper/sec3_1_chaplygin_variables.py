@@ -14,14 +14,39 @@ from __future__ import annotations
 import mpmath as mp
 import sympy as sp
 
-from symtop.bodies import numeric
-from symtop.theory import separation as sep
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import PHASE, poly_str, ring_of, to_poly
+from symtop.bodies import numeric
 from symtop.claims import Check, Claim, Formula, Witness
+from symtop.theory import chaplygin_variables as cv
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
-u, v, h, f, x = sep.u, sep.v, sep.h, sep.f, sep.x
+u, v, h, f, x = cv.u, cv.v, cv.h, cv.f, cv.x
+
+P1_PRINTED = -(u**3 - (h - x) * u / 2 - f / 4) * (u**3 - (h + x) * u / 2 - f / 4)
+P2_PRINTED = -(v**3 - (h - x) * v / 2 + f / 4) * (v**3 - (h + x) * v / 2 + f / 4)
+
+CHAPLYGIN_PRINTED = Formula(
+    sumsq=4 * u * v,
+    M3=u - v,
+    P1=P1_PRINTED,
+    P2=P2_PRINTED,
+    a1=1,
+    b1=-1,
+    c1=0,
+    a2=2 * u,
+    b2=2 * v,
+    c2=1,
+)
+"""g2p5f1 (M1² + M2² = sumsq, M3 = M3-entry) and g2p5f2 as printed:
+a1 du/√P1 + b1 dv/√P2 = c1 dt,  a2 du/√P1 + b2 dv/√P2 = c2 dt.  The proven statement, stated
+whole, is :data:`symtop.theory.chaplygin_variables.CHAPLYGIN`."""
+
+CHAPLYGIN_CORRECTION = (
+    r"g2p5f2, second equation: \frac{2u\,du}{\sqrt{P_1(u)}}+\frac{2v\,dv}{\sqrt{P_2(v)}} = dt "
+    r"\to \dots = 4\,dt (a time rescaling t \to 4t; equivalently P_1, P_2 \to 16P_1, 16P_2). "
+    r"g2p5f1 and P_1, P_2 are right as printed."
+)
 CONVENTIONS = (
     "x symbolic",
     "mu = 1",
@@ -54,7 +79,7 @@ VARIABLES = Formula(sumsq=4 * u * v, M3=u - v, G=u + v, L=u - v)
 def decide_variables(fm: Formula) -> Check:
     """u, v solved from g2p5f1 in Q(M)[W]/(W² − D) (W ≥ 0): G² − |M|² = 0, L − M3 = 0 and the
     defining relations hold; so u = (M3 + |M|)/2 ≥ 0, v = (|M| − M3)/2 ≥ 0 are real."""
-    D, ue, ve = sep.chaplygin_uv_exact(fm)
+    D, ue, ve = cv.chaplygin_uv_exact(fm)
     Wd = sp.Symbol("W")
     U, V = ue[0] + ue[1] * Wd, ve[0] + ve[1] * Wd
 
@@ -107,7 +132,7 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
     vector field); (b) the time from the quadrature (a2 ∫du/√P1 + b2 ∫dv/√P2)/c2 between the first
     and last samples equals the integration time."""
     rhs = numeric.euler_poisson_rhs([1, 1, 4], [X_WIT, 0, 0], 1)
-    D, ue, ve = sep.chaplygin_uv_exact(fm)
+    D, ue, ve = cv.chaplygin_uv_exact(fm)
     Wd = sp.Symbol("W")
     st = sp.symbols(PHASE)
     Uf = sp.lambdify(st, (ue[0] + ue[1] * Wd).subs(Wd, sp.sqrt(D)), modules="mpmath")
@@ -115,7 +140,7 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
     with mp.workdps(dps):
         xv = numeric.mpf(X_WIT, dps)
         y0 = [numeric.mpf(q, dps) for q in Y0]
-        hv, fv = sep.chaplygin_integrals(y0, xv)
+        hv, fv = cv.chaplygin_integrals(y0, xv)
         sub = {h: hv, f: fv, x: xv}
         P1 = sp.lambdify(u, sp.sympify(fm["P1"]).subs(sub), modules="mpmath")
         P2 = sp.lambdify(v, sp.sympify(fm["P2"]).subs(sub), modules="mpmath")
@@ -167,11 +192,11 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
 
 def time_factor_ansatz(fm: Formula) -> sp.Poly:
     """Exact ansatz for the right-hand side of g2p5f2's second equation: c2 = T unknown.  The four
-    numerators of :func:`symtop.theory.separation.decide_chaplygin`, reduced modulo the level ideal, are
+    numerators of :func:`symtop.theory.chaplygin_variables.decide_chaplygin`, reduced modulo the level ideal, are
     polynomials in T; the admissible T are the common roots of all their coefficient polynomials:
     returns their gcd in Q[T] (degree 0: no time factor works)."""
     T = sp.Symbol("T")
-    return sep.chaplygin_factor_gcd(fm.replace(c2=T), T)
+    return cv.chaplygin_factor_gcd(fm.replace(c2=T), T)
 
 
 def decide_time_factor(fm: Formula) -> Check:
@@ -218,10 +243,10 @@ CLAIMS = [
         section="3.1",
         title="Chaplygin's variables bring the Goryachev–Chaplygin top to Abel–Jacobi form",
         printed_latex=LATEX_F2,
-        printed=sep.CHAPLYGIN_PRINTED,
-        corrected=sep.CHAPLYGIN_CORRECTED,
-        correction_note=sep.CHAPLYGIN_CORRECTION,
-        decide=sep.decide_chaplygin,
+        printed=CHAPLYGIN_PRINTED,
+        corrected=cv.CHAPLYGIN,
+        correction_note=CHAPLYGIN_CORRECTION,
+        decide=cv.decide_chaplygin,
         perturb=lambda fm: fm.replace(P2=sp.expand(fm["P2"]) + v**5),
         witness=chaplygin_witness,
         statement="Along Def1 on the level (M, γ) = 0, |γ| = 1, H = h, F = f: with u, v of g2p5f1, the two "
@@ -238,9 +263,9 @@ CLAIMS = [
         section="3.1",
         title="The time factor of g2p5f2, found by an exact ansatz",
         printed_latex=LATEX_F2,
-        printed=sep.CHAPLYGIN_PRINTED,
-        corrected=sep.CHAPLYGIN_CORRECTED,
-        correction_note=sep.CHAPLYGIN_CORRECTION,
+        printed=CHAPLYGIN_PRINTED,
+        corrected=cv.CHAPLYGIN,
+        correction_note=CHAPLYGIN_CORRECTION,
         decide=decide_time_factor,
         perturb=lambda fm: fm.replace(c2=3),
         statement="With … = T dt in the second equation of g2p5f2 (T unknown), the relations hold exactly "

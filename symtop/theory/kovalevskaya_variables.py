@@ -5,7 +5,7 @@ Normalization (stated once, here).  Kovalevskaya: Def8 with x = 1, μ = 1,
 of Def1.  z1 = M1 + iM2, z2 = M1 − iM2.  The corrected statement needs **no**
 affine change of s and **no** rescaling of t: the printed s-formula of
 g2p4f1 is kept, R is changed in two coefficients and P in two (see
-:data:`KOVALEVSKAYA_CORRECTED`).  Goryachev–Chaplygin: Section 3's H (with −xγ1)
+:data:`KOVALEVSKAYA`).  Goryachev–Chaplygin: Section 3's H (with −xγ1)
 and F, on the level (M, γ) = 0, |γ| = 1, x symbolic.
 
 How the radical and the complex variables are handled (no floating point decides anything):
@@ -42,167 +42,57 @@ import time
 from dataclasses import dataclass
 from functools import lru_cache
 
-import flint
 import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.fields import FracField
 
 from symtop.algebra import certificates as cert
+from symtop.algebra.flint import (
+    QuadExt,
+    _ctx,
+    _deriv,
+    _fieldK,
+    _fq,
+    _frac,
+    _fstr,
+    _membership_flint,
+    _reduce,
+    _sphere,
+    flint_to_expr,
+    flint_to_ring,
+    flint_to_ring_inv,
+    to_flint,
+)
 from symtop.algebra.rings import PHASE, ring_of
+from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Formula
-from symtop.bodies.tops import goryachev_chaplygin, kovalevskaya
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 s, z1, z2, h, c, k2, x, f = sp.symbols("s z1 z2 h c k2 x f")
-u, v, t = sp.symbols("u v t")
 R_, R1_, R2_, W_ = sp.symbols("R R1 R2 W")  # W stands for sqrt(R1 R2)
 S_ = sp.Symbol("S")
 _Q = sp.Rational
 
 
-def R_printed(a, b):
-    """g2p4f1's R(z1, z2) as printed."""
-    return a**2 * b**2 / 4 - h / 2 * (a**2 + b**2) + c * (a + b) + k2 / 4 - 1
-
-
-def R_corrected(a, b):
+def R_proven(a, b):
     """R(z1, z2) for c = (M, γ), k² = F3 (found by the ansatz in :func:`solve_P_ansatz`)."""
     return a**2 * b**2 / 4 - h / 2 * (a**2 + b**2) - c * (a + b) + k2 - 1
 
 
-S1_PRINTED = (R_ - W_) / (2 * (z1 - z2) ** 2)
-S2_PRINTED = (R_ + W_) / (2 * (z1 - z2) ** 2)
+S1 = (R_ - W_) / (2 * (z1 - z2) ** 2)
+S2 = (R_ + W_) / (2 * (z1 - z2) ** 2)
+"""s1, s2 of g2p4f1 (R = R(z1, z2), W = √(R(z1, z1) R(z2, z2)))."""
 
-KOVALEVSKAYA_P_PRINTED = ((2 * s + h / 2) ** 2 - k2 / 16) * (
-    4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 16 + _Q(1, 4)) * s + c**2 / 16
-)
-"""The quintic printed after g2p4f2 (a sympy expression in s, h, c, k2)."""
-
-_P_CORRECTED = ((2 * s + h / 2) ** 2 - k2 / 4) * (
+P_PROVEN = ((2 * s + h / 2) ** 2 - k2 / 4) * (
     4 * s**3 + 2 * h * s**2 + (h**2 / 4 - k2 / 4 + _Q(1, 4)) * s + c**2 / 16
 )
+"""The quintic P(s) of g2p4f2 for c = (M, γ), k² = F3."""
 
-KOVALEVSKAYA_PRINTED = Formula(
-    R=R_printed(z1, z2),
-    s1=S1_PRINTED,
-    s2=S2_PRINTED,
-    radicand=R1_ * R2_,
-    P=KOVALEVSKAYA_P_PRINTED,
-    tau=1,
-)
-"""g2p4f1 + g2p4f2 as printed: ds_i/√P(s_i) = τ dt/(s_i − s_j), τ = 1, W² = R1R2."""
-
-KOVALEVSKAYA_CORRECTED = KOVALEVSKAYA_PRINTED.replace(R=R_corrected(z1, z2), P=_P_CORRECTED)
-"""The corrected statement: in R, +c(z1+z2) + k²/4 → −c(z1+z2) + k²; in P, k²/16 → k²/4 (twice)."""
-
-KOVALEVSKAYA_CORRECTION = (
-    r"g2p4f1: R = ... + c(z_1+z_2) + \frac{k^2}{4} - 1 \to "
-    r"R = ... - c(z_1+z_2) + k^2 - 1;  P(s): \frac{k^2}{16} \to \frac{k^2}{4} "
-    r"(both places).  Equivalently the printed text holds verbatim if its "
-    r"k^2 means 4F_3 and its c means -(M, \gamma).  No affine change of s and no "
-    r"rescaling of t is needed."
-)
-
-# --- Goryachev–Chaplygin ----------------------------------------------------------------
-
-P1_PRINTED = -(u**3 - (h - x) * u / 2 - f / 4) * (u**3 - (h + x) * u / 2 - f / 4)
-P2_PRINTED = -(v**3 - (h - x) * v / 2 + f / 4) * (v**3 - (h + x) * v / 2 + f / 4)
-
-CHAPLYGIN_PRINTED = Formula(
-    sumsq=4 * u * v,
-    M3=u - v,
-    P1=P1_PRINTED,
-    P2=P2_PRINTED,
-    a1=1,
-    b1=-1,
-    c1=0,
-    a2=2 * u,
-    b2=2 * v,
-    c2=1,
-)
-"""g2p5f1 (M1² + M2² = sumsq, M3 = M3-entry) and g2p5f2:
-a1 du/√P1 + b1 dv/√P2 = c1 dt,  a2 du/√P1 + b2 dv/√P2 = c2 dt."""
-
-CHAPLYGIN_CORRECTED = CHAPLYGIN_PRINTED.replace(c2=4)
-"""g2p5f2 with the right-hand side dt → 4 dt (equivalently P1, P2 → 16 P1, 16 P2, or t → 4t)."""
-
-CHAPLYGIN_CORRECTION = (
-    r"g2p5f2, second equation: \frac{2u\,du}{\sqrt{P_1(u)}}+\frac{2v\,dv}{\sqrt{P_2(v)}} = dt "
-    r"\to \dots = 4\,dt (a time rescaling t \to 4t; equivalently P_1, P_2 \to 16P_1, 16P_2). "
-    r"g2p5f1 and P_1, P_2 are right as printed."
-)
-
-
-# --- python-flint helpers ---------------------------------------------------------------
-
-
-def _fq(q) -> flint.fmpq:
-    q = sp.Rational(q)
-    return flint.fmpq(int(q.p), int(q.q))
-
-
-def _ctx(names: tuple[str, ...]) -> flint.fmpq_mpoly_ctx:
-    return flint.fmpq_mpoly_ctx.get(tuple(names), "lex")
-
-
-def to_flint(expr, ctx, gens: tuple[str, ...] | None = None):
-    """A polynomial sympy expression (over Q) as an element of ``ctx``."""
-    names = tuple(ctx.names())
-    expr = sp.sympify(expr)
-    if expr.is_number:
-        return ctx.constant(_fq(expr))
-    syms = [sp.Symbol(n) for n in names]
-    p = sp.Poly(sp.expand(expr), *syms, domain="QQ")
-    return ctx.from_dict({m: _fq(cf) for m, cf in p.as_dict().items()})
-
-
-def flint_to_ring(p, R):
-    """A flint polynomial as an element of the sympy ring R (same variable names)."""
-    names = list(p.context().names())
-    idx = [names.index(str(g)) if str(g) in names else None for g in R.symbols]
-    out = {}
-    for m, cf in p.to_dict().items():
-        key = tuple(m[i] if i is not None else 0 for i in idx)
-        if any(m[j] for j in range(len(names)) if j not in idx):
-            raise ValueError("variable missing in target ring")
-        out[key] = QQ(int(cf.p), int(cf.q))
-    return R.from_dict(out)
-
-
-def _deriv(p, field_: dict):
-    """dp/dt along the vector field {variable index: flint poly}."""
-    out = 0 * p
-    for i, X in field_.items():
-        d = p.derivative(i)
-        if not d.is_zero():
-            out += d * X
-    return out
-
-
-def _sphere(ctx):
-    G = {n: ctx.gen(ctx.variable_to_index(n)) for n in ("g1", "g2", "g3")}
-    return G["g1"] ** 2 + G["g2"] ** 2 + G["g3"] ** 2 - 1
-
-
-def _reduce(p, basis):
-    """Normal form of p modulo a list whose leading monomials are pairwise coprime (a Gröbner
-    basis by Buchberger's first criterion), with cofactors: p = Σ q_i b_i + r."""
-    qs = [0 * p for _ in basis]
-    r = p
-    while True:
-        changed = False
-        for i, b in enumerate(basis):
-            q, r2 = divmod(r, b)
-            if not q.is_zero():
-                qs[i] += q
-                r = r2
-                changed = True
-        if not changed:
-            return qs, r
-
-
-# --- the exact real/imaginary split and Vieta (steps of g2p4f1) -------------------------
+KOVALEVSKAYA = Formula(R=R_proven(z1, z2), s1=S1, s2=S2, radicand=R1_ * R2_, P=P_PROVEN, tau=1)
+"""g2p4f1 + g2p4f2, proven, stated whole: ds_i/√P(s_i) = τ dt/(s_i − s_j) with τ = 1, W² = R1 R2,
+R(z1, z2) = ¼z1²z2² − (h/2)(z1² + z2²) − c(z1 + z2) + k² − 1 and P = :data:`P_PROVEN`.  (The paper
+prints +c(z1 + z2) + k²/4 in R and k²/16 twice in P: see :mod:`symtop.paper.sec2_1_kovalevskaya_variables`.)"""
 
 
 @dataclass(frozen=True)
@@ -275,8 +165,6 @@ def kovalevskaya_vieta(form: Formula) -> KovalevskayaVieta:
     )
 
 
-# --- the Kovalevskaya decider -----------------------------------------------------------
-
 _KCTX_NAMES = ("S", "g1", "M1", "M2", "M3", "g2", "g3", "h", "c", "k2")
 
 
@@ -293,19 +181,6 @@ def _kov_setup():
     F1 = G[0] * G[3] + G[1] * G[4] + G[2] * G[5]
     del Rr
     return ctx, field_, H, F1, F3
-
-
-def flint_to_ring_inv(p, ctx):
-    """A sympy PolyElement as an element of the flint context (names must exist there)."""
-    names = list(ctx.names())
-    idx = [names.index(str(g)) for g in p.ring.symbols]
-    d = {}
-    for m, cf in p.terms():
-        key = [0] * len(names)
-        for i, e in zip(idx, m):
-            key[i] = e
-        d[tuple(key)] = _fq(sp.Rational(int(cf.numerator), int(cf.denominator)))
-    return ctx.from_dict(d)
 
 
 @dataclass(frozen=True)
@@ -414,8 +289,6 @@ def _S_ring(p, Rs):
     return Rs.from_dict(out)
 
 
-# --- the (z, ξ) route: Kovalevskaya's own variables, certificate-sized ------------------------
-
 xi1, xi2 = sp.symbols("xi1 xi2")  # ξ1 = z1²/2 + γ1 + iγ2, ξ2 = z2²/2 + γ1 − iγ2;  ξ1ξ2 = F3
 _zeta1, _zeta2 = xi1 - z1**2 / 2, xi2 - z2**2 / 2  # γ1 ± iγ2
 LEVEL_RELATIONS = Formula(
@@ -433,13 +306,9 @@ LEVEL_RELATIONS = Formula(
 z1, z2, ξ1, ξ2, h, c; Φ = 0 (the one relation among z1, z2, ξ1, ξ2, h, c: (M3γ3)² = M3²·γ3²);
 and F3 = ξ1ξ2.  Proven by :func:`decide_level_relations`."""
 
+
 _ZNAMES = ("S", "z1", "z2", "xi1", "xi2", "h", "c")
 _LNAMES = ("iu", "g1", "M1", "M2", "M3", "g2", "g3", "t1", "t2", "t3", "t4", "t5")
-
-
-def _fstr(p) -> str:
-    """flint's own printing ('^' for powers), which symtop's parser reads; fast for long polynomials."""
-    return str(p)
 
 
 def _level_objects():
@@ -506,43 +375,7 @@ def decide_level_relations(form: Formula = LEVEL_RELATIONS) -> Check:
     )
 
 
-def _membership_flint(
-    target, basis, cofactors, summary: str, Rg=None, target_text: str | None = None
-):
-    """An 'ideal' certificate, checked here in flint before it is issued (strings via flint)."""
-    rhs = 0 * target
-    for q, b in zip(cofactors, basis):
-        rhs += q * b
-    if target != rhs:
-        raise ArithmeticError(
-            "cofactors do not certify membership; refusing to issue a certificate"
-        )
-    names = tuple(target.context().names())
-    return cert.Certificate(
-        "ideal",
-        summary,
-        names,
-        target=target_text or _fstr(target),
-        generators=tuple(_fstr(b) for b in basis),
-        cofactors=tuple(_fstr(q) for q in cofactors),
-        power=1,
-    )
-
-
 _VNAMES = ("z1", "z2", "h", "c", "k2")
-
-
-def flint_to_expr(p) -> sp.Expr:
-    """A flint polynomial as a sympy expression (for display and for sympy-side users)."""
-    syms = [sp.Symbol(n) for n in p.context().names()]
-    terms = []
-    for m, cf in zip(p.monoms(), p.coeffs()):
-        t = sp.Rational(int(cf.p), int(cf.q))
-        for sy, e in zip(syms, m):
-            if e:
-                t *= sy ** int(e)
-        terms.append(t)
-    return sp.Add(*terms)
 
 
 @dataclass(frozen=True)
@@ -566,15 +399,6 @@ class VietaZ:
     @property
     def delta(self) -> sp.Expr:
         return flint_to_expr(self.fdelta)
-
-
-def _frac(n, d):
-    """n/d in lowest terms (flint polynomials), denominator with leading coefficient 1."""
-    g = n.gcd(d)
-    if not g.is_one():
-        n, d = divmod(n, g)[0], divmod(d, g)[0]
-    lc = d.leading_coefficient()
-    return n / lc, d / lc
 
 
 def kovalevskaya_vieta_z(form: Formula) -> VietaZ:
@@ -774,48 +598,6 @@ def decide_kovalevskaya(form: Formula) -> Check:
     )
 
 
-# --- the direct route: Q(state)[W]/(W² − D) ---------------------------------------------
-
-
-class QuadExt:
-    """Arithmetic in K[W]/(W² − D) for a sympy FracField K: pairs (a, b) = a + bW."""
-
-    def __init__(self, K, D, dot):
-        self.K, self.D, self.dot = K, D, dot
-        self.Dd = dot(D)
-
-    def mul(self, p, q):
-        a, b = p
-        c_, d = q
-        return (a * c_ + b * d * self.D, a * d + b * c_)
-
-    def add(self, p, q):
-        return (p[0] + q[0], p[1] + q[1])
-
-    def scale(self, k, p):
-        return (k * p[0], k * p[1])
-
-    def inv(self, p):
-        a, b = p
-        n = a * a - b * b * self.D
-        return (a / n, -b / n)
-
-    def deriv(self, p):
-        a, b = p
-        return (self.dot(a), self.dot(b) + b * self.Dd / (2 * self.D))
-
-    def poly(self, coeffs, p):
-        """Σ coeffs[j] p^j (Horner), coeffs in K."""
-        acc = (self.K.zero, self.K.zero)
-        for cf in reversed(coeffs):
-            acc = self.add(self.mul(acc, p), (cf, self.K.zero))
-        return acc
-
-
-def _fieldK(names):
-    return FracField(tuple(names), QQ)
-
-
 def decide_kovalevskaya_direct(form: Formula, vt: KovalevskayaVieta | None = None) -> Check:
     """Direct route: (ṡ_i (s1 − s2))² − τ² P(s_i) computed in Q(state)[W]/(W² − D)."""
     vt = vt or kovalevskaya_vieta(form)
@@ -870,125 +652,13 @@ def decide_kovalevskaya_direct(form: Formula, vt: KovalevskayaVieta | None = Non
     )
 
 
-# --- the ansatz: which quintic P (if any) makes a given R separate ----------------------
-
-
-def weighted_monomials(weight: int):
-    """h^a c^b k2^d with 2a + b + 4d ≤ weight, of the parity of weight (x = 1 absorbs the rest)."""
-    return [
-        (a, b, d)
-        for a in range(weight // 2 + 1)
-        for b in range(weight + 1)
-        for d in range(weight // 4 + 1)
-        if 2 * a + b + 4 * d <= weight and (2 * a + b + 4 * d - weight) % 2 == 0
-    ]
-
-
-@dataclass(frozen=True)
-class AnsatzResult:
-    P: sp.Expr | None
-    rank: int
-    unknowns: int
-    equations_used: int
-    equations: int
-    verdict: str
-
-
-def solve_P_ansatz(R_expr, tau=1, rows_first: int = 3000) -> AnsatzResult:
-    """Undetermined coefficients: P(s) = Σ_j p_j(h, c, k²) s^j with p_j a combination, with unknown
-    rational coefficients, of the monomials h^a c^b k^(2d) of weight ≤ 10 − 2j and of its parity
-    (h ~ 2, c ~ 1, k² ~ 4, s ~ 2; x = 1 absorbs the rest), for the variables s1, s2 of g2p4f1 built
-    on ``R_expr``.  An affine change of s and a rescaling of t keep this class (they only change the
-    p_j), so this searches over them too.
-
-    Exact: E(S) = L(S)² − τ² Σ p_j S^j δ^(6−j) must reduce to 0 modulo (S² − AS + B, Φ) (the (z, ξ)
-    route of :func:`decide_kovalevskaya`).  Normal forms are unique (Gröbner basis), so the condition
-    is the linear system "coefficient of every monomial = 0", solved by exact row reduction.
-    Returns :class:`AnsatzResult`: verdict ``"inconsistent"`` (no P: the right-hand side is a pivot
-    column, a proof), ``"unique"`` (P found, rank = number of unknowns, and proven by
-    :func:`decide_kovalevskaya`), ``"underdetermined"`` or ``"refuted"`` (the only candidate fails).
-    """
-    form = KOVALEVSKAYA_PRINTED.replace(R=R_expr, P=s**5, tau=tau)
-    vz = kovalevskaya_vieta_z(form)
-    ctx = _ctx(_ZNAMES)
-    Sg, Hh, Cc, X1, X2 = ctx.gen(0), ctx.gen(5), ctx.gen(6), ctx.gen(3), ctx.gen(4)
-    pieces = _z_pieces(form, vz, ctx)
-    L2, quad, Phi, dl = pieces["L2"], pieces["quad"], pieces["Phi"], pieces["dl"]
-    basis = [quad, Phi]
-    nf0 = _reduce(L2, basis)[1]
-    unk = [(j, m) for j in range(6) for m in weighted_monomials(10 - 2 * j)]
-    t2 = _fq(sp.Rational(sp.sympify(tau) ** 2))
-    cols = []
-    for j, (ea, eb, ed) in unk:
-        cols.append(
-            _reduce(t2 * Hh**ea * Cc**eb * (X1 * X2) ** ed * Sg**j * dl ** (6 - j), basis)[1]
-        )
-    monos = sorted(set(nf0.monoms()).union(*[set(cl.monoms()) for cl in cols]))
-    n = len(unk)
-    # A subset of the equations first: inconsistent there => inconsistent (a proof); of full rank
-    # there => the only candidate, which is then proven (or refuted) by the full exact decision.
-    step = max(1, len(monos) // rows_first)
-    for chosen in (monos[::step], monos):
-        index = {m: i for i, m in enumerate(chosen)}
-        rows = [[flint.fmpq(0)] * (n + 1) for _ in chosen]
-        for k, cl in enumerate(cols):
-            for m, cf in zip(cl.monoms(), cl.coeffs()):
-                i = index.get(tuple(m))
-                if i is not None:
-                    rows[i][k] = cf
-        for m, cf in zip(nf0.monoms(), nf0.coeffs()):
-            i = index.get(tuple(m))
-            if i is not None:
-                rows[i][n] = cf
-        rref, rank = flint.fmpq_mat(rows).rref()
-        pivots = []
-        for i in range(rank):
-            for k in range(n + 1):
-                if rref[i, k] != 0:
-                    pivots.append(k)
-                    break
-        if n in pivots or rank == n:
-            break
-    used = len(chosen)
-    if n in pivots:
-        return AnsatzResult(None, rank, n, used, len(monos), "inconsistent")
-    if rank < n:
-        return AnsatzResult(None, rank, n, used, len(monos), "underdetermined")
-    P = sp.Integer(0)
-    for i, k in enumerate(pivots):
-        j, (ea, eb, ed) = unk[k]
-        q = rref[i, n]
-        P += sp.Rational(int(q.p), int(q.q)) * h**ea * c**eb * k2**ed * s**j
-    P = sp.expand(P)
-    if decide_kovalevskaya(form.replace(P=P)).holds is not True:
-        return AnsatzResult(None, rank, n, used, len(monos), "refuted")
-    return AnsatzResult(P, rank, n, used, len(monos), "unique")
-
-
-def _coeffs_S(q):
-    """(coefficient of S, constant) of a flint polynomial that is linear in S and otherwise constant."""
-    c1, c0 = sp.Integer(0), sp.Integer(0)
-    for m, cf in q.to_dict().items():
-        val = sp.Rational(int(cf.p), int(cf.q))
-        if m[0] == 1:
-            c1 += val
-        elif m[0] == 0:
-            c0 += val
-        else:
-            raise ValueError("not linear in S")
-    return c1, c0
-
-
-# --- public API ---------------------------------------------------------------------------
-
-
 @lru_cache(maxsize=1)
 def proven_kovalevskaya() -> Formula:
     """The corrected g2p4f1–f2 Formula, after deciding it (raises if the proof fails)."""
-    chk = decide_kovalevskaya(KOVALEVSKAYA_CORRECTED)
+    chk = decide_kovalevskaya(KOVALEVSKAYA)
     if chk.holds is not True:
         raise ArithmeticError("the corrected Kovalevskaya statement did not verify")
-    return KOVALEVSKAYA_CORRECTED
+    return KOVALEVSKAYA
 
 
 def kovalevskaya_P(h_val, c_val, k2_val) -> sp.Expr:
@@ -1056,272 +726,3 @@ def _mp_R(expr):
 @lru_cache(maxsize=8)
 def _mp_radicand(expr):
     return sp.lambdify((R1_, R2_), expr, modules="mpmath")
-
-
-# --- Goryachev–Chaplygin (g2p5f1, g2p5f2): the direct route ------------------------------
-
-_GCTX_NAMES = ("M1", "g3", "M2", "M3", "g1", "g2", "h", "f", "x", "t1", "t2", "t3", "t4")
-
-
-def chaplygin_uv_exact(form: Formula):
-    """u, v of g2p5f1 as elements of Q(state)[W]/(W² − D): (D, u, v) with u = (κM3 + W)/(2κa)."""
-    kap = sp.sympify(form["sumsq"]) / (u * v)
-    m3 = sp.Poly(sp.expand(form["M3"]), u, v)
-    a_, b_ = m3.coeff_monomial(u), m3.coeff_monomial(v)
-    if (
-        not (kap.is_number and a_.is_number and b_.is_number)
-        or m3.total_degree() != 1
-        or a_ * b_ == 0
-    ):
-        raise ValueError("g2p5f1 must read κuv = M1² + M2², a u + b v = M3 with numbers κ, a, b")
-    m = M1**2 + M2**2
-    D = sp.expand(kap**2 * M3**2 - 4 * kap * a_ * b_ * m)
-    u_ = (kap * M3 / (2 * kap * a_), 1 / (2 * kap * a_))  # (rational part, W part)
-    v_ = ((M3 - a_ * u_[0]) / b_, -a_ * u_[1] / b_)
-    return D, u_, v_
-
-
-def _chaplygin_numerators(form: Formula, extra: tuple[str, ...] = ()):
-    """The four numerators (rational and W parts of the u- and v-relations) after h → H, f → F,
-    as flint polynomials over (M1, g3, M2, M3, g1, g2, h, f, x, t1..t4, *extra)."""
-    K = _fieldK(PHASE + ("h", "f", "x") + extra)
-    top = goryachev_chaplygin("x")
-    X = [K.from_expr(p.as_expr()) for p in top.vector_field()]
-    gens = K.gens[:6]
-
-    def dot(e):
-        return sum((e.diff(g) * Xi for g, Xi in zip(gens, X)), K.zero)
-
-    D, u_e, v_e = chaplygin_uv_exact(form)
-    ext = QuadExt(K, K.from_expr(D), dot)
-    U = tuple(K.from_expr(sp.sympify(e)) for e in u_e)
-    V = tuple(K.from_expr(sp.sympify(e)) for e in v_e)
-
-    def lift(e):  # a polynomial in u, v, h, f, x (a coefficient of g2p5f2) as an element
-        p = sp.Poly(sp.expand(sp.sympify(e)), u, v)
-        acc = (K.zero, K.zero)
-        for (i, j), cf in p.terms():
-            term = (K.from_expr(cf), K.zero)
-            for _ in range(i):
-                term = ext.mul(term, U)
-            for _ in range(j):
-                term = ext.mul(term, V)
-            acc = ext.add(acc, term)
-        return acc
-
-    a1, b1, c1, a2, b2, c2 = (lift(form[k]) for k in ("a1", "b1", "c1", "a2", "b2", "c2"))
-    det = ext.add(ext.mul(a1, b2), ext.scale(-1, ext.mul(a2, b1)))
-    dinv = ext.inv(det)
-    Xu = ext.mul(ext.add(ext.mul(c1, b2), ext.scale(-1, ext.mul(c2, b1))), dinv)  # du/dt / sqrt(P1)
-    Yv = ext.mul(ext.add(ext.mul(a1, c2), ext.scale(-1, ext.mul(a2, c1))), dinv)  # dv/dt / sqrt(P2)
-    ctx = _ctx(_GCTX_NAMES + extra)
-    G = {n: ctx.gen(ctx.variable_to_index(n)) for n in _GCTX_NAMES + extra}
-    Hf = to_flint(top.H.as_expr(), ctx)
-    Ff = to_flint(top.integrals["F"].as_expr(), ctx)
-    area = G["M1"] * G["g1"] + G["M2"] * G["g2"] + G["M3"] * G["g3"]
-    sph = _sphere(ctx)
-    sub = (
-        [G[n] for n in _GCTX_NAMES[:6]]
-        + [Hf, Ff, G["x"]]
-        + [G[f"t{j}"] for j in range(1, 5)]
-        + [G[n] for n in extra]
-    )
-    nums = []
-    for var, val, rate, Pk in (("u", U, Xu, "P1"), ("v", V, Yv, "P2")):
-        Pp = sp.Poly(sp.expand(form[Pk]), sp.Symbol(var))
-        coeffs = [
-            K.from_expr(Pp.coeff_monomial(sp.Symbol(var) ** j)) for j in range(Pp.degree() + 1)
-        ]
-        dv_ = ext.deriv(val)
-        Ei = ext.add(
-            ext.mul(dv_, dv_), ext.scale(-1, ext.mul(ext.mul(rate, rate), ext.poly(coeffs, val)))
-        )
-        for part in Ei:
-            nums.append(to_flint(part.numer.as_expr(), ctx).compose(*sub))
-    return ctx, G, nums, area, sph, D, u_e
-
-
-def chaplygin_factor_gcd(form: Formula, T: sp.Symbol) -> sp.Poly:
-    """For a Formula containing the unknown T: the gcd in Q[T] of the coefficient polynomials (in T)
-    of the four numerators reduced modulo ((M, γ), |γ|² − 1).  Its roots are exactly the T for
-    which the relations hold on the level."""
-    ctx, _, nums, area, sph, _, _ = _chaplygin_numerators(form, (T.name,))
-    it = ctx.variable_to_index(T.name)
-    g = sp.Poly(0, T)
-    for n in nums:
-        _, r = _reduce(n, [area, sph])
-        groups: dict = {}
-        for m, cf in zip(r.monoms(), r.coeffs()):
-            key = tuple(e for i, e in enumerate(m) if i != it)
-            groups.setdefault(key, {})[m[it]] = sp.Rational(int(cf.p), int(cf.q))
-        for coeffs in groups.values():
-            g = sp.gcd(g, sp.Poly(sum(cv * T**k for k, cv in coeffs.items()), T))
-    return g
-
-
-def decide_chaplygin(form: Formula) -> Check:
-    """Decide g2p5f1–g2p5f2 (squared form) exactly on the level H = h, F = f, (M, γ) = 0, |γ| = 1."""
-    t0 = time.perf_counter()
-    _, G, nums, area, sph, D, u_e = _chaplygin_numerators(form)
-    T = sum((G[f"t{j + 1}"] * n for j, n in enumerate(nums)), 0 * area)
-    qs, res = _reduce(T, [area, sph])
-    where = (
-        f"u, v from g2p5f1 in Q(state)[W]/(W² − D), D = {sp.sstr(D)}, u = {sp.sstr(u_e[0])} + "
-        f"({sp.sstr(u_e[1])})W; g2p5f2 solved for du/dt/√P1 and dv/dt/√P2; the relations "
-        "(du/dt)² = (du/dt/√P1)²·P1(u), (dv/dt)² = (dv/dt/√P2)²·P2(v) written as a + bW; the four "
-        "numerators n1..n4 (rational and W parts of the u- and v-relations), after h → H, f → F, "
-        "combined as t1 n1 + … + t4 n4 (t_j independent) and reduced modulo ((M, γ), |γ|² − 1) "
-        "(leading monomials M1·g1, g3²: a Gröbner basis).  Time derivatives from Def1 with "
-        "a = (1, 1, 4), r = (x, 0, 0), x symbolic."
-    )
-    dt_ = time.perf_counter() - t0
-    if not res.is_zero():
-        pt = {
-            "M1": _Q(1, 2),
-            "M2": _Q(1, 3),
-            "M3": _Q(-1, 3),
-            "g1": _Q(2, 7),
-            "g2": _Q(3, 7),
-            "g3": _Q(6, 7),
-            "x": _Q(3, 2),
-        }
-        Rg = ring_of(_GCTX_NAMES[:6] + ("x", "t1", "t2", "t3", "t4"))
-        rr = flint_to_ring(res, Rg)
-        at = rr.as_expr().subs({sp.Symbol(k): v_ for k, v_ in pt.items()})
-        return Check(
-            False,
-            cert.nonzero(
-                rr,
-                where
-                + " The combination is NOT in the ideal: its normal form is below (the t_j show "
-                "which relation fails)"
-                + (", nonzero at the rational point of the level given." if at != 0 else "."),
-                point=pt if at != 0 else None,
-            ),
-        )
-    return Check(
-        True,
-        _membership_flint(
-            T,
-            [area, sph],
-            qs,
-            where + f" Shown: t1 n1 + … + t4 n4 = q1·(M, γ) + q2·(|γ|² − 1); all four "
-            f"relations hold on the level ({dt_:.2f} s).",
-        ),
-    )
-
-
-def _to_ring_gc(p, Rg):
-    return flint_to_ring(p, Rg)
-
-
-@lru_cache(maxsize=1)
-def proven_chaplygin() -> Formula:
-    """The corrected g2p5f1–f2 Formula, after deciding it (raises if the proof fails)."""
-    chk = decide_chaplygin(CHAPLYGIN_CORRECTED)
-    if chk.holds is not True:
-        raise ArithmeticError("the corrected Goryachev–Chaplygin statement did not verify")
-    return CHAPLYGIN_CORRECTED
-
-
-def chaplygin_P1(u_val, h_val, f_val, x_val=1) -> sp.Expr:
-    """The proven P1(u) of g2p5f2 (x = 1 by default), as a sympy expression in ``u_val``.
-
-    Normalization: Section 3, H = ½(M1² + M2² + 4M3²) − xγ1, F = M3(M1² + M2²) + xM1γ3, on
-    (M, γ) = 0, |γ| = 1; u, v as in g2p5f1; the proven g2p5f2 has ``= 4 dt`` on the right of its
-    second equation (the printed ``dt`` is the misprint), P1 and P2 exactly as printed.
-    """
-    P = proven_chaplygin()["P1"]
-    return sp.expand(P.subs({u: u_val, h: h_val, f: f_val, x: x_val}, simultaneous=True))
-
-
-def chaplygin_P2(v_val, h_val, f_val, x_val=1) -> sp.Expr:
-    """The proven P2(v) of g2p5f2 (see :func:`chaplygin_P1`)."""
-    P = proven_chaplygin()["P2"]
-    return sp.expand(P.subs({v: v_val, h: h_val, f: f_val, x: x_val}, simultaneous=True))
-
-
-def chaplygin_time_factor() -> sp.Expr:
-    """The proven right-hand side factor of g2p5f2's second equation (4)."""
-    return proven_chaplygin()["c2"]
-
-
-def chaplygin_uv(state):
-    """(u, v) of the proven g2p5f1 for a state: u = (M3 + |M|)/2, v = (|M| − M3)/2 (both ≥ 0), mpmath."""
-    D, ue, ve = _uv_numeric()
-    m1, m2, m3 = (mp.mpmathify(q) for q in state[:3])
-    w = mp.sqrt(D(m1, m2, m3))
-    cu, cv = (mp.mpf(int(r.p)) / int(r.q) for r in (ue[1], ve[1]))  # at the caller's precision
-    return ue[0](m1, m2, m3) + cu * w, ve[0](m1, m2, m3) + cv * w
-
-
-@lru_cache(maxsize=1)
-def _uv_numeric():
-    D, ue, ve = chaplygin_uv_exact(proven_chaplygin())
-    args = (M1, M2, M3)
-    fn = sp.lambdify(args, D, modules="mpmath")
-    return (
-        fn,
-        (sp.lambdify(args, ue[0], modules="mpmath"), sp.Rational(ue[1])),
-        (sp.lambdify(args, ve[0], modules="mpmath"), sp.Rational(ve[1])),
-    )
-
-
-def chaplygin_integrals(state, x_val=1):
-    """(h, f) = (H, F) of a state (Section 3, H with −xγ1)."""
-    m1, m2, m3, q1, _, q3 = (mp.mpmathify(q) for q in state)
-    xv = mp.mpmathify(x_val)
-    return (m1**2 + m2**2 + 4 * m3**2) / 2 - xv * q1, m3 * (m1**2 + m2**2) + xv * m1 * q3
-
-
-# --- the R-ansatz: Kovalevskaya's level relation with undetermined coefficients --------------
-
-
-def solve_R_ansatz():
-    """Undetermined coefficients for ż1² = ρ(z1) − λ ξ1 (z1 − z2)² on every level h = H, c = (M, γ),
-    k² = F3 of |γ| = 1 (x = 1), with ρ(z) = Σ r_m z^j h^a c^b k^(2d) over weight j + 2a + b + 4d ≤ 4
-    of even parity, λ and the r_m unknown rationals.
-
-    Every term is reduced modulo (iu² + 1, |γ|² − 1) (normal forms are unique), coefficients of all
-    monomials set to 0, exact row reduction.  Returns ``(rho, lam, rank, unknowns)`` with ``rho`` the
-    quartic ρ(z) as a sympy expression in ``z`` (None if inconsistent or not unique).  The diagonal
-    R(z, z) of g2p4f1 must be this ρ (Kovalevskaya's construction: R(z1, z2) is the biquadratic
-    polarization of ρ, s1,2 the roots of the quadratic built from it).
-    """
-    _, _G, (I_, q1, q2, q3), X, H, F3, F1, Z1, Z2 = _level_objects()
-    dZ1 = X[0] + I_ * X[1]
-    X1 = Z1**2 / 2 + q1 + I_ * q2
-    basis = [I_**2 + 1, q1**2 + q2**2 + q3**2 - 1]
-    monos = [
-        (j, a, b, d)
-        for j in range(5)
-        for a in range(3)
-        for b in range(5)
-        for d in range(2)
-        if j + 2 * a + b + 4 * d <= 4 and (j + 2 * a + b + 4 * d) % 2 == 0
-    ]
-    cols = [_reduce(Z1**j * H**a * F1**b * F3**d, basis)[1] for j, a, b, d in monos]
-    cols.append(_reduce(-X1 * (Z1 - Z2) ** 2, basis)[1])  # the λ column
-    rhs = _reduce(dZ1**2, basis)[1]
-    keys = sorted(set(rhs.monoms()).union(*[set(cl.monoms()) for cl in cols]))
-    index = {tuple(k): i for i, k in enumerate(keys)}
-    n = len(cols)
-    rows = [[flint.fmpq(0)] * (n + 1) for _ in keys]
-    for k, cl in enumerate(cols):
-        for m, cf in zip(cl.monoms(), cl.coeffs()):
-            rows[index[tuple(m)]][k] = cf
-    for m, cf in zip(rhs.monoms(), rhs.coeffs()):
-        rows[index[tuple(m)]][n] = cf
-    rref, rank = flint.fmpq_mat(rows).rref()
-    piv = []
-    for i in range(rank):
-        piv.append(next(k for k in range(n + 1) if rref[i, k] != 0))
-    if n in piv or rank < n:
-        return None, None, rank, n
-    zz = sp.Symbol("z")
-    sol = {k: sp.Rational(int(rref[i, n].p), int(rref[i, n].q)) for i, k in enumerate(piv)}
-    rho = sum(
-        (sol[k] * zz**j * h**a * c**b * k2**d for k, (j, a, b, d) in enumerate(monos)),
-        sp.Integer(0),
-    )
-    return sp.expand(rho), sol[n - 1], rank, n
