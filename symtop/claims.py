@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from symtop.algebra.certificates import Certificate
+from symtop.algebra.certificates import PROVING, Certificate
 from symtop.algebra.rings import expr_str
 
 STATUSES = ("verified", "misprint", "fails", "witness-only", "error")
@@ -229,7 +229,7 @@ class Result:
         return d
 
 
-CERTIFYING = ("identity", "ideal", "sign")  # the kinds that prove a statement holds
+CERTIFYING = PROVING  # the kinds that prove a statement holds (symtop.algebra.certificates)
 
 
 def proven(check: Check | None) -> bool:

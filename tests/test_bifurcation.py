@@ -7,11 +7,12 @@ import os
 import pytest
 import sympy as sp
 
+from symtop.algebra import certificates as cert
+from symtop.theory import bifurcation as B
 from symtop.claims import perturbed, run
 from symtop.cli import main
 from symtop.paper import sec2_2_bifurcation as K
 from symtop.paper import sec3_2_gc_bifurcation as G
-from symtop.theory import bifurcation as B
 
 CLAIMS = K.CLAIMS + G.CLAIMS
 h, c, k2, f, s = B.h, B.c, B.k2, B.f, B.s
@@ -43,7 +44,7 @@ def test_routes_agree_kovalevskaya():
 
 
 def test_route1_printed_P_disagrees():
-    from symtop.paper.sec2_1_kovalevskaya_variables import KOVALEVSKAYA_P_PRINTED
+    from symtop.theory.separation import KOVALEVSKAYA_P_PRINTED
 
     r1 = B.kovalevskaya_route1(KOVALEVSKAYA_P_PRINTED)
     r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
@@ -51,7 +52,7 @@ def test_route1_printed_P_disagrees():
 
 
 def test_perturbed_P_changes_diagram():
-    from symtop.theory.kovalevskaya_variables import kovalevskaya_P
+    from symtop.theory.separation import kovalevskaya_P
 
     P = sp.expand(kovalevskaya_P(h, c, k2))
     Pp = sp.expand(P + s**2 * k2 / 8)  # one coefficient changed
@@ -176,8 +177,8 @@ def test_certificates_are_real(claim):
         cer = chk.certificate
         if chk.holds:
             assert cer.kind in _REAL, (which, cer.kind, cer.summary)
-            assert B.recheck_all(cer), (which, cer.summary)
-            assert all(sc.kind in _REAL for sc in B.sub_certificates(cer))
+            assert cer.recheck(), (which, cer.summary)
+            assert all(sc.kind in _REAL for sc in cer.parts)
             assert cer.target.strip() not in ("0", "Tuple(0)"), (which, cer.target)
         elif which == "printed":
             assert cer.kind in ("nonzero", "sign"), (which, cer.kind, cer.summary)
@@ -207,33 +208,32 @@ def test_tampered_certificates_fail(claim):
 
     fm = claim.corrected if claim.corrected is not None else claim.printed
     cer = claim.decide(fm).certificate
-    assert B.recheck_all(cer)
+    assert cer.recheck()
     bad = dc_replace(cer, target=cer.target.replace("Tuple(", "Tuple(-1, ", 1))
     assert not bad.recheck()
-    subs = B.sub_certificates(cer)
+    subs = cer.parts
     assert subs
     sub = subs[0]
     if sub.target.startswith("Tuple("):
         s2 = dc_replace(sub, target=sub.target.replace("Tuple(", "Tuple(-1, ", 1))
         assert not s2.recheck()
         tampered = dc_replace(cer, parts=(s2,) + tuple(cer.parts[1:]))
-        assert not B.recheck_all(tampered)
-        assert not tampered.recheck()  # the core re-check sees the parts too
+        assert not tampered.recheck()  # the re-check sees the parts too
 
 
 def test_sign_helper_refuses_mixed_signs():
     C, w = sp.symbols("C w")
-    assert B.sign_cert([C - w], [C, w], "x").kind == "none"
-    assert B.sign_cert([C + w], [C, w], "x").kind == "sign"
-    assert B.sign_cert([C + w], [C, w], "x", strict=True).kind == "none"
-    idc, sg = B.positive_open([C**2 * w * (1 + w)], [C, w], "x")
+    assert cert.signed([C - w], [C, w], "x").kind == "none"
+    assert cert.signed([C + w], [C, w], "x").kind == "sign"
+    assert cert.signed([C + w], [C, w], "x", strict=True).kind == "none"
+    idc, sg = cert.positive_open([C**2 * w * (1 + w)], [C, w], "x")
     assert idc.kind == "identity" and sg.kind == "sign" and sg.recheck()
 
 
 def test_point_identity_and_stacked():
     x = sp.Symbol("x")
-    assert B.point_identity([x**2 - 4], {x: 2}, "root", (x,)).kind == "identity"
-    bad = B.point_identity([x**2 - 4], {x: 3}, "root", (x,))
+    assert cert.vanishing_at([x**2 - 4], {x: 2}, "root", (x,)).kind == "identity"
+    bad = cert.vanishing_at([x**2 - 4], {x: 3}, "root", (x,))
     assert bad.kind == "nonzero" and bad.recheck()
-    assert B.stacked_identity([B.minus((x + 1) ** 2, x**2 + 2 * x + 1)], "sq").kind == "identity"
-    assert B.stacked_identity([B.minus((x + 1) ** 2, x**2 + 1)], "sq").kind == "nonzero"
+    assert cert.vanishing([cert.minus((x + 1) ** 2, x**2 + 2 * x + 1)], "sq").kind == "identity"
+    assert cert.vanishing([cert.minus((x + 1) ** 2, x**2 + 1)], "sq").kind == "nonzero"

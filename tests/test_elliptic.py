@@ -12,6 +12,7 @@ from sympy.polys.rings import PolyRing
 from symtop.algebra.elliptic import (
     Tower,
     cn,
+    decide_stacked,
     dn,
     elliptic_field,
     evaluate,
@@ -22,7 +23,6 @@ from symtop.algebra.elliptic import (
     jacobi_mp,
     jacobi_tower,
     sn,
-    stacked,
 )
 
 u, m, a = sp.symbols("u m a")
@@ -132,7 +132,7 @@ def test_stacked_certificate_needs_every_part():
     _K, R = elliptic_field(("m",))
     tw = jacobi_tower(R, R.gens[0])
     M_, S, C, D = R.gens
-    ok, ce = stacked([("a", S**2 + C**2 - 1), ("b", D**2 + M_ * S**2 - 1)], tw, "both")
+    ok, ce = decide_stacked([("a", S**2 + C**2 - 1), ("b", D**2 + M_ * S**2 - 1)], tw, "both")
     assert ok and ce.recheck()
-    ok, ce = stacked([("a", S**2 + C**2 - 1), ("b", D**2 + S**2 - 1)], tw, "one wrong")
+    ok, ce = decide_stacked([("a", S**2 + C**2 - 1), ("b", D**2 + S**2 - 1)], tw, "one wrong")
     assert not ok and ce.kind == "nonzero" and dict(ce.extra)["e2"].endswith("FAILS")

@@ -7,9 +7,9 @@ from hypothesis import strategies as st
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyRing
 
+from symtop.algebra import certificates as cert
 from symtop.algebra.ideals import (
     Reducer,
-    bundle,
     extended_groebner,
     invariant,
     membership,
@@ -83,7 +83,7 @@ def test_random_combinations_are_members(cs):
         assert not membership(target + 1, gens).holds  # 1 ∉ ideal (it has the point x=y=z=t=1)
 
 
-def test_invariant_and_bundle_on_kovalevskaya_delone():
+def test_invariant_and_stacked_on_kovalevskaya_delone():
     P = phase_ring("x")
     M1, M2, M3, g1, g2, _g3, X = P.gens
     H = (M1**2 + M2**2 + 2 * M3**2) / 2 - X * g1
@@ -98,11 +98,11 @@ def test_invariant_and_bundle_on_kovalevskaya_delone():
     assert not bad.holds and bad.certificate("x").kind == "nonzero"
 
 
-def test_bundle_recheck_detects_tampering():
+def test_stacked_recheck_detects_tampering():
     gens = [x**2 - y, z]
     m1 = membership((x**2 - y) * z, gens)
     m2 = membership(x**2 - y + z, gens)
-    c = bundle([m1, m2], "two")
+    c = cert.stacked([m1, m2], gens, "two")
     assert c.recheck()
     from dataclasses import replace
 

@@ -13,6 +13,14 @@
   (nonzero) normal form, optionally with an exact rational ``point`` where it
   is nonzero.  This certifies that a statement *fails*.
 
+* ``none``: nothing was shown (an undecided claim); it never re-checks.
+
+A certificate may rest on further certificates, its ``parts``
+(:meth:`Certificate.with_parts`, the one way to combine certificates); ``recheck``
+re-checks every part.  Several statements of one kind can also be *stacked* into a
+single certificate: identities as a ``Tuple`` target (:func:`vanishing`), memberships
+over the same generators with free tag variables (:func:`stacked`).
+
 Every polynomial is stored as a string in SymPy's syntax, so ``recheck``
 re-parses it with symtop's restricted parser and redoes the arithmetic in a
 fresh ring, independent of the code that produced it.
@@ -20,19 +28,32 @@ fresh ring, independent of the code that produced it.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+import re
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field, replace
 
 import sympy as sp
+from sympy.polys.domains import QQ
+from sympy.polys.rings import PolyRing
 
 from symtop.algebra.parse import parse_formula, parse_in_ring
 from symtop.algebra.rings import expr_str, field_of, poly_str, ring_of
 
 _SHOW = 400  # characters of a long polynomial shown in human output
 
+PROVING = ("identity", "ideal", "sign")
+"""The kinds that prove a statement holds (the one place this list is written)."""
+REFUTING = ("nonzero",)
+"""The kind that proves a statement fails."""
+RECHECKABLE = PROVING + REFUTING
+"""The kinds whose computation ``recheck`` redoes."""
+KINDS = RECHECKABLE + ("none",)
+"""Every kind of certificate."""
+
 
 @dataclass(frozen=True)
 class Certificate:
-    kind: str  # "identity" | "ideal" | "nonzero" | "none"
+    kind: str  # one of KINDS: "identity" | "ideal" | "sign" | "nonzero" | "none"
     summary: str  # one sentence: what was shown, where (ring, level)
     variables: tuple[str, ...] = ()
     target: str = "0"
@@ -42,7 +63,7 @@ class Certificate:
     residue: str = "0"
     point: tuple[tuple[str, str], ...] = ()
     extra: tuple[tuple[str, str], ...] = field(default_factory=tuple)
-    parts: tuple["Certificate", ...] = ()  # further certificates the claim rests on, all re-checked
+    parts: tuple[Certificate, ...] = ()  # further certificates the claim rests on, all re-checked
 
     def to_dict(self) -> dict:
         d = {k: v for k, v in asdict(self).items() if k != "parts"}
@@ -52,7 +73,7 @@ class Certificate:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Certificate":
+    def from_dict(cls, d: dict) -> Certificate:
         d = dict(d)
         d["point"] = tuple(dict(d.get("point", {})).items())
         d["extra"] = tuple(dict(d.get("extra", {})).items())
@@ -61,11 +82,21 @@ class Certificate:
         d["parts"] = tuple(cls.from_dict(p) for p in d.get("parts", ()))
         return cls(**d)
 
-    def with_parts(self, *parts: "Certificate") -> "Certificate":
-        """This certificate together with further ones that must all re-check."""
-        from dataclasses import replace
+    def with_parts(self, *parts: Certificate, note: str = "") -> Certificate:
+        """This certificate together with further ones it rests on, which must all re-check.
 
-        return replace(self, parts=self.parts + tuple(parts))
+        The one way to make a certificate of several: ``note`` is appended to the summary,
+        and the summary names each part's kind and summary."""
+        text = self.summary + note
+        for i, sc in enumerate(parts, start=len(self.parts) + 1):
+            text += f" [part {i}, {sc.kind}: {sc.summary}]"
+        return replace(self, summary=text, parts=self.parts + tuple(parts))
+
+    def proves(self) -> bool:
+        """Of a proving kind, every part too, and the whole re-checks."""
+        return (
+            self.kind in PROVING and all(p.kind in PROVING for p in self.parts) and self.recheck()
+        )
 
     def all_kinds(self) -> set[str]:
         out = {self.kind}
@@ -222,3 +253,225 @@ def nonzero(residue, summary: str, point: dict | None = None) -> Certificate:
 
 def undecided(summary: str) -> Certificate:
     return Certificate("none", summary)
+
+
+def proves(*certs: Certificate) -> bool:
+    """Every certificate is a real proof (a proving kind, parts included) and re-checks."""
+    return all(c.proves() for c in certs)
+
+
+def stacked(
+    memberships: Sequence, generators: Sequence, summary: str, tag: str = "e"
+) -> Certificate:
+    """One ``ideal`` certificate for several memberships over the same ``generators``.
+
+    ``memberships``: ``(target, cofactors, power)`` triples in one ring, or objects with
+    those attributes (:class:`symtop.algebra.ideals.Membership`).  With fresh tag
+    variables e1, e2, … the single identity ``Σ_i e_i·t_i**p_i == Σ_j (Σ_i e_i·q_ij)·g_j``
+    holds iff every ``t_i**p_i == Σ_j q_ij·g_j`` does (compare the coefficients of e_i), so
+    :meth:`Certificate.recheck` re-verifies all of them at once.
+    """
+    memberships = [
+        m if isinstance(m, tuple) else (m.target, m.cofactors, m.power) for m in memberships
+    ]
+    R = (memberships[0][0] if memberships else generators[0]).ring
+    names = [str(s) for s in R.symbols]
+    tags = [f"{tag}{i + 1}" for i in range(len(memberships))]
+    while set(tags) & set(names):
+        tags = [t + "_" for t in tags]
+    S = PolyRing(tuple(names) + tuple(tags), QQ, R.order)
+    E = S.gens[len(names) :]
+    gens = [g.set_ring(S) for g in generators]
+    target = S.zero
+    cof = [S.zero] * len(gens)
+    for e, (t, cs, pw) in zip(E, memberships):
+        if len(cs) != len(gens):
+            raise ValueError("stacked: the memberships must share their generators")
+        target += e * (t.set_ring(S) ** pw)
+        for j, q in enumerate(cs):
+            cof[j] += e * q.set_ring(S)
+    powers = ", ".join(f"{t}: {m[2]}" for t, m in zip(tags, memberships))
+    return membership(
+        target, gens, cof, summary + f" (Stacked with tags {', '.join(tags)}; powers {powers}.)"
+    )
+
+
+# --- builders over SymPy expressions (rational functions, points, signs) ------------------------
+
+
+def _plain(e) -> sp.Expr:
+    """The same expression with assumption-free symbols (certificates store names only)."""
+    e = sp.sympify(e)
+    rep = {x_: sp.Symbol(x_.name) for x_ in e.free_symbols if x_ != sp.Symbol(x_.name)}
+    return e.xreplace(rep) if rep else e
+
+
+def minus(x_, y_) -> sp.Expr:
+    """x − y kept unevaluated (so a certificate stores both sides and re-checking cancels them)."""
+    return sp.Add(x_, sp.Mul(-1, y_, evaluate=False), evaluate=False)
+
+
+def _names(parts, names=None) -> tuple[str, ...]:
+    if names:
+        return tuple(str(n) for n in names)
+    out = sorted({x_.name for p in parts for x_ in sp.sympify(p).free_symbols})
+    return tuple(out) or ("_t",)
+
+
+def _tuple_text(parts) -> str:
+    return "Tuple(" + ", ".join(expr_str(p) for p in parts) + ")"
+
+
+def vanishing(parts, summary: str, names=None) -> Certificate:
+    """``identity`` certificate that every rational function in ``parts`` is 0 (stored as a
+    Tuple and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it."""
+    parts = [_plain(p) for p in parts]
+    nm = _names(parts, names)
+    cer = Certificate("identity", summary, nm, target=_tuple_text(parts))
+    if cer.recheck():
+        return cer
+    for i, p in enumerate(parts):
+        r = sp.cancel(sp.together(p))
+        if r != 0:
+            return Certificate(
+                "nonzero",
+                summary + f" FAILS: part {i + 1} of {len(parts)} is not zero (residue shown).",
+                nm,
+                residue=expr_str(r),
+            )
+    return Certificate(
+        "none", summary + " (could not be re-checked)", nm, target=_tuple_text(parts)
+    )
+
+
+def signed(parts, variables, summary: str, strict: bool = False) -> Certificate:
+    """``sign`` certificate that each of ``parts`` is ≥ 0 (> 0) for ``variables`` ≥ 0.  A part
+    whose denominator vanishes at the origin is replaced by numerator·denominator (the same sign
+    wherever the denominator is nonzero; said in the summary).  ``none`` if not one-signed."""
+    vs = [sp.Symbol(str(x_)) for x_ in variables]
+    zero = {x_: 0 for x_ in vs}
+    out, swapped = [], False
+    for p in parts:
+        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
+        if sp.expand(d_).subs(zero) == 0:
+            out.append(sp.expand(n_ * d_))
+            swapped = True
+        else:
+            out.append(n_ / d_)
+    if swapped:
+        summary += (
+            " (A part whose denominator vanishes at the origin is stored as numerator·denominator:"
+            " the same sign wherever the denominator is nonzero.)"
+        )
+    return nonnegative(out, vs, summary, strict=strict)
+
+
+def _written_in(exprs, point: dict) -> list[str]:
+    """Each expression's text with the point's coordinates written in, parenthesised."""
+    vals = {str(k_): f"({expr_str(sp.sympify(v_))})" for k_, v_ in point.items()}
+    pat = re.compile(r"\b(" + "|".join(map(re.escape, vals)) + r")\b")
+    return [pat.sub(lambda m: vals[m.group(1)], expr_str(e)) for e in exprs]
+
+
+def vanishing_at(polys, point: dict, summary: str, names) -> Certificate:
+    """``identity`` certificate that every polynomial in ``polys`` vanishes at the exact rational
+    ``point``: the stored text is each polynomial with the coordinates written in (so re-checking
+    redoes the evaluation); else a ``nonzero`` certificate of the first one that does not, with the
+    point."""
+    polys = [_plain(q) for q in polys]
+    texts = _written_in(polys, point)
+    keep = tuple(n_ for n_ in _names(polys) if n_ not in {str(k) for k in point}) or ("_t",)
+    cer = Certificate("identity", summary, keep, target="Tuple(" + ", ".join(texts) + ")")
+    if cer.recheck():
+        return cer
+    R = ring_of(tuple(sorted(set(map(str, names)) | set(_names(polys)) - {"_t"})))
+    pt = {sp.Symbol(str(k_)): v_ for k_, v_ in point.items()}
+    for q in polys:
+        if sp.expand(q.subs(pt)) != 0:
+            return nonzero(
+                R.from_expr(sp.expand(q)), summary + f" FAILS: {q} ≠ 0 at the point.", pt
+            )
+    return Certificate("none", summary + " (could not be re-checked)")
+
+
+def positive_at(exprs, point: dict, summary: str) -> Certificate:
+    """``sign`` certificate that each expression is > 0 at the exact rational ``point`` (stored
+    with the coordinates written in, so re-checking redoes the arithmetic); ``none`` if not."""
+    texts = _written_in([_plain(e) for e in exprs], point)
+    cer = Certificate(
+        "sign",
+        summary + " Each part is > 0 (exact rational arithmetic).",
+        ("_t",),
+        target="Tuple(" + ", ".join(texts) + ")",
+        power=1,
+    )
+    return cer if cer.recheck() else Certificate("none", summary + " (not > 0)", target=cer.target)
+
+
+def positive_open(parts, variables, summary: str) -> tuple[Certificate, Certificate]:
+    """Each part > 0 for all ``variables`` > 0: part = m·r with m a monomial in the variables
+    (positive on the open orthant) and r > 0 on the closed orthant (strict ``sign`` certificate of
+    the r); the splitting is an ``identity`` certificate.  Returns (identity, sign)."""
+    vs = [sp.Symbol(str(x_)) for x_ in variables]
+    rests, ids, mons = [], [], []
+    for p in parts:
+        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
+        P = sp.Poly(sp.expand(n_), *vs)
+        mins = [min(m_[i_] for m_ in P.monoms()) for i_ in range(len(vs))]
+        mon = sp.Mul(*[x_**e_ for x_, e_ in zip(vs, mins)])
+        rests.append(sp.cancel(sp.expand(n_) / mon) / d_)
+        mons.append(mon)
+        ids.append(_plain(p) - mon * rests[-1])
+    idc = vanishing(
+        ids,
+        summary + f" Split: part = monomial·r with monomials {[str(m_) for m_ in mons]}.",
+        names=[str(x_) for x_ in vs],
+    )
+    sg = signed(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
+    return idc, sg
+
+
+def equal_products(r1, r2, names, summary: str) -> Certificate:
+    """``identity`` certificate that the products of two lists of normalised factors are equal,
+    stored as the unexpanded text ∏r1 − ∏r2 (re-checking expands it); ``nonzero`` with the
+    expanded difference otherwise."""
+    R = ring_of(tuple(names))
+    f1 = [R.from_expr(q.as_expr()) for q in r1] or [R.one]
+    f2 = [R.from_expr(q.as_expr()) for q in r2] or [R.one]
+    p1, p2 = R.one, R.one
+    for q in f1:
+        p1 *= q
+    for q in f2:
+        p2 *= q
+    text = (
+        "("
+        + ")*(".join(poly_str(q) for q in f1)
+        + ") - ("
+        + ")*(".join(poly_str(q) for q in f2)
+        + ")"
+    )
+    return identity_of(text, p1 - p2, summary)
+
+
+__all__ = [
+    "KINDS",
+    "PROVING",
+    "RECHECKABLE",
+    "REFUTING",
+    "Certificate",
+    "equal_products",
+    "identity",
+    "identity_of",
+    "membership",
+    "minus",
+    "nonnegative",
+    "nonzero",
+    "positive_at",
+    "positive_open",
+    "proves",
+    "signed",
+    "stacked",
+    "undecided",
+    "vanishing",
+    "vanishing_at",
+]

@@ -30,7 +30,7 @@ certificate.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mpmath as mp
 import sympy as sp
@@ -335,56 +335,46 @@ def evaluate(expr, mapping: Mapping, K):
     raise ValueError(f"cannot evaluate {e!r}: not a rational expression in the given atoms")
 
 
-def stacked(
+def decide_stacked(
     parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str, tag: str = "e"
 ) -> tuple[bool, cert.Certificate]:
-    """One certificate for several numerators at once.
+    """Decide several numerators at once, with one certificate (:func:`cert.stacked`).
 
     ``parts``: (name, polynomial) pairs in one ring; ``tower_or_reduce``: a
     :class:`Tower` or a pair ``(relations, reduce)`` with ``reduce(p) -> (nf, cofactors)``.
     With fresh tag variables e1, e2, … the target Σ e_i·p_i lies in the ideal
-    iff every p_i does, so a single membership certificate covers all parts.
+    iff every p_i does, so a single membership certificate covers all parts; if one
+    fails, a ``nonzero`` certificate of the stacked normal forms Σ e_i·nf_i.
     """
     if isinstance(tower_or_reduce, Tower):
         rels, red = tower_or_reduce.relations(), tower_or_reduce.reduce
     else:
         rels, red = tower_or_reduce
-    R0 = parts[0][1].ring
-    names = [str(s) for s in R0.symbols]
     tags = [f"{tag}{i + 1}" for i in range(len(parts))]
-    R = PolyRing(tuple(tags) + tuple(names), QQ, R0.order)
-    emb = [R.gens[len(tags) + i] for i in range(len(names))]
-
-    def up(p):
-        return p.compose(list(zip(R0.gens, emb))) if False else R(p.as_expr())
-
-    target, nfs, cof = R.zero, R.zero, [R.zero for _ in rels]
-    legend = []
-    for i, (name, p) in enumerate(parts):
-        nf, c = red(p)
-        e = R.gens[i]
-        target += e * up(p)
-        nfs += e * up(nf)
-        cof = [a + e * up(b) for a, b in zip(cof, c)]
-        legend.append((tags[i], name + (": holds" if nf == 0 else ": FAILS")))
-    if nfs == 0:
-        c = cert.membership(
-            target,
-            [up(r) for r in rels],
-            cof,
-            summary + " Parts stacked with free tags " + ", ".join(tags) + ".",
-        )
-        return True, cert.Certificate(**{**c.__dict__, "extra": tuple(legend)})
+    reduced = [(name, p, *red(p)) for name, p in parts]
+    legend = tuple(
+        (t, name + (": holds" if nf == 0 else ": FAILS"))
+        for t, (name, _p, nf, _c) in zip(tags, reduced)
+    )
+    if all(nf == 0 for _n, _p, nf, _c in reduced):
+        c = cert.stacked([(p, c, 1) for _n, p, _nf, c in reduced], list(rels), summary, tag=tag)
+        return True, replace(c, extra=legend)
+    R0 = parts[0][1].ring
+    R = PolyRing(tuple(str(s) for s in R0.symbols) + tuple(tags), QQ, R0.order)
+    nfs = R.zero
+    for e, (_n, _p, nf, _c) in zip(R.gens[len(R0.symbols) :], reduced):
+        nfs += e * nf.set_ring(R)
     c = cert.nonzero(
         nfs, summary + " Normal forms of the parts, stacked with free tags " + ", ".join(tags) + ":"
     )
-    return False, cert.Certificate(**{**c.__dict__, "extra": tuple(legend)})
+    return False, replace(c, extra=legend)
 
 
 __all__ = [
     "Derivation",
     "Tower",
     "cn",
+    "decide_stacked",
     "dn",
     "elliptic_field",
     "evaluate",
@@ -395,5 +385,4 @@ __all__ = [
     "jacobi_mp",
     "jacobi_tower",
     "sn",
-    "stacked",
 ]

@@ -11,7 +11,7 @@ Public API
 * :func:`invariant` ``(relations, field, levels, ...) -> Invariance``: for each
   relation ``f`` the time derivative ``ḟ = Σ ∂f/∂x_a · field_a`` is decided
   against the ideal of (relations + levels).  All the per-relation identities
-  are bundled into one re-checkable certificate (see :func:`bundle`).
+  are stacked into one re-checkable certificate (:func:`symtop.algebra.certificates.stacked`).
 * :func:`extended_groebner`: Buchberger's algorithm with cofactor tracking.
 
 How membership is decided (cheapest first)
@@ -46,7 +46,6 @@ __all__ = [
     "Invariance",
     "Membership",
     "Reducer",
-    "bundle",
     "extended_groebner",
     "invariant",
     "membership",
@@ -395,14 +394,14 @@ class Invariance:
         return tuple(m.power for m in self.results)
 
     def check(self, summary: str):
-        """The decision as a :class:`symtop.claims.Check` (holds, bundled certificate)."""
+        """The decision as a :class:`symtop.claims.Check` (holds, stacked certificate)."""
         from symtop.claims import Check
 
         return Check(self.holds, self.certificate(summary))
 
     def certificate(self, summary: str) -> Certificate:
         if self.holds:
-            return bundle(self.results, summary)
+            return cert.stacked(self.results, self.results[0].generators, summary)
         bad = next(m for m in self.results if not m.holds)
         i = self.results.index(bad)
         return cert.nonzero(
@@ -431,38 +430,3 @@ def invariant(
     red = Reducer(gens, prefer, True, max_basis)
     res = tuple(red.decide(d, max_power) for d in ders)
     return Invariance(all(m.holds for m in res), tuple(relations), ders, gens, res)
-
-
-def bundle(results: Sequence[Membership], summary: str) -> Certificate:
-    """One certificate for several memberships over the same generators.
-
-    With fresh tag variables e1, e2, … the single identity
-    ``Σ_i e_i·t_i**p_i == Σ_j (Σ_i e_i·q_ij)·g_j`` holds iff every
-    ``t_i**p_i == Σ_j q_ij g_j`` does (compare the coefficients of e_i), so
-    :meth:`Certificate.recheck` re-verifies all of them at once.
-    """
-    R = results[0].target.ring
-    names = [str(s) for s in R.symbols]
-    tags = [f"e{i + 1}" for i in range(len(results))]
-    while set(tags) & set(names):
-        tags = [t + "_" for t in tags]
-    S = PolyRing(tuple(names) + tuple(tags), QQ, R.order)
-    E = S.gens[len(names) :]
-    gens = [g.set_ring(S) for g in results[0].generators]
-    target = S.zero
-    cof = [S.zero] * len(gens)
-    for e, m in zip(E, results):
-        if tuple(m.generators) != tuple(results[0].generators):
-            raise ValueError("bundle: the memberships must share their generators")
-        target += e * (m.target.set_ring(S) ** m.power)
-        for j, q in enumerate(m.cofactors):
-            cof[j] += e * q.set_ring(S)
-    powers = ", ".join(f"{t}: {m.power}" for t, m in zip(tags, results))
-    c = cert.membership(
-        target,
-        gens,
-        cof,
-        summary + f" (Bundled with tags {', '.join(tags)}; powers {powers}.)",
-        power=1,
-    )
-    return c

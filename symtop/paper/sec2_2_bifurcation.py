@@ -2,12 +2,12 @@
 
 Certificates: every decision issues what it exactly shows — stacked identities (Tuples of rational
 functions, stored unexpanded), ideal membership, ``sign`` certificates after a substitution stated in
-the summary (c² = C ≥ 0, γ1 = (1 − w)/(1 + w), t = c(1 + w), …), with further sub-certificates in
-``extra`` (re-check all with ``symtop.theory.bifurcation.recheck_all``); a failure shows a nonzero residue,
+the summary (c² = C ≥ 0, γ1 = (1 − w)/(1 + w), t = c(1 + w), …), with further certificates as its
+``parts`` (``Certificate.with_parts``; ``recheck`` re-checks them all); a failure shows a nonzero residue,
 a sign certificate of the opposite, or an exact counterexample.
 
 Conventions: x = 1, |γ| = 1, c = (M, γ), k² = F3.  Route 1 = multiple roots of the proven P(s)
-(imported from symtop.theory.kovalevskaya_variables); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
+(imported from symtop.theory.separation); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
 S = {M2 = γ2 = 0}, S'' = {M3 = γ3 = 0} (see symtop.theory.bifurcation).
 
 Closing note — disagreements with the paper found here (Kovalevskaya and, in s3d, GC):
@@ -34,10 +34,10 @@ from dataclasses import replace as dc_replace
 
 import sympy as sp
 
+from symtop.theory import bifurcation as B
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula, replace
-from symtop.theory import bifurcation as B
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
 a = B.a_
@@ -68,7 +68,7 @@ def decide_routes(fm: Formula) -> Check:
         f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
         "differ by the polynomial shown (0: identical loci)."
     )
-    cer = B.product_identity(r1, r2, GENS, summary)
+    cer = cert.equal_products(r1, r2, GENS, summary)
     ok = ag["agree"] and set(L1.branches) == {"I", "II+III", "IV"} and cer.kind == "identity"
     return Check(bool(ok and cer.recheck()), cer)
 
@@ -80,8 +80,7 @@ def _perturb_P(fm: Formula) -> Formula:
 
 
 def _P_proven():
-    from symtop.paper.sec2_1_kovalevskaya_variables import KOVALEVSKAYA_P_PRINTED
-    from symtop.theory.kovalevskaya_variables import kovalevskaya_P
+    from symtop.theory.separation import KOVALEVSKAYA_P_PRINTED, kovalevskaya_P
 
     return KOVALEVSKAYA_P_PRINTED, kovalevskaya_P(h, c, k2)
 
@@ -149,16 +148,16 @@ def decide_f8(fm: Formula) -> Check:
         lines.append(f"(1 − a0²)(1 − a0'²) = −({u_})·({g_})²/({d_}) ≤ 0: one a0 ∈ [−1, 1]")
     else:
         ok = False
-    idc = B.stacked_identity(
+    idc = cert.vanishing(
         ids,
         "Identities: the printed branch is (a multiple of) the route-2 II+III factor; on each II+III "
         "family upper − h(γ1, c) = u·g²/d; (1 − a0²)(1 − a0'²) = −u·g²/d. "
         + "; ".join(lines)
         + ".",
     )
-    sgc = B.sign_cert(signs, [C], "The factors u·d (C = c² ≥ 0), so u·g²/d ≥ 0 for c ≠ 0.")
-    ok = ok and B.proven(idc, sgc)
-    return Check(bool(ok), B.combine(idc, [sgc]) if idc.kind == "identity" else idc)
+    sgc = cert.signed(signs, [C], "The factors u·d (C = c² ≥ 0), so u·g²/d ≥ 0 for c ≠ 0.")
+    ok = ok and cert.proves(idc, sgc)
+    return Check(bool(ok), idc.with_parts(sgc) if idc.kind == "identity" else idc)
 
 
 def decide_class2(fm: Formula) -> Check:
@@ -166,7 +165,7 @@ def decide_class2(fm: Formula) -> Check:
     by continuity) and c² = C ≥ 0, with equality at a = 1 (w = 0); upper = c² (vertex)."""
     comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
     C, w = sp.Symbol("C"), sp.Symbol("w")
-    ids = [B.minus(fm["upper"], c**2)]
+    ids = [cert.minus(fm["upper"], c**2)]
     at1 = []
     signs, ok = [], True
     for cp in comps:
@@ -178,22 +177,20 @@ def decide_class2(fm: Formula) -> Check:
             ok = False
         else:
             signs.append(e)
-    sgc = B.sign_cert(
+    sgc = cert.signed(
         signs,
         [C, w],
         "h − lower on the II+III families on S and S'' with γ1 = (1 − w)/(1 + w), c² = C.",
     )
-    idc = B.stacked_identity(
-        ids, "Identity: upper − c² = 0 (the class-II upper end is the vertex)."
-    )
-    pc = B.point_identity(
+    idc = cert.vanishing(ids, "Identity: upper − c² = 0 (the class-II upper end is the vertex).")
+    pc = cert.vanishing_at(
         at1, {a: 1}, "h − lower vanishes at γ1 = 1 on S and S'' (the minimum is attained).", (a, c)
     )
     for x_ in (idc, pc):
         if x_.kind != "identity":
             return Check(False, x_)
-    ok = ok and B.proven(idc, pc, sgc)
-    return Check(bool(ok), B.combine(sgc, [pc, idc]) if sgc.kind == "sign" else sgc)
+    ok = ok and cert.proves(idc, pc, sgc)
+    return Check(bool(ok), sgc.with_parts(pc, idc) if sgc.kind == "sign" else sgc)
 
 
 # --- g2p4f* and its c = 0 forms ---------------------------------------------------------------------
@@ -216,7 +213,7 @@ def decide_f_star(fm: Formula) -> Check:
         B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
         for V in (top.H.as_expr(), top.integrals["F3"].as_expr())
     ]
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         [res, vals[0] - fm["h"], vals[1] - fm["k2"]],
         "Identities in Q(c, t): IV(h(t), c, k²(t)) = 0, and H, F3 on the family "
         "M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t equal the printed h(t), k²(t).",
@@ -234,7 +231,7 @@ def decide_c0_forms(fm: Formula) -> Check:
         qs, r = sp.div(iv0, sp.expand(fm[kk]), h, k2)
         parts.append(iv0 - qs * fm[kk] if r == 0 else r)
         lines.append(f"{kk}: {fm[kk]}" + ("" if r == 0 else f" leaves the remainder {r}"))
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         parts,
         f"IV(h, 0, k²) = {sp.factor(iv0)}; each printed equation p divides it: "
         f"IV(h, 0, k²) − p·q = 0 (a nonzero part is the remainder of the division). "
@@ -273,9 +270,9 @@ def decide_meet(fm: Formula) -> Check:
                 power=pw,
             )
         )
-    on = B.point_identity(comps, pt, f"both components {comps} vanish at {pt}", ("h", "k2"))
-    ok = B.proven(on, *certs)
-    return Check(bool(ok), B.combine(certs[0], [certs[1], on]) if on.kind == "identity" else on)
+    on = cert.vanishing_at(comps, pt, f"both components {comps} vanish at {pt}", ("h", "k2"))
+    ok = cert.proves(on, *certs)
+    return Check(bool(ok), certs[0].with_parts(certs[1], on) if on.kind == "identity" else on)
 
 
 # --- special values of c ---------------------------------------------------------------------------
@@ -288,7 +285,7 @@ def decide_delone_contact(fm: Formula) -> Check:
     disc = sp.expand(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
     dv = sp.expand(c**4 - fm["c4"])
     qs, r = sp.div(disc, dv, c)
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         [disc - qs * dv if r == 0 else r],
         f"disc_h IV(h, c, 0) = {sp.factor(disc)} (sympy's discriminant, degree 4 in h) is divisible "
         f"by c⁴ − ({fm['c4']}): disc − (c⁴ − value)·q = 0 (nonzero: the remainder).",
@@ -304,7 +301,7 @@ def decide_merge(fm: Formula) -> Check:
     pt = {h: fm["h"], C: fm["c2"], k2: fm["k2"]}
     polys = [B.even_in(q.as_expr(), c, C) for q in _route2_polys()]
     R = ring_of(("C",))
-    on = B.point_identity(
+    on = cert.vanishing_at(
         polys,
         pt,
         f"every branch polynomial (C = c²) vanishes at {pt}: {[str(q) for q in polys]}",
@@ -316,17 +313,17 @@ def decide_merge(fm: Formula) -> Check:
     qs, r = sp.div(vert, C - fm["c2"], C)
     if r != 0:
         return Check(False, cert.nonzero(R.from_expr(r), "IV at the vertex: remainder mod C − C0"))
-    ident = B.stacked_identity(
+    ident = cert.vanishing(
         [vert - (C - fm["c2"]) * qs],
         f"IV(c², c, 0) = {vert} = (C − {fm['c2']})·({qs})",
         names=("C",),
     )
     sgn = sp.sign(sp.Poly(qs, C).LC())
-    sg = B.sign_cert(
+    sg = cert.signed(
         [sgn * qs], [C], f"{sgn}·({qs}) > 0 for C = c² ≥ 0: no other vertex root.", strict=True
     )
-    ok = B.proven(on, ident, sg)
-    return Check(bool(ok), B.combine(on, [ident, sg]))
+    ok = cert.proves(on, ident, sg)
+    return Check(bool(ok), on.with_parts(ident, sg))
 
 
 def decide_II_IV(fm: Formula) -> Check:
@@ -345,7 +342,7 @@ def decide_II_IV(fm: Formula) -> Check:
     if len(hit) != 1:
         return Check(
             False,
-            B.stacked_identity(
+            cert.vanishing(
                 [r_.subs(C, fm["c2"]) for r_ in roots] or [sp.Integer(1)],
                 f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²): no linear root k = r(C) "
                 f"{[str(r_) for r_ in roots]} vanishes at C = {fm['c2']} (values shown).",
@@ -355,10 +352,10 @@ def decide_II_IV(fm: Formula) -> Check:
     lin0, r = lin[hit[0]], roots[hit[0]]
     lam_ = sp.Poly(sp.expand(r), C).coeff_monomial(C)
     qs, rem = sp.div(on, lin0.as_expr(), kk, C)
-    ident = B.stacked_identity(
+    ident = cert.vanishing(
         [
             on - qs * lin0.as_expr() if rem == 0 else rem,
-            B.minus(r, sp.Mul(lam_, C - fm["c2"], evaluate=False)),
+            cert.minus(r, sp.Mul(lam_, C - fm["c2"], evaluate=False)),
         ],
         f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²); its linear factors give k = "
         f"{[str(r_) for r_ in roots]}; the crossing k = {r} = ({lam_})·(C − {fm['c2']}), "
@@ -384,7 +381,7 @@ def _energy_root_part(v, what, cv, X):
     if what.startswith("cusp"):
         num = sp.expand(sp.numer(sp.together(m.subs(X, B.IV_H.subs(c, cv)))))
         qt, rt = sp.div(num, t**3 + cv, t)
-        return m, ("id", B.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)) if rt == 0 else rt)
+        return m, ("id", cert.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)) if rt == 0 else rt)
     return m, None
 
 
@@ -409,7 +406,7 @@ def decide_intervals(fm: Formula) -> Check:
         if ivs and not v.is_Rational:  # an irrational energy: m changes sign on its interval
             Y = sp.Symbol("Y")
             locs.append(
-                B.point_sign(
+                cert.positive_at(
                     [-m * m.subs(X, Y)],
                     {X: ivs[0][0], Y: ivs[0][1]},
                     f"{m} changes sign on [{ivs[0][0]}, {ivs[0][1]}] (−m(lo)·m(hi) > 0).",
@@ -418,7 +415,7 @@ def decide_intervals(fm: Formula) -> Check:
         if part is None:
             exact = False
         elif part[0] == "point":
-            pts_ok.append(B.point_identity([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
+            pts_ok.append(cert.vanishing_at([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
         else:
             parts.append(part[1])
     summary = (
@@ -432,18 +429,14 @@ def decide_intervals(fm: Formula) -> Check:
     )
     subs = (
         pts_ok
-        + (
-            [B.stacked_identity(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))]
-            if parts
-            else []
-        )
+        + ([cert.vanishing(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else [])
         + locs
     )
-    ok = n == fm["n"] and exact and bool(subs) and B.proven(*subs)
+    ok = n == fm["n"] and exact and bool(subs) and cert.proves(*subs)
     if n != fm["n"]:
         return Check(False, cert.undecided(summary + f" FAILS: {n} ≠ {fm['n']}."))
     return Check(
-        bool(ok), B.combine(dc_replace(subs[0], summary=summary + " " + subs[0].summary), subs[1:])
+        bool(ok), dc_replace(subs[0], summary=summary + " " + subs[0].summary).with_parts(*subs[1:])
     )
 
 
@@ -463,12 +456,12 @@ def decide_stability(fm: Formula) -> Check:
     S2 = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
     h_S = _h_on(next(cp for cp in S2 if cp.slice == "S"))
     h_S2 = _h_on(next(cp for cp in S2 if cp.slice == "S''"))
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         [
             b1 * k1 - fm["II"] * 2 * (c**2 * a + 1) ** 2,
             b2 * hm - fm["III"] * 2 * (a + c**2) ** 2,
-            B.minus(h_S, c**2 - k1),
-            B.minus(h_S2, c**2 + hm),
+            cert.minus(h_S, c**2 - k1),
+            cert.minus(h_S2, c**2 + hm),
         ],
         f"β² on S: {b1}, on S'': {b2}; identities β²·k1 − II·2(c²γ1 + 1)², β²·(h − c²) − "
         "III·2(γ1 + c²)², and h = c² − k1 on S, h − c² = hm on S'' (X_K = 0 on both families: "
@@ -507,7 +500,7 @@ def decide_stability_iv(fm: Formula) -> Check:
         ev = sp.powdenest(sp.sympify(e).subs(c, uu**3), force=True)
         ends.append(ev)
         ids.append(prodf.subs(c, uu**3).subs(t, ev))
-    idc = B.stacked_identity(
+    idc = cert.vanishing(
         ids,
         "Identities: β² on S equals β² on S'' (c = (γ1² + t²γ1 − 1)/t); β² + 4(1 + ct)(c + t³)/t⁵; "
         "(1 + ct)(c + t³) at c = u³ factors as (1 + u³t)(t + u)(t² − ut + u²); (1 + ct)(c + t³) "
@@ -515,39 +508,36 @@ def decide_stability_iv(fm: Formula) -> Check:
     )
     neg = -b2.subs(c, C).subs(t, C * (1 + w))
     n_, d_ = sp.fraction(sp.cancel(sp.together(neg)))
-    sg = B.sign_cert(
+    sg = cert.signed(
         [n_, d_, s_**2 + uu * s_ + uu**2],
         [C, w, s_, uu],
         f"t > c (c = C, t = C(1 + w)): −β² = N/D with N = {sp.factor(n_)} > 0 and D = {sp.factor(d_)} "
         "≥ 0 (D ≠ 0 for C > 0); t = −s: s² + us + u² ≥ 0 (= 0 only at s = u = 0).",
     )
-    sg_strict = B.sign_cert([n_], [C, w], "N > 0.", strict=True)
+    sg_strict = cert.signed([n_], [C, w], "N > 0.", strict=True)
     n_ends = len(set(ends))
     ok = bool(
         crit
         and idc.kind == "identity"
-        and B.proven(sg, sg_strict)
+        and cert.proves(sg, sg_strict)
         and n_ends == 2
         and not any(e.has(c) for e in ends)
     )
     if ok:
-        return Check(True, B.combine(idc, [sg, sg_strict]))
+        return Check(True, idc.with_parts(sg, sg_strict))
     if idc.kind != "identity":
         return Check(False, idc)
     # the arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0
     cex = {c: 8, t: -1}
     return Check(
         False,
-        B.combine(
-            B.sign_cert(
-                [-b2.subs(cex)],
-                [],
-                f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
-                f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
-                strict=True,
-            ),
-            [idc],
-        ),
+        cert.signed(
+            [-b2.subs(cex)],
+            [],
+            f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
+            f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
+            strict=True,
+        ).with_parts(idc),
     )
 
 
@@ -568,7 +558,7 @@ def decide_stability_I(fm: Formula) -> Check:
     br = LiePoisson(R, 0).bracket(to_poly(k1, R), to_poly(kk, R)).as_expr()
     from symtop.algebra.rings import PHASE
 
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         [(T - fm["coef"] * br**2).subs(sub)],
         "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2) is 0.",
         names=PHASE,
@@ -819,7 +809,7 @@ def decide_classI(fm: Formula) -> Check:
     F1 = (M1 * g1 + M2 * g2 + M3 * g3).subs(sub)
     F2 = (g1**2 + g2**2 + g3**2).subs(sub)
     sq = (M1 * g3 + M3 * (M1**2 + M2**2) / 2) ** 2
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         [H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1)],
         "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) = 0 on the Delone set (k1 = k2 = 0 "
         "solved for γ1, γ2): on |γ| = 1, h − lower(c) is a square.",
@@ -838,17 +828,17 @@ def _gap_certs(sign: int):
     tv = cv / (1 + w)
     q = lambda t_, x_: x_**2 + t_**2 * x_ - (1 + cv * t_)
     side = "(0, c)" if sign > 0 else "(c, 0)"
-    inside = B.sign_cert(
+    inside = cert.signed(
         [-q(tv, 1), -q(tv, -1), 1 - tv**2 / cv**2],
         [C, w],
         f"c = {sign}·C, t = c/(1 + w) ∈ {side}: −q(1), −q(−1) and 1 − t²/c² are ≥ 0 (q(±1) ≤ 0 is "
         "the strict-convexity test: q < 0 on (−1, 1), and |t| < |c|).",
     )
-    split, strict = B.positive_open(
+    split, strict = cert.positive_open(
         [-q(tv, 1), -q(tv, -1)], [C, w], f"q(±1) < 0 strictly for C, w > 0 (t ∈ {side} open)."
     )
     tout = cv * (1 + w)
-    outside = B.sign_cert(
+    outside = cert.signed(
         [1 - cv / tout, 1 + cv / tout],
         [w],
         "t = c(1 + w) beyond c: 1 ∓ γ1 ≥ 0 for γ1 = c/t (the S'' family is real there).",
@@ -869,7 +859,7 @@ def decide_t_ranges(fm: Formula) -> Check:
         g_ = fm[key]
         given = g_.subs(c, cv[key]) if g_ != sp.S.EmptySet else sp.S.EmptySet
         same[key] = given == gap
-    proven_ = B.proven(c_pos, i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg)
+    proven_ = cert.proves(c_pos, i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg)
     summary = (
         f" Physical = a real state of the route-2 class-IV families (S'': |t| ≥ |c|; S: a root of "
         f"a² + t²a − (1 + ct) in [−1, 1]). Printed gaps {fm['gap_pos']} (c > 0), {fm['gap_neg']} "
@@ -877,24 +867,30 @@ def decide_t_ranges(fm: Formula) -> Check:
     )
     if proven_ and all(same.values()):
         return Check(
-            True, B.combine(c_pos, [i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg], summary)
+            True, c_pos.with_parts(i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg, note=summary)
         )
     if proven_ and not same["gap_neg"] and fm["gap_neg"] == sp.S.EmptySet:
         return Check(
             False,
-            B.combine(
-                c_neg,
-                [i_neg, s_neg, o_neg],
-                summary + " FAILS: the printed c < 0 range contains the non-physical (c, 0).",
+            c_neg.with_parts(
+                i_neg,
+                s_neg,
+                o_neg,
+                note=summary + " FAILS: the printed c < 0 range contains the non-physical (c, 0).",
             ),
         )
     if proven_:
         return Check(
             False,
-            B.combine(
-                c_pos,
-                [i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg],
-                summary
+            c_pos.with_parts(
+                i_pos,
+                s_pos,
+                o_pos,
+                c_neg,
+                i_neg,
+                s_neg,
+                o_neg,
+                note=summary
                 + " FAILS: a printed gap is not the exact non-physical interval (0, c) resp. "
                 "(c, 0) (non-physical inside, realised on S'' beyond c).",
             ),
@@ -950,8 +946,8 @@ def witness_routes(fm: Formula):
 
     import mpmath as mp
 
-    from symtop.bodies.tops import kovalevskaya
     from symtop.claims import Witness
+    from symtop.bodies.tops import kovalevskaya
 
     mp.mp.dps = 40
     top = kovalevskaya(1)

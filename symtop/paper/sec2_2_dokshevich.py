@@ -27,7 +27,7 @@ from symtop.algebra.elliptic import (
     evaluate,
     hyperbolic_derivation,
     hyperbolic_tower,
-    stacked,
+    decide_stacked,
 )
 from symtop.algebra.rings import PHASE
 from symtop.claims import Check, Claim, Formula, Witness
@@ -298,7 +298,7 @@ def decide_bs(f: Formula) -> Check:
     ]
     R = PolyRing(K.symbols, QQ, "lex")
     parts = [(n, R(e.numer.as_expr())) for n, e in eqs]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts, hyperbolic_tower(R), "Residuals of the five equations, modulo ch² = 1 + sh²;"
     )
     return Check(ok, ce)
@@ -417,7 +417,7 @@ def decide_bs_c0(f: Formula) -> Check:
         ("F3 - 1", F3 - 1),
         ("M3'^2 - rhs", V[2] ** 2 - evaluate(f["M3dot_sq"], sym, R)),
     ]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts,
         (gens, red),
         "Ideal (M1, M2, γ3, H − h, |γ|² − 1) at x = 1 (M2 = 0 is the "

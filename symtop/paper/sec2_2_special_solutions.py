@@ -41,7 +41,7 @@ from symtop.algebra.elliptic import (
     jacobi_derivation,
     jacobi_tower,
     sn,
-    stacked,
+    decide_stacked,
 )
 from symtop.algebra.ideals import Reducer
 from symtop.algebra.rings import PHASE
@@ -117,7 +117,7 @@ def level_check(
     """Each part (a polynomial of ``lv.ring``, raised to ``power``) lies in the level's ideal."""
     red = lv.reduce
     ps = [(n, p**power) for n, p in parts]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         ps, (list(lv.gens), red), summary + f" Ideal of {lv.name}: ({', '.join(lv.names)})."
     )
     if ok and power > 1:
@@ -447,7 +447,7 @@ def decide_theta(f: Formula) -> Check:
         ("(b) energy", Rk(b.as_expr())),
         ("(c) rho^2 - 2k cos^2 theta (numerator)", cpart),
     ]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts,
         ([Hk], red),
         "(a), (b) in Q[M, γ, x] and (c) on H = k, modulo H − k (exact division by one generator);",
@@ -619,7 +619,7 @@ def decide_f6(f: Formula) -> Check:
         eps = -1  # c = +√(2x)
         res = K(QQ(sig2.p, sig2.q)) * d(yv) ** 2 - 2 * yv * (1 - yv**2) * (eps - yv)
         parts.append((key, R(res.numer.as_expr())))
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts, tw, "σ² y_u² − 2y(1 − y²)(−1 − y) for both signs, modulo ch² = 1 + sh²;"
     )
     return Check(ok, ce)
@@ -666,7 +666,7 @@ def decide_f6_full(f: Formula) -> Check:
         ("F3", evaluate(top.integrals["F3"].as_expr(), at, K)),
     ]
     parts += [(n, R(e.numer.as_expr())) for n, e in extra]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts,
         tw,
         "The completed state substituted into the six equations of motion and the "

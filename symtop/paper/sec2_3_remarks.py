@@ -19,7 +19,7 @@ from sympy.polys.rings import PolyRing
 
 from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
-from symtop.algebra.elliptic import Tower, evaluate, stacked
+from symtop.algebra.elliptic import Tower, decide_stacked, evaluate
 from symtop.algebra.rings import PHASE
 from symtop.claims import Check, Claim, Formula, Witness
 
@@ -68,7 +68,7 @@ def decide_polar(f: Formula) -> Check:
     Fp = evaluate(f["F"], sym, K)
     Fk = evaluate(F3, sym, K)
     num = R((Fp - Fk).numer.as_expr())
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         [("|S|^2 - rho^2 sigma^2", normS), ("F_polar - F3", num)],
         tw,
         "Numerators modulo ρ² = M1² + M2², σ² = γ1² + γ2² (ρ, σ > 0, sin θ = σ);",
@@ -112,7 +112,7 @@ def decide_K(f: Formula) -> Check:
         b = _so3(Ks[i], Ks[j], K) + Ks[kk]
         parts.append((f"{{K{i + 1}, K{j + 1}}} + K{kk + 1}", R(b.numer.as_expr())))
     tw = Tower.of(R, {"rho": R.gens[0] ** 2 + R.gens[1] ** 2})
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts,
         tw,
         "Brackets {K_i, K_j} + ε_ijk K_k (chain rule through ρ), numerators modulo ρ² = M1² + M2²;",
@@ -143,7 +143,7 @@ def decide_andoyer(f: Formula) -> Check:
         ("G'^2 - |K|^2", R((Gp2 - (k1**2 + k2**2 + k3**2)).numer.as_expr())),
         ("(2 rho')^2 - 4(G'^2 - L'^2)", R(((2 * rp) ** 2 - 4 * (Gp2 - Lp**2)).numer.as_expr())),
     ]
-    ok, ce = stacked(
+    ok, ce = decide_stacked(
         parts,
         tw,
         "K in Andoyer–Deprit variables; numerators modulo ρ² = G² − L², i² = −1, "

@@ -1,16 +1,17 @@
 """Section 3.2 (Figure gb1): the Goryachev–Chaplygin bifurcation diagram on the plane (f, h).
 
 Conventions: x = 1, |γ| = 1, (M, γ) = 0, h = H, f = F.  Route 1: multiple roots of the proven
-P1(u), P2(v) (symtop.theory.chaplygin_variables); route 2: rank drop of (H, F, F1, F2) on S = {M2 = γ2 = 0}.
+P1(u), P2(v) (symtop.theory.separation); route 2: rank drop of (H, F, F1, F2) on S = {M2 = γ2 = 0}.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
+from symtop.algebra import certificates as cert
+from symtop.theory import bifurcation as B
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula
-from symtop.theory import bifurcation as B
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
 rho = sp.Symbol("rho")
@@ -42,7 +43,7 @@ def decide_routes(fm: Formula) -> Check:
         f"{[str(q.as_expr()) for q in ag['only_route2']]}. The products of the normalised factors "
         "differ by the polynomial shown (0: identical loci)."
     )
-    cer = B.product_identity(r1, r2, ("h", "f"), summary)
+    cer = cert.equal_products(r1, r2, ("h", "f"), summary)
     return Check(bool(ok and cer.kind == "identity" and cer.recheck()), cer)
 
 
@@ -56,11 +57,11 @@ def decide_branches(fm: Formula) -> Check:
     r2 = _route2()
     named = {B.name_chaplygin(q): q for q in r2}
     lcI = sp.Poly(fm["I"], h, f).LC() / named["I"].LC()
-    parts = [B.minus(fm["I"], sp.Mul(lcI, named["I"].as_expr(), evaluate=False))]
+    parts = [cert.minus(fm["I"], sp.Mul(lcI, named["I"].as_expr(), evaluate=False))]
     for name, kh, kf in (("II", "II_h", "II_f"), ("III", "III_h", "III_f")):
         q = named[name].as_expr()
         parts.append(q.subs({h: sp.UnevaluatedExpr(fm[kh]), f: sp.UnevaluatedExpr(fm[kf])}))
-    cer = B.stacked_identity(
+    cer = cert.vanishing(
         parts,
         "Identities: printed I = f (the route-2 factor); the route-2 factors "
         f"II: {named['II'].as_expr()}, III: {named['III'].as_expr()} vanish at the printed "
@@ -84,7 +85,7 @@ def decide_ranges(fm: Formula) -> Check:
     P, p = sp.Symbol("P"), sp.Symbol("p")
     signs = [B.even_in(e, rho, P).subs(P, 1 + p) for e in (1 - a2, 1 + a2)]
     signs += [B.even_in(e, rho, P).subs(P, p) for e in (1 - a3, 1 + a3)]
-    sg = B.sign_cert(
+    sg = cert.signed(
         signs,
         [p],
         "1 ∓ γ1 on II with ρ² = 1 + p and on III with ρ² = p (p ≥ 0): γ1 ∈ [−1, 1], the family is "
@@ -92,23 +93,23 @@ def decide_ranges(fm: Formula) -> Check:
     )
     h_II = B._mod_circle(H.subs(fam["II"]["point"])).subs(B.a_, a2)
     h_III = B._mod_circle(H.subs(fam["III"]["point"])).subs(B.a_, a3)
-    idI = B.point_identity(
+    idI = cert.vanishing_at(
         [H - fm["I_min"] - 2 * rho**2],
         {B.M1: 0, B.M2: 0, B.M3: rho, B.g1: 1, B.g2: 0, B.g3: 0},
         f"I: H − I_min = 2ρ² at M = (0, 0, ρ), γ = (1, 0, 0) (h = {hI}).",
         (rho,),
     )
-    pII = B.point_identity(
+    pII = cert.vanishing_at(
         [h_II - fm["II_h0"]], {rho: 1}, "II: h − II_h0 = 0 at ρ = 1 (t = 0)", (rho,)
     )
-    pIII = B.point_identity(
+    pIII = cert.vanishing_at(
         [h_III - fm["III_h0"]], {rho: 0}, "III: h − III_h0 = 0 at ρ = 0 (t = 0)", (rho,)
     )
     for x_ in (idI, pII, pIII):
         if x_.kind != "identity":
             return Check(False, x_)
-    ok = B.proven(sg, idI, pII, pIII)
-    return Check(bool(ok), B.combine(sg, [idI, pII, pIII]) if sg.kind == "sign" else sg)
+    ok = cert.proves(sg, idI, pII, pIII)
+    return Check(bool(ok), sg.with_parts(idI, pII, pIII) if sg.kind == "sign" else sg)
 
 
 def decide_stability(fm: Formula) -> Check:
@@ -123,23 +124,23 @@ def decide_stability(fm: Formula) -> Check:
         f"III = {fm['III']} (β² > 0 hyperbolic/unstable, β² < 0 elliptic/stable)."
     )
     parts = [fm["II"] * b2, fm["III"] * b3]
-    sg = B.sign_cert(
+    sg = cert.signed(
         parts,
         sorted({x_.name for e in parts for x_ in sp.sympify(e).free_symbols}),
         summary + " Printed sign · β² > 0.",
         strict=True,
     )
     if sg.kind == "sign":
-        return Check(bool(crit and B.proven(sg)), sg)
+        return Check(bool(crit and cert.proves(sg)), sg)
     bad = [
         -e
         for e in parts
-        if B.sign_cert([-e], [x_.name for x_ in sp.sympify(e).free_symbols], "", strict=True).kind
+        if cert.signed([-e], [x_.name for x_ in sp.sympify(e).free_symbols], "", strict=True).kind
         == "sign"
     ]
     return Check(
         False,
-        B.sign_cert(
+        cert.signed(
             bad,
             sorted({x_.name for e in bad for x_ in sp.sympify(e).free_symbols}),
             summary + " FAILS: −(printed sign)·β² > 0 for the part(s) shown.",
@@ -151,7 +152,7 @@ def decide_stability(fm: Formula) -> Check:
 
 
 def _claims():
-    from symtop.theory.chaplygin_variables import chaplygin_P1, chaplygin_P2
+    from symtop.theory.separation import chaplygin_P1, chaplygin_P2
 
     P1, P2 = chaplygin_P1(u, h, f, 1), chaplygin_P2(v, h, f, 1)
     return [

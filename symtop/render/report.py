@@ -25,7 +25,7 @@ import mpmath
 import sympy as sp
 
 from symtop.render import latex as L
-from symtop.algebra.certificates import Certificate
+from symtop.algebra.certificates import RECHECKABLE, Certificate
 from symtop.claims import Claim, Formula, Result
 from symtop.render.coverage import Coverage, headings, seed_labels, seed_text
 
@@ -134,7 +134,7 @@ def describe_certificate(
         "rechecked": None,
         "recheck_seconds": None,
     }
-    if recheck and c.kind in ("identity", "ideal", "nonzero", "sign"):
+    if recheck and c.kind in RECHECKABLE:
         t0 = time.perf_counter()
         try:
             d["rechecked"] = bool(c.recheck())

@@ -201,14 +201,17 @@ def decide_targets(
                 ),
             )
         res.append(m)
-    from symtop.algebra.ideals import bundle
-
     # guard against a vacuous truth: the ideal must be proper (1 ∉ I, so the complex set is
     # nonempty; the trajectory witnesses start on a real point of it)
     if red.decide(R.one).holds:
         return Check(None, cert.undecided(summary + " VACUOUS: 1 lies in the ideal (empty set)."))
     powers = ", ".join(f"{lab}: {m.power}" for lab, m in zip(labels, res))
-    return Check(True, bundle(res, summary + f" Powers: {powers}. The ideal is proper (1 ∉ I)."))
+    return Check(
+        True,
+        cert.stacked(
+            res, res[0].generators, summary + f" Powers: {powers}. The ideal is proper (1 ∉ I)."
+        ),
+    )
 
 
 def decide_invariant(

@@ -5,7 +5,7 @@ h = H, k² = F3 (Def8), Goryachev–Chaplygin on the level (M, γ) = 0 with f = 
 
 * **Route 1, discriminant** (:func:`kovalevskaya_route1`, :func:`chaplygin_route1`): the
   multiple-root locus of the *proven* separating polynomials imported from
-  :mod:`symtop.theory.kovalevskaya_variables` (never retyped): discriminants of the factors of P(s) and their
+  :mod:`symtop.theory.separation` (never retyped): discriminants of the factors of P(s) and their
   resultant, factored over Q, each factor named by its Appelrot class.
 * **Route 2, rank drop** (:func:`kovalevskaya_route2`, :func:`chaplygin_route2`): the points where
   dH, dF3 (dF), dF1, dF2 are linearly dependent (Lagrange: λ0 dH + λ dF3 + μ dF1 + ν dF2 = 0),
@@ -129,7 +129,7 @@ def kovalevskaya_route1(P: sp.Expr | None = None) -> Locus:
     """The multiple-root locus of the proven quintic P(s) (``separation.kovalevskaya_P``)."""
     t0 = time.perf_counter()
     if P is None:
-        from symtop.theory.kovalevskaya_variables import kovalevskaya_P
+        from symtop.theory.separation import kovalevskaya_P
 
         P = kovalevskaya_P(h, c, k2)
     gens = (h, c, k2)
@@ -159,7 +159,7 @@ def chaplygin_route1(P1: sp.Expr | None = None, P2: sp.Expr | None = None) -> Lo
     """Multiple roots of the proven P1(u), P2(v) (``separation.chaplygin_P1/P2``, x = 1)."""
     t0 = time.perf_counter()
     if P1 is None or P2 is None:
-        from symtop.theory.chaplygin_variables import chaplygin_P1, chaplygin_P2
+        from symtop.theory.separation import chaplygin_P1, chaplygin_P2
 
         P1 = chaplygin_P1(u, h, f, 1)
         P2 = chaplygin_P2(v, h, f, 1)
@@ -238,7 +238,7 @@ def _implicit(values: list, params: tuple, gens: tuple, extra: list = ()) -> lis
     the circle's b first): every point of the image is a zero of each returned factor's product."""
     import flint
 
-    from symtop.algebra.flint import flint_to_expr, to_flint
+    from symtop.theory.separation import flint_to_expr, to_flint
 
     ren = {x_: sp.Symbol(str(x_) + "_p") for x_ in params if x_ in gens}
     values = [sp.sympify(V).subs(ren) for V in values]
@@ -831,107 +831,7 @@ def _gc_lambda(H, F, pt, A) -> sp.Expr:
     return sp.factor(lam_v)
 
 
-# --- certificate helpers for the diagram claims (candidates for the core) -----------------------
-
-
-def _plain(e) -> sp.Expr:
-    """The same expression with assumption-free symbols (certificates store names only)."""
-    e = sp.sympify(e)
-    rep = {x_: sp.Symbol(x_.name) for x_ in e.free_symbols if x_ != sp.Symbol(x_.name)}
-    return e.xreplace(rep) if rep else e
-
-
-def minus(x_, y_) -> sp.Expr:
-    """x − y kept unevaluated (so a certificate stores both sides and re-checking cancels them)."""
-    return sp.Add(x_, sp.Mul(-1, y_, evaluate=False), evaluate=False)
-
-
-def _names(parts, names=None) -> tuple[str, ...]:
-    if names:
-        return tuple(str(n) for n in names)
-    out = sorted({x_.name for p in parts for x_ in sp.sympify(p).free_symbols})
-    return tuple(out) or ("_t",)
-
-
-def _tuple_text(parts) -> str:
-    from symtop.algebra.rings import expr_str
-
-    return "Tuple(" + ", ".join(expr_str(p) for p in parts) + ")"
-
-
-def stacked_identity(parts, summary: str, names=None):
-    """``identity`` certificate that every rational function in ``parts`` is 0 (stored as a Tuple
-    and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it."""
-    from symtop.algebra.certificates import Certificate
-    from symtop.algebra.rings import expr_str
-
-    parts = [_plain(p) for p in parts]
-    nm = _names(parts, names)
-    cer = Certificate("identity", summary, nm, target=_tuple_text(parts))
-    if cer.recheck():
-        return cer
-    for i, p in enumerate(parts):
-        r = sp.cancel(sp.together(p))
-        if r != 0:
-            return Certificate(
-                "nonzero",
-                summary + f" FAILS: part {i + 1} of {len(parts)} is not zero (residue shown).",
-                nm,
-                residue=expr_str(r),
-            )
-    return Certificate(
-        "none", summary + " (could not be re-checked)", nm, target=_tuple_text(parts)
-    )
-
-
-def sign_cert(parts, variables, summary: str, strict: bool = False):
-    """``sign`` certificate that each of ``parts`` is ≥ 0 (> 0) for ``variables`` ≥ 0.  A part
-    whose denominator vanishes at the origin is replaced by numerator·denominator (the same sign
-    wherever the denominator is nonzero; said in the summary).  ``none`` if not one-signed."""
-    from symtop.algebra.certificates import nonnegative
-
-    vs = [sp.Symbol(str(x_)) for x_ in variables]
-    zero = {x_: 0 for x_ in vs}
-    out, swapped = [], False
-    for p in parts:
-        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
-        if sp.expand(d_).subs(zero) == 0:
-            out.append(sp.expand(n_ * d_))
-            swapped = True
-        else:
-            out.append(n_ / d_)
-    if swapped:
-        summary += (
-            " (A part whose denominator vanishes at the origin is stored as numerator·denominator:"
-            " the same sign wherever the denominator is nonzero.)"
-        )
-    return nonnegative(out, vs, summary, strict=strict)
-
-
-def combine(main, subs, summary_extra: str = ""):
-    """``main`` with further re-checkable certificates ``subs`` as its ``parts`` (named in the
-    summary); ``Certificate.recheck`` re-checks every one of them."""
-    text = main.summary + summary_extra
-    for i, sc in enumerate(subs):
-        text += f" [also{i + 1}, {sc.kind}: {sc.summary} Target: {sc.target}]"
-    from dataclasses import replace as dc_replace
-
-    return dc_replace(main, summary=text).with_parts(*subs)
-
-
-def sub_certificates(cer) -> list:
-    """The certificates recorded by :func:`combine` (the ``parts`` of ``cer``)."""
-    return list(cer.parts)
-
-
-def recheck_all(cer) -> bool:
-    """Re-check a certificate and every sub-certificate recorded by :func:`combine`."""
-    return cer.recheck() and all(sc.recheck() for sc in sub_certificates(cer))
-
-
-def proven(*certs) -> bool:
-    """Every certificate is a real proof (identity / ideal / sign) and re-checks."""
-    return all(cr.kind in ("identity", "ideal", "sign") and recheck_all(cr) for cr in certs)
+# --- algebra behind the diagram's sign certificates (builders: symtop.algebra.certificates) ---
 
 
 def even_in(e, var: sp.Symbol, new: sp.Symbol) -> sp.Expr | None:
@@ -956,103 +856,3 @@ def square_times(e, gens=None):
         g_ *= q ** (m // 2)
         u_ *= q ** (m % 2)
     return u_, g_, d_, sp.expand(n_ - u_ * g_**2)
-
-
-def point_identity(polys, point: dict, summary: str, names):
-    """``identity`` certificate that every polynomial in ``polys`` vanishes at the exact rational
-    ``point``: the stored text is each polynomial with the coordinates written in (so re-checking
-    redoes the evaluation); else a ``nonzero`` certificate of the first one that does not, with the
-    point."""
-    import re
-
-    from symtop.algebra.certificates import Certificate, nonzero
-    from symtop.algebra.rings import expr_str, ring_of
-
-    polys = [_plain(q) for q in polys]
-    vals = {str(k_): f"({expr_str(sp.sympify(v_))})" for k_, v_ in point.items()}
-    pat = re.compile(r"\b(" + "|".join(map(re.escape, vals)) + r")\b")
-    texts = [pat.sub(lambda m: vals[m.group(1)], expr_str(q)) for q in polys]
-    keep = _names(polys)
-    keep = tuple(n_ for n_ in keep if n_ not in vals) or ("_t",)
-    cer = Certificate("identity", summary, keep, target="Tuple(" + ", ".join(texts) + ")")
-    if cer.recheck():
-        return cer
-    R = ring_of(tuple(sorted(set(map(str, names)) | set(_names(polys)) - {"_t"})))
-    pt = {sp.Symbol(str(k_)): v_ for k_, v_ in point.items()}
-    for q in polys:
-        if sp.expand(q.subs(pt)) != 0:
-            return nonzero(
-                R.from_expr(sp.expand(q)), summary + f" FAILS: {q} ≠ 0 at the point.", pt
-            )
-    return Certificate("none", summary + " (could not be re-checked)")
-
-
-def positive_open(parts, variables, summary: str):
-    """Each part > 0 for all ``variables`` > 0: part = m·r with m a monomial in the variables
-    (positive on the open orthant) and r > 0 on the closed orthant (strict ``sign`` certificate of
-    the r); the splitting is an ``identity`` certificate.  Returns (identity, sign)."""
-    vs = [sp.Symbol(str(x_)) for x_ in variables]
-    rests, ids, mons = [], [], []
-    for p in parts:
-        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
-        P = sp.Poly(sp.expand(n_), *vs)
-        mins = [min(m_[i_] for m_ in P.monoms()) for i_ in range(len(vs))]
-        mon = sp.Mul(*[x_**e_ for x_, e_ in zip(vs, mins)])
-        rest = sp.cancel(sp.expand(n_) / mon) / d_
-        rests.append(rest)
-        mons.append(mon)
-        ids.append(_plain(p) - mon * rest)
-    idc = stacked_identity(
-        ids,
-        summary + f" Split: part = monomial·r with monomials {[str(m_) for m_ in mons]}.",
-        names=[str(x_) for x_ in vs],
-    )
-    sg = sign_cert(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
-    return idc, sg
-
-
-def product_identity(r1, r2, names, summary: str):
-    """``identity`` certificate that the products of two lists of normalised factors are equal,
-    stored as the unexpanded text ∏r1 − ∏r2 (re-checking expands it); ``nonzero`` with the
-    expanded difference otherwise."""
-    from symtop.algebra.certificates import identity_of
-    from symtop.algebra.rings import poly_str, ring_of
-
-    R = ring_of(tuple(names))
-    f1 = [R.from_expr(q.as_expr()) for q in r1] or [R.one]
-    f2 = [R.from_expr(q.as_expr()) for q in r2] or [R.one]
-    p1, p2 = R.one, R.one
-    for q in f1:
-        p1 *= q
-    for q in f2:
-        p2 *= q
-    text = (
-        "("
-        + ")*(".join(poly_str(q) for q in f1)
-        + ") - ("
-        + ")*(".join(poly_str(q) for q in f2)
-        + ")"
-    )
-    return identity_of(text, p1 - p2, summary)
-
-
-def point_sign(exprs, point: dict, summary: str):
-    """``sign`` certificate that each expression is > 0 at the exact rational ``point`` (stored
-    with the coordinates written in, so re-checking redoes the arithmetic); ``none`` if not."""
-    import re
-
-    from symtop.algebra.certificates import Certificate
-    from symtop.algebra.rings import expr_str
-
-    exprs = [_plain(e) for e in exprs]
-    vals = {str(k_): f"({expr_str(sp.sympify(v_))})" for k_, v_ in point.items()}
-    pat = re.compile(r"\b(" + "|".join(map(re.escape, vals)) + r")\b")
-    texts = [pat.sub(lambda m: vals[m.group(1)], expr_str(e)) for e in exprs]
-    cer = Certificate(
-        "sign",
-        summary + " Each part is > 0 (exact rational arithmetic).",
-        ("_t",),
-        target="Tuple(" + ", ".join(texts) + ")",
-        power=1,
-    )
-    return cer if cer.recheck() else Certificate("none", summary + " (not > 0)", target=cer.target)
