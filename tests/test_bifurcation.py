@@ -7,12 +7,12 @@ import os
 import pytest
 import sympy as sp
 
-from symtop.algebra import certificates as cert
-from symtop.theory import bifurcation as B
 from symtop.claims import perturbed, run
 from symtop.cli import main
 from symtop.paper import sec2_2_bifurcation as K
 from symtop.paper import sec3_2_gc_bifurcation as G
+from symtop.algebra import certificates as cert
+from symtop.theory import bifurcation as B
 
 CLAIMS = K.CLAIMS + G.CLAIMS
 h, c, k2, f, s = B.h, B.c, B.k2, B.f, B.s
@@ -44,7 +44,7 @@ def test_routes_agree_kovalevskaya():
 
 
 def test_route1_printed_P_disagrees():
-    from symtop.theory.separation import KOVALEVSKAYA_P_PRINTED
+    from symtop.paper.sec2_1_kovalevskaya_variables import KOVALEVSKAYA_P_PRINTED
 
     r1 = B.kovalevskaya_route1(KOVALEVSKAYA_P_PRINTED)
     r2 = B.route2_locus(B.kovalevskaya_route2()["components"])
@@ -52,7 +52,7 @@ def test_route1_printed_P_disagrees():
 
 
 def test_perturbed_P_changes_diagram():
-    from symtop.theory.separation import kovalevskaya_P
+    from symtop.theory.kovalevskaya_variables import kovalevskaya_P
 
     P = sp.expand(kovalevskaya_P(h, c, k2))
     Pp = sp.expand(P + s**2 * k2 / 8)  # one coefficient changed

@@ -7,7 +7,7 @@ the summary (c² = C ≥ 0, γ1 = (1 − w)/(1 + w), t = c(1 + w), …), with fu
 a sign certificate of the opposite, or an exact counterexample.
 
 Conventions: x = 1, |γ| = 1, c = (M, γ), k² = F3.  Route 1 = multiple roots of the proven P(s)
-(imported from symtop.theory.separation); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
+(imported from symtop.theory.kovalevskaya_variables); route 2 = rank drop of (H, F3, F1, F2) on the reversor slices
 S = {M2 = γ2 = 0}, S'' = {M3 = γ3 = 0} (see symtop.theory.bifurcation).
 
 Closing note — disagreements with the paper found here (Kovalevskaya and, in s3d, GC):
@@ -34,10 +34,10 @@ from dataclasses import replace as dc_replace
 
 import sympy as sp
 
-from symtop.theory import bifurcation as B
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula, replace
+from symtop.theory import bifurcation as B
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
 a = B.a_
@@ -80,7 +80,8 @@ def _perturb_P(fm: Formula) -> Formula:
 
 
 def _P_proven():
-    from symtop.theory.separation import KOVALEVSKAYA_P_PRINTED, kovalevskaya_P
+    from symtop.paper.sec2_1_kovalevskaya_variables import KOVALEVSKAYA_P_PRINTED
+    from symtop.theory.kovalevskaya_variables import kovalevskaya_P
 
     return KOVALEVSKAYA_P_PRINTED, kovalevskaya_P(h, c, k2)
 
@@ -946,8 +947,8 @@ def witness_routes(fm: Formula):
 
     import mpmath as mp
 
-    from symtop.claims import Witness
     from symtop.bodies.tops import kovalevskaya
+    from symtop.claims import Witness
 
     mp.mp.dps = 40
     top = kovalevskaya(1)

@@ -1,17 +1,17 @@
 """Section 3.2 (Figure gb1): the Goryachev–Chaplygin bifurcation diagram on the plane (f, h).
 
 Conventions: x = 1, |γ| = 1, (M, γ) = 0, h = H, f = F.  Route 1: multiple roots of the proven
-P1(u), P2(v) (symtop.theory.separation); route 2: rank drop of (H, F, F1, F2) on S = {M2 = γ2 = 0}.
+P1(u), P2(v) (symtop.theory.chaplygin_variables); route 2: rank drop of (H, F, F1, F2) on S = {M2 = γ2 = 0}.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from symtop.algebra import certificates as cert
-from symtop.theory import bifurcation as B
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula
+from symtop.algebra import certificates as cert
+from symtop.theory import bifurcation as B
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
 rho = sp.Symbol("rho")
@@ -152,7 +152,7 @@ def decide_stability(fm: Formula) -> Check:
 
 
 def _claims():
-    from symtop.theory.separation import chaplygin_P1, chaplygin_P2
+    from symtop.theory.chaplygin_variables import chaplygin_P1, chaplygin_P2
 
     P1, P2 = chaplygin_P1(u, h, f, 1), chaplygin_P2(v, h, f, 1)
     return [

@@ -5,7 +5,7 @@ h = H, k² = F3 (Def8), Goryachev–Chaplygin on the level (M, γ) = 0 with f = 
 
 * **Route 1, discriminant** (:func:`kovalevskaya_route1`, :func:`chaplygin_route1`): the
   multiple-root locus of the *proven* separating polynomials imported from
-  :mod:`symtop.theory.separation` (never retyped): discriminants of the factors of P(s) and their
+  :mod:`symtop.theory.kovalevskaya_variables` (never retyped): discriminants of the factors of P(s) and their
   resultant, factored over Q, each factor named by its Appelrot class.
 * **Route 2, rank drop** (:func:`kovalevskaya_route2`, :func:`chaplygin_route2`): the points where
   dH, dF3 (dF), dF1, dF2 are linearly dependent (Lagrange: λ0 dH + λ dF3 + μ dF1 + ν dF2 = 0),
@@ -129,7 +129,7 @@ def kovalevskaya_route1(P: sp.Expr | None = None) -> Locus:
     """The multiple-root locus of the proven quintic P(s) (``separation.kovalevskaya_P``)."""
     t0 = time.perf_counter()
     if P is None:
-        from symtop.theory.separation import kovalevskaya_P
+        from symtop.theory.kovalevskaya_variables import kovalevskaya_P
 
         P = kovalevskaya_P(h, c, k2)
     gens = (h, c, k2)
@@ -159,7 +159,7 @@ def chaplygin_route1(P1: sp.Expr | None = None, P2: sp.Expr | None = None) -> Lo
     """Multiple roots of the proven P1(u), P2(v) (``separation.chaplygin_P1/P2``, x = 1)."""
     t0 = time.perf_counter()
     if P1 is None or P2 is None:
-        from symtop.theory.separation import chaplygin_P1, chaplygin_P2
+        from symtop.theory.chaplygin_variables import chaplygin_P1, chaplygin_P2
 
         P1 = chaplygin_P1(u, h, f, 1)
         P2 = chaplygin_P2(v, h, f, 1)
@@ -238,7 +238,7 @@ def _implicit(values: list, params: tuple, gens: tuple, extra: list = ()) -> lis
     the circle's b first): every point of the image is a zero of each returned factor's product."""
     import flint
 
-    from symtop.theory.separation import flint_to_expr, to_flint
+    from symtop.algebra.flint import flint_to_expr, to_flint
 
     ren = {x_: sp.Symbol(str(x_) + "_p") for x_ in params if x_ in gens}
     values = [sp.sympify(V).subs(ren) for V in values]
