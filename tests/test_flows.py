@@ -1,0 +1,90 @@
+"""symtop.bodies.flows: the double-precision flows of the experiments (issue 12)."""
+
+import math
+import random
+
+import numpy as np
+import pytest
+
+from symtop.bodies import canonical as cn
+from symtop.bodies import flows, numeric, tops
+
+G0 = math.pi / 2
+METHODS = ["dop853"] + (["heyoka"] if flows.heyoka_available() else [])
+
+
+@pytest.fixture(scope="module")
+def kov():
+    return flows.system(tops.kovalevskaya(x=1))
+
+
+def _start(S, h=0.5, c=0.0, l=1.0, u=0.2, g=G0):
+    return cn.lift_to_level(lambda y: S.integral_values(y)[0], h, c, l, u, g)[0]
+
+
+def test_rhs_from_bracket_matches_def1(kov):
+    """The generated right-hand side (from the bracket) against Def1 coded independently."""
+    f = numeric.euler_poisson_rhs((1, 1, 2), (1, 0, 0))
+    rng = random.Random(5)
+    for _ in range(20):
+        y = [rng.uniform(-1, 1) for _ in range(6)]
+        a = kov.rhs(0, y)
+        b = [float(v) for v in f(0, [numeric.mpf(v) for v in y])]
+        assert max(abs(p - q) for p, q in zip(a, b)) < 1e-14
+
+
+def test_parameters_are_required():
+    with pytest.raises(ValueError, match="no value"):
+        flows.system(tops.kovalevskaya())  # x symbolic, no value
+    S = flows.system(tops.kovalevskaya(), {"x": "1/2"})
+    assert S.values == (("x", flows.Fraction(1, 2)),)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_section_on_plane_and_integrals_conserved(kov, method):
+    sec = flows.section(kov, _start(kov), G0, 60, method=method)
+    assert len(sec.times) == 60 and np.all(np.diff(sec.times) > 0)
+    for y in sec.states:
+        g = cn.state_to_andoyer(y)[3]
+        assert abs(math.remainder(g - G0, 2 * math.pi)) < 1e-8
+    assert set(sec.drift) == {"H", "(M,g)", "g^2", "F3"}
+    assert max(sec.drift.values()) < 1e-10
+
+
+@pytest.mark.skipif(not flows.heyoka_available(), reason="heyoka not installed")
+def test_heyoka_and_dop853_agree(kov):
+    y0 = _start(kov)
+    a = flows.section(kov, y0, G0, 40, method="heyoka")
+    b = flows.section(kov, y0, G0, 40, method="dop853")
+    assert np.max(np.abs(a.times - b.times)) < 1e-7
+    assert np.max(np.abs(a.points - b.points)) < 1e-7
+
+
+@pytest.mark.skipif(not flows.heyoka_available(), reason="heyoka not installed")
+def test_batch_equals_single(kov):
+    ys = [_start(kov, u=u) for u in (0.1, 0.3, 0.5)]
+    many = flows.sections(kov, ys, G0, 30, method="heyoka")
+    for y, s in zip(ys, many):
+        one = flows.section(kov, y, G0, 30, method="heyoka")
+        assert np.max(np.abs(one.points - s.points)) < 1e-9
+
+
+def test_drift_detects_a_non_integral():
+    """F of Goryachev–Chaplygin is an integral only at c = 0: at c = 1/2 its drift is large,
+    at c = 0 it is not (the drift report can fail)."""
+    S = flows.system(tops.goryachev_chaplygin(x=1))
+    H = lambda y: S.integral_values(y)[0]
+    y0 = cn.lift_to_level(H, 1.5, 0.0, 1.0, 0.3, G0)[0]
+    y1 = cn.lift_to_level(H, 1.5, 0.5, 1.0, 0.3, G0)[0]
+    a = flows.section(S, y0, G0, 30, method="dop853")
+    b = flows.section(S, y1, G0, 30, method="dop853")
+    assert a.drift["F"] < 1e-9
+    assert b.drift["F"] > 1e-3
+    assert b.drift["H"] < 1e-9
+
+
+def test_first_return_of_a_fixed_point_is_small_and_of_a_generic_point_not(kov):
+    """A generic start does not return to itself (fixed points: tests/test_portraits.py)."""
+    y0 = _start(kov)
+    fr = flows.first_return(kov, y0, G0, method="dop853")
+    assert fr.time > 0 and fr.distance > 1e-3
