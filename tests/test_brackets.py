@@ -79,7 +79,7 @@ def test_casimirs_central_for_symbolic_kappa():
     for C, x in itertools.product(LP.casimirs(), X):
         assert LP.bracket(C, x) == 0
     # the undeformed Casimir is not central on the bundle
-    M1, M2, M3, g1, g2, g3 = X
+    M1, _M2, _M3, g1, g2, g3 = X
     assert LP.bracket(g1**2 + g2**2 + g3**2, M1) == 0
     assert LP.bracket(g1**2 + g2**2 + g3**2, g1) != 0
 
@@ -115,3 +115,82 @@ def test_flint_backend_agrees():
     H, F3 = conv(top.H), conv(top.integrals["F3"])
     assert LP.bracket(H, F3).is_zero()
     assert not LP.bracket(H, F3 + conv(top.phase[0])).is_zero()
+
+
+# -- the engine built from any space's structure constants, and the CLI on declared names --
+
+
+def test_legacy_and_space_engines_agree():
+    from symtop.bodies.spaces import space
+
+    S = space("kappa")
+    LPs = LiePoisson(R, space=S)
+    LPl = LiePoisson(R, KAPPA)
+    M1, M2, M3, g1, g2, g3 = X
+    f, g = M1 * g2 + KAPPA * g3**2, M3**2 * g1 - M2
+    assert LPs.bracket(f, g) == LPl.bracket(f, g)
+    assert LPs.vector_field(f) == LPl.vector_field(f)
+
+
+def test_missing_variable_is_an_error():
+    from symtop.algebra.rings import ring_of
+    from symtop.bodies.spaces import space
+
+    with pytest.raises(ValueError):
+        LiePoisson(ring_of(("M1", "M2", "M3", "g1", "g2"))).bracket(*ring_of(("M1", "M2")).gens)
+    with pytest.raises(ValueError):
+        _ = space("e3xr3").poisson(phase_ring()).index
+
+
+def _run(*argv):
+    from symtop import cli
+
+    return cli.main(list(argv))
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ("M_1*g_2", "M3"),
+        ("G2", "M3"),
+        ("\u041c1", "M2"),  # Cyrillic М
+        ("\U0001d4401", "M2"),  # mathematical italic M: NFKC would fold it into M1
+        ("lambda", "M1"),
+        ("x*M1", "g2"),
+        ("M1", "g2", "--algebra", "e3xr3"),
+        ("g1", "g2", "--kappa", "k"),
+        ("g1", "g2", "--kappa", "kappa+1"),
+        ("g1", "g2", "--algebra", "so4", "--kappa", "2"),
+        ("M1", "g2", "--param", "M1"),
+    ],
+)
+def test_cli_undeclared_names_exit_2(argv, capsys):
+    assert _run("bracket", *argv) == 2
+    err = capsys.readouterr().err
+    assert "declared" in err or "--kappa applies" in err
+
+
+def test_cli_closest_match(capsys):
+    for text, near in (("M_1*g_2", "M1"), ("G2", "g2"), ("\u041c1", "M1")):
+        assert _run("bracket", text, "M3") == 2
+        err = capsys.readouterr().err
+        assert f"closest declared name: {near}" in err and "M1, M2, M3, g1, g2, g3" in err
+
+
+@pytest.mark.parametrize(
+    "argv, out",
+    [
+        (("M1*g2", "M3"), "-M1*g1 + M2*g2"),
+        (("g1", "g2", "--kappa", "kappa"), "-M3*kappa"),
+        (("g1", "g2", "--kappa", "k", "--param", "k"), "-M3*k"),
+        (("g1", "g2", "--kappa=-1/2"), "M3/2"),
+        (("g1", "g2", "--algebra", "so31"), "M3"),
+        (("g1", "g2", "--algebra", "so4"), "-M3"),
+        (("M1", "be2", "--algebra", "e3xr3"), "-be3"),
+        (("al1", "be2", "--algebra", "e3xr3"), "0"),
+        (("x*M1", "g2", "--param", "x"), "-g3*x"),
+    ],
+)
+def test_cli_brackets(argv, out, capsys):
+    assert _run("bracket", *argv) == 0
+    assert capsys.readouterr().out.strip() == out

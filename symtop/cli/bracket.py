@@ -1,33 +1,118 @@
-"""``symtop bracket F G [--kappa K]``: the Lie–Poisson bracket of two typed polynomials."""
+"""``symtop bracket F G [--algebra A] [--param NAME ...] [--kappa K]``: {F, G} on a declared space.
+
+Every name in F and G must be declared: the space's variables (e(3): ``M1 M2 M3 g1 g2 g3``;
+``e3xr3``: ``M1 M2 M3 al1 al2 al3 be1 be2 be3``) or a ``--param``.  An undeclared name, a
+look-alike (``M_1``, ``G2``, a Cyrillic ``М1``) or a Python keyword is a usage error (exit 2)
+naming the declared names and the closest one.  ``--kappa K`` selects the κ-bundle of Def3,
+{γ_i, γ_j} = −κ ε_ijk M_k, with K a number or a declared parameter (``kappa`` is declared by
+default on that algebra).
+"""
 
 from __future__ import annotations
 
+import keyword
+import re
+from fractions import Fraction
+
 from symtop.cli.io import UsageError
+
+__all__ = ["cmd_bracket", "register"]
+
+_IDENT = re.compile(r"(?<![\w.])[^\W\d]\w*")
 
 
 def register(sub) -> None:
     """Add ``bracket`` to the ``symtop`` sub-commands."""
-    b = sub.add_parser("bracket", help="the e(3) (or κ-bundle) bracket of two polynomials")
-    b.add_argument("f")
-    b.add_argument("g")
-    b.add_argument("--kappa", default=None)
+    b = sub.add_parser(
+        "bracket",
+        help="the Lie–Poisson bracket {F, G} on e(3), so(4), so(3,1), the κ-bundle or e(3)⊕R³",
+    )
+    b.add_argument("f", help="a polynomial in the declared names")
+    b.add_argument("g", help="a polynomial in the declared names")
+    b.add_argument(
+        "--algebra",
+        choices=("e3", "so4", "so31", "kappa", "e3xr3"),
+        default=None,
+        help="the phase space (default e3; kappa when --kappa is given)",
+    )
+    b.add_argument(
+        "--param",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="declare a parameter (repeatable)",
+    )
+    b.add_argument(
+        "--kappa", default=None, help="κ of the κ-bundle: a number (--kappa=-1/2) or a --param"
+    )
     b.set_defaults(fn=cmd_bracket)
 
 
+def _space(args):
+    from symtop.bodies.spaces import space
+
+    algebra = args.algebra or ("kappa" if args.kappa is not None else "e3")
+    params = tuple(dict.fromkeys(args.param))
+    if args.kappa is None:
+        return space(algebra, parameters=params)
+    if algebra != "kappa":
+        raise UsageError(f"--kappa applies to --algebra kappa, not {algebra!r}")
+    k = args.kappa.strip()
+    try:
+        kap: str | Fraction = Fraction(k)
+    except (ValueError, ZeroDivisionError):
+        kap = k
+        if kap != "kappa" and kap not in params:
+            raise UsageError(
+                f"--kappa {k!r} is neither a number (1, 1/2; --kappa=-1 for a negative one) "
+                f"nor a declared parameter (declared: {', '.join(params) or 'none'}; "
+                "declare a name with --param NAME)"
+            ) from None
+    return space("kappa", parameters=params, kappa=kap)
+
+
+def _undeclared(text: str, S) -> list[str]:
+    from symtop.algebra.parse import ALIASES, CONSTANTS, FUNCTIONS
+
+    known = set(S.names) | set(FUNCTIONS) | set(CONSTANTS) | {"Symbol"}
+    out = []
+    for name in _IDENT.findall(text):
+        if name in known or (ALIASES.get(name) in S.names):
+            continue
+        out.append(name)
+    return out
+
+
+def _explain(text: str, S, message: str) -> str:
+    bad = _undeclared(text, S)
+    declared = ", ".join(S.names)
+    if not bad:
+        return f"{message} (declared names: {declared})"
+    name = bad[0]
+    near = S.closest(name)
+    hint = f"; closest declared name: {near}" if near else ""
+    what = "a Python keyword, not a declared name" if keyword.iskeyword(name) else "undeclared"
+    return f"{name!r} in {text!r} is {what}{hint}; declared names: {declared}"
+
+
 def cmd_bracket(args) -> int:
-    from symtop.algebra.parse import FormulaError, parse_formula
-    from symtop.algebra.rings import PHASE, ring_for, to_poly
-    from symtop.bodies.brackets import LiePoisson
+    from symtop.algebra.parse import FormulaError
+    from symtop.algebra.rings import to_poly
 
     try:
-        f = parse_formula(args.f)
-        g = parse_formula(args.g)
-        kap = parse_formula(args.kappa) if args.kappa else 0
-        R = ring_for(f, g, kap)
-        LP = LiePoisson(R, to_poly(kap, R))
-        b = LP.bracket(to_poly(f, R), to_poly(g, R))
-    except (FormulaError, ValueError) as exc:
+        S = _space(args)
+    except ValueError as exc:
         raise UsageError(str(exc)) from None
-    del PHASE
+    R = S.ring()
+    polys = []
+    for text in (args.f, args.g):
+        # a name the parser would not see as written (NFKC folds 𝑀1 into M1) is refused first
+        if _undeclared(text, S):
+            raise UsageError(_explain(text, S, ""))
+        try:
+            polys.append(to_poly(S.parse(text), R))
+        except (FormulaError, ValueError) as exc:
+            raise UsageError(_explain(text, S, str(exc))) from None
+    b = S.bracket(*polys)
     print(b.as_expr())
     return 0
