@@ -177,6 +177,7 @@ class Claim:
     witness: Callable[[Formula], Witness] | None = None
     perturb: Callable[[Formula], Formula] = default_perturb
     tags: tuple[str, ...] = ()
+    source: str = ""  # the title of the claim file a claim comes from ("" for the paper's)
 
     def __post_init__(self):
         if self.expected not in STATUSES:

@@ -1,0 +1,487 @@
+"""Claims from any source: TOML claim files read into first-class :class:`~symtop.claims.Claim`\\ s.
+
+A claim file (read with :mod:`tomllib`; issue 9, item 6)::
+
+    [source]
+    title = "Kovalevskaya's integral, restated"   # the report is titled after this source
+    citation = "S. Kowalevski, Acta Math. 12 (1889)"   # optional
+    [space]
+    algebra = "e3"                  # e3 | so4 | so31 | e3xr3 (two fields) | kappa
+    variables = ["M1", "M2", "M3", "g1", "g2", "g3"]   # optional (the algebra's defaults)
+    parameters = ["x", "lam"]
+    latex = { lam = "\\\\lambda" }
+    [[claim]]
+    id = "kov.F3"
+    kind = "integral"               # integral | invariant | identity | lax
+    H = "(M1**2 + M2**2 + 2*M3**2)/2 - x*g1"
+    F = "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2"
+    on = []                         # hypotheses (equations), e.g. ["M1*g1 + M2*g2 + M3*g3 = 0"]
+    nonzero = ["x"]                 # optional
+    expected = "verified"
+    printed_latex = "..."           # optional; shown in the report
+
+``invariant`` takes ``relations = [...]`` (and ``H``); ``identity`` takes ``lhs`` and
+``rhs``; ``lax`` takes ``H`` and matrices ``L``, ``A`` (lists of rows of formulas).  Every
+claim may also give ``title``, ``statement``, ``real = ["x > 0"]`` (real conditions) and
+``component = [...]`` (equations of the component the statement is about).  In ``on``,
+``H`` and ``F`` name the claim's Hamiltonian and function (``"H = h"``) unless declared.
+
+Every formula is read by :func:`symtop.algebra.parse.parse_formula` against the declared
+names only: an undeclared name is a :class:`SourceError` naming the file, the claim, the
+declared names and the closest match (exit 2 at the command line), as is a syntax error,
+an unknown key, an unknown kind or a duplicate id.
+
+The decision is computed (:mod:`symtop.theory.statements`) from the claim's
+:class:`~symtop.claims.Formula` — formula *and* hypotheses — so a mutated formula is
+decided afresh.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import tomllib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import sympy as sp
+
+from symtop.algebra.rings import expr_str, to_poly
+from symtop.bodies.spaces import ALGEBRAS, PhaseSpace, space
+from symtop.claims import STATUSES, Claim, Formula, Witness
+from symtop.hypotheses import Hypotheses, HypothesisError, read, read_equation
+from symtop.theory import statements as st
+
+__all__ = [
+    "CLAIM_KEYS",
+    "KIND_KEYS",
+    "Source",
+    "SourceError",
+    "claim_from_table",
+    "load_claims",
+    "load_source",
+    "make_space",
+]
+
+SOURCE_KEYS = ("title", "citation", "url")
+SPACE_KEYS = ("algebra", "variables", "parameters", "latex")
+COMMON_KEYS = (
+    "id",
+    "kind",
+    "on",
+    "nonzero",
+    "real",
+    "component",
+    "expected",
+    "printed_latex",
+    "title",
+    "statement",
+)
+KIND_KEYS = {
+    "integral": ("H", "F"),
+    "invariant": ("H", "relations"),
+    "identity": ("lhs", "rhs"),
+    "lax": ("H", "L", "A"),
+}
+CLAIM_KEYS = COMMON_KEYS + tuple(sorted({k for v in KIND_KEYS.values() for k in v}))
+
+
+class SourceError(ValueError):
+    """A claim file that cannot be read: the message names the file and the claim."""
+
+
+@dataclass(frozen=True)
+class Source:
+    """One claim file: its title, citation, declared space and claims."""
+
+    path: str
+    title: str
+    citation: str
+    space: PhaseSpace
+    claims: tuple[Claim, ...]
+
+
+def _unknown_keys(table: Mapping, allowed: Sequence[str], where: str) -> None:
+    bad = [k for k in table if k not in allowed]
+    if bad:
+        k = bad[0]
+        close = difflib.get_close_matches(k, allowed, n=1, cutoff=0.5)
+        raise SourceError(
+            f"{where}: unknown key {k!r}"
+            + (f" (did you mean {close[0]!r}?)" if close else "")
+            + f"; allowed: {', '.join(allowed)}"
+        )
+
+
+def _str_list(v, where: str) -> list[str]:
+    if isinstance(v, str):
+        return [v]
+    if not isinstance(v, list) or not all(isinstance(x, (str, int)) for x in v):
+        raise SourceError(f"{where}: expected a list of strings, got {v!r}")
+    return [str(x) for x in v]
+
+
+def _str(v, where: str) -> str:
+    if isinstance(v, bool) or not isinstance(v, (str, int)):
+        raise SourceError(f"{where}: expected a string, got {type(v).__name__} {v!r}")
+    return str(v)
+
+
+def make_space(table: Mapping | None, where: str = "[space]") -> PhaseSpace:
+    """The declared phase space of a ``[space]`` table (defaults: e(3), no parameters)."""
+    table = dict(table or {})
+    _unknown_keys(table, SPACE_KEYS, where)
+    algebra = _str(table.get("algebra", "e3"), f"{where} algebra")
+    if algebra not in ALGEBRAS:
+        close = difflib.get_close_matches(algebra, ALGEBRAS, n=1, cutoff=0.3)
+        raise SourceError(
+            f"{where}: unknown algebra {algebra!r}; known: {', '.join(ALGEBRAS)}"
+            + (f" (did you mean {close[0]!r}?)" if close else "")
+        )
+    variables = table.get("variables")
+    if variables is not None:
+        variables = _str_list(variables, f"{where} variables")
+    parameters = _str_list(table.get("parameters", []), f"{where} parameters")
+    latex = table.get("latex", {})
+    if not isinstance(latex, dict) or not all(isinstance(v, str) for v in latex.values()):
+        raise SourceError(
+            f"{where} latex: expected a table of strings, e.g. {{ lam = '\\\\lambda' }}"
+        )
+    try:
+        return space(algebra, variables, parameters, latex)
+    except ValueError as exc:
+        raise SourceError(f"{where}: {exc}") from None
+
+
+# --- one claim ------------------------------------------------------------------------------
+
+
+def _reader(sp_: PhaseSpace, where: str):
+    def rd(text: str, what: str, quantities=None):
+        try:
+            return read(_str(text, f"{where} {what}"), sp_.names, quantities, sp_.closest)
+        except HypothesisError as exc:
+            raise SourceError(f"{where} {what}: {exc}") from None
+
+    return rd
+
+
+def _latex_of(e, sp_: PhaseSpace) -> str:
+    names = {sp.Symbol(n): t for n, t in sp_.latex.items()}
+    return sp.latex(sp.sympify(e), symbol_names=names)
+
+
+def _statement_formula(kind: str, tbl: Mapping, sp_: PhaseSpace, where: str):
+    """The Formula (statement first, so the default perturbation changes it) and its parts."""
+    rd = _reader(sp_, where)
+    for k in KIND_KEYS[kind]:
+        if k not in tbl:
+            raise SourceError(
+                f"{where}: kind {kind!r} needs {', '.join(KIND_KEYS[kind])}; {k!r} is missing"
+            )
+    other = {k for v in KIND_KEYS.values() for k in v} - set(KIND_KEYS[kind])
+    extra = sorted(k for k in tbl if k in other)
+    if extra:
+        raise SourceError(
+            f"{where}: key {extra[0]!r} does not belong to kind {kind!r} "
+            f"(it takes {', '.join(KIND_KEYS[kind])})"
+        )
+    items: list[tuple[str, object]] = []
+    quantities: dict[str, sp.Expr] = {}
+    if kind == "integral":
+        F, H = rd(tbl["F"], "F"), rd(tbl["H"], "H")
+        items = [("F", F), ("H", H)]
+        quantities = {"F": F, "H": H}
+    elif kind == "invariant":
+        rels = _str_list(tbl["relations"], f"{where} relations")
+        if not rels:
+            raise SourceError(f"{where}: relations is empty")
+        H = rd(tbl["H"], "H")
+        for i, r in enumerate(rels):
+            try:
+                e = read_equation(r, sp_.names, None, sp_.closest)
+            except HypothesisError as exc:
+                raise SourceError(f"{where} relations[{i}]: {exc}") from None
+            items.append((f"relation{i + 1}", e))
+        items.append(("H", H))
+        quantities = {"H": H}
+    elif kind == "identity":
+        items = [("lhs", rd(tbl["lhs"], "lhs")), ("rhs", rd(tbl["rhs"], "rhs"))]
+    elif kind == "lax":
+        mats = {}
+        for m in ("L", "A"):
+            rows = tbl[m]
+            if not isinstance(rows, list) or not rows or not all(isinstance(r, list) for r in rows):
+                raise SourceError(f"{where} {m}: expected a list of rows (lists of formulas)")
+            n = len(rows)
+            if any(len(r) != n for r in rows):
+                raise SourceError(f"{where} {m}: not a square matrix ({n} rows)")
+            mats[m] = [
+                [rd(str(e), f"{m}[{i + 1}][{j + 1}]") for j, e in enumerate(r)]
+                for i, r in enumerate(rows)
+            ]
+        if len(mats["L"]) != len(mats["A"]):
+            raise SourceError(f"{where}: L and A have different sizes")
+        H = rd(tbl["H"], "H")
+        for m in ("L", "A"):
+            for i, r in enumerate(mats[m]):
+                for j, e in enumerate(r):
+                    items.append((f"{m}{i + 1}{j + 1}", e))
+        items.append(("H", H))
+        quantities = {"H": H}
+    quantities = {k: v for k, v in quantities.items() if k not in sp_.names}
+    return items, quantities
+
+
+def _hypotheses_of(tbl: Mapping, sp_: PhaseSpace, quantities, where: str):
+    lists = {
+        k: _str_list(tbl.get(k, []), f"{where} {k}") for k in ("on", "nonzero", "real", "component")
+    }
+    try:
+        return Hypotheses.parse(
+            **lists, names=sp_.names, quantities=quantities, closest=sp_.closest
+        )
+    except HypothesisError as exc:
+        raise SourceError(f"{where} hypotheses: {exc}") from None
+
+
+def _decider(kind: str, sp_: PhaseSpace, orig: Hypotheses):
+    """decide(Formula) for a source claim: everything (formula and hypotheses) is read
+    from the Formula, so a perturbed or mutated formula is decided afresh."""
+
+    def hyps_of(f: Formula) -> Hypotheses:
+        eqs = tuple(f[k] for k in f if k.startswith("on"))
+        comp = tuple(f[k] for k in f if k.startswith("component"))
+        nz = tuple(f[k] for k in f if k.startswith("nonzero"))
+        same = (eqs, nz, comp) == (orig.equations, orig.nonzero, orig.component)
+        return Hypotheses(eqs, nz, orig.real, comp, orig.texts if same else ())
+
+    def decide(f: Formula):
+        h = hyps_of(f)
+        if kind == "integral":
+            return st.integral(sp_, f["H"], f["F"], h)
+        if kind == "invariant":
+            rels = [f[k] for k in f if k.startswith("relation")]
+            return st.invariant(sp_, f["H"], rels, h)
+        if kind == "identity":
+            return st.identity(sp_, f["lhs"], f["rhs"], h)
+        L, A = _matrices(f)
+        return st.lax(sp_, f["H"], L, A, h)
+
+    return decide, hyps_of
+
+
+def _matrices(f: Formula, conv=lambda e: e):
+    n = round(sum(1 for k in f if k.startswith("L")) ** 0.5)
+    L = [[conv(f[f"L{i + 1}{j + 1}"]) for j in range(n)] for i in range(n)]
+    A = [[conv(f[f"A{i + 1}{j + 1}"]) for j in range(n)] for i in range(n)]
+    return L, A
+
+
+def _witness(kind: str, sp_: PhaseSpace, hyps_of):
+    """An mpmath witness: the statement's residuals at physical points on the hypotheses."""
+
+    def wit(f: Formula) -> Witness:
+        h = hyps_of(f)
+        R = sp_.ring()
+        poly = lambda e: to_poly(sp.expand(e), R)
+        if kind == "identity":
+            num, _den = sp.fraction(sp.together(f["lhs"] - f["rhs"]))
+            return st.witness(sp_, [poly(num)], h, "lhs − rhs")
+        H = poly(f["H"])
+        if kind == "integral":
+            return st.witness(sp_, [sp_.bracket(poly(f["F"]), H)], h, "{F, H}")
+        if kind == "invariant":
+            rels = [poly(f[k]) for k in f if k.startswith("relation")]
+            return st.witness(
+                sp_,
+                [sp_.bracket(r, H) for r in rels],
+                h,
+                "d/dt of each relation",
+                extra_equations=[r.as_expr() for r in rels],
+            )
+        L, A = _matrices(f, poly)
+        n = len(L)
+        res = [
+            sp_.bracket(L[i][j], H)
+            - sum((L[i][k] * A[k][j] - A[i][k] * L[k][j] for k in range(n)), R.zero)
+            for i in range(n)
+            for j in range(n)
+        ]
+        return st.witness(sp_, res, h, "dL/dt − [L, A]")
+
+    return wit
+
+
+_KIND_WORDS = {
+    "integral": "F is an integral of the flow of H: {F, H} = 0",
+    "invariant": "the relations define a set invariant under the flow of H",
+    "identity": "lhs = rhs",
+    "lax": "dL/dt = [L, A] along the flow of H, and det(L − μ) is conserved",
+}
+
+
+def claim_from_table(
+    tbl: Mapping, sp_: PhaseSpace, source: str = "", where: str = "claim", citation: str = ""
+) -> Claim:
+    """One ``[[claim]]`` table → a :class:`Claim` (raises :class:`SourceError`)."""
+    if not isinstance(tbl, Mapping):
+        raise SourceError(f"{where}: a claim must be a table")
+    _unknown_keys(tbl, CLAIM_KEYS, where)
+    if "id" not in tbl:
+        raise SourceError(f"{where}: every claim needs an id")
+    cid = _str(tbl["id"], f"{where} id")
+    if not cid.strip() or any(ch.isspace() for ch in cid):
+        raise SourceError(f"{where}: id {cid!r} must be non-empty and without spaces")
+    where = f"{where} {cid!r}"
+    kind = _str(tbl.get("kind", ""), f"{where} kind")
+    if kind not in KIND_KEYS:
+        close = difflib.get_close_matches(kind, list(KIND_KEYS), n=1, cutoff=0.3)
+        raise SourceError(
+            f"{where}: unknown kind {kind!r}; known: {', '.join(KIND_KEYS)}"
+            + (f" (did you mean {close[0]!r}?)" if close else "")
+        )
+    expected = _str(tbl.get("expected", "verified"), f"{where} expected")
+    if expected not in STATUSES:
+        raise SourceError(f"{where}: unknown expected status {expected!r}; one of {STATUSES}")
+    items, quantities = _statement_formula(kind, tbl, sp_, where)
+    hyps = _hypotheses_of(tbl, sp_, quantities, where)
+    items += [(f"on{i + 1}", e) for i, e in enumerate(hyps.equations)]
+    items += [(f"nonzero{i + 1}", e) for i, e in enumerate(hyps.nonzero)]
+    items += [(f"component{i + 1}", e) for i, e in enumerate(hyps.component)]
+    printed = Formula(items)
+    decide, hyps_of = _decider(kind, sp_, hyps)
+    d = dict(items)
+    if "printed_latex" in tbl:
+        printed_latex = _str(tbl["printed_latex"], f"{where} printed_latex")
+    elif kind == "integral":
+        printed_latex = (
+            r"\{F, H\} = 0,\quad F = "
+            + _latex_of(d["F"], sp_)
+            + r",\quad H = "
+            + _latex_of(d["H"], sp_)
+        )
+    elif kind == "invariant":
+        printed_latex = (
+            r",\ ".join(_latex_of(v, sp_) + " = 0" for k, v in items if k.startswith("relation"))
+            + r"\quad\text{is invariant for } H = "
+            + _latex_of(d["H"], sp_)
+        )
+    elif kind == "identity":
+        printed_latex = _latex_of(d["lhs"], sp_) + " = " + _latex_of(d["rhs"], sp_)
+    else:
+        printed_latex = r"\dot L = [L, A],\quad H = " + _latex_of(d["H"], sp_)
+    if hyps:
+        printed_latex += r"\quad\text{on } " + _hyps_latex(hyps, sp_)
+    title = _str(tbl.get("title", f"{kind}: {cid}"), f"{where} title")
+    statement = _str(tbl.get("statement", ""), f"{where} statement") or (
+        _KIND_WORDS[kind] + (" — under " + "; ".join(hyps.describe()) if hyps else "")
+    )
+    conventions = (
+        f"phase space {sp_.name}: variables {', '.join(sp_.variables)}"
+        + (f"; parameters {', '.join(sp_.parameters)}" if sp_.parameters else ""),
+        "the flow is dx/dt = {x, H} (Lie–Poisson bracket of the space)",
+    )
+    return Claim(
+        id=cid,
+        label=None,
+        section="source",
+        title=title,
+        printed_latex=printed_latex,
+        printed=printed,
+        decide=decide,
+        statement=statement,
+        conventions=conventions + ((f"source: {citation}",) if citation else ()),
+        hypotheses=tuple(hyps.describe()),
+        method=f"{kind} (symtop.theory.statements.{kind}): exact, certificate carries the "
+        "statement unreduced",
+        expected=expected,
+        witness=_witness(kind, sp_, hyps_of),
+        tags=("source", kind),
+        source=source,
+    )
+
+
+def _hyps_latex(h: Hypotheses, sp_: PhaseSpace) -> str:
+    rel = {">": ">", "<": "<", ">=": r"\ge", "<=": r"\le"}
+    parts = (
+        [_latex_of(e, sp_) + " = 0" for e in h.equations]
+        + [_latex_of(e, sp_) + r" \ne 0" for e in h.nonzero]
+        + [f"{_latex_of(e, sp_)} {rel[op]} 0" for e, op in h.real]
+        + [_latex_of(e, sp_) + r" = 0\ (\text{component})" for e in h.component]
+    )
+    return r",\ ".join(parts)
+
+
+# --- files ----------------------------------------------------------------------------------
+
+
+def load_source(path: str) -> Source:
+    """Read one claim file (see the module docstring)."""
+    try:
+        with open(path, "rb") as fh:
+            data = tomllib.load(fh)
+    except tomllib.TOMLDecodeError as exc:
+        raise SourceError(f"{path}: not valid TOML: {exc}") from None
+    except OSError as exc:
+        raise SourceError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    _unknown_keys(data, ("source", "space", "claim"), path)
+    src = data.get("source", {})
+    if not isinstance(src, dict):
+        raise SourceError(f"{path}: [source] must be a table")
+    _unknown_keys(src, SOURCE_KEYS, f"{path} [source]")
+    if "title" not in src:
+        raise SourceError(f"{path}: [source] needs a title (the report is titled after it)")
+    title = _str(src["title"], f"{path} [source] title")
+    citation = _str(src.get("citation", ""), f"{path} [source] citation")
+    sp_ = make_space(data.get("space"), f"{path} [space]")
+    tables = data.get("claim", [])
+    if not isinstance(tables, list) or not tables:
+        raise SourceError(f"{path}: no [[claim]] tables")
+    claims: list[Claim] = []
+    seen: set[str] = set()
+    for i, t in enumerate(tables):
+        c = claim_from_table(t, sp_, title, f"{path} claim #{i + 1}", citation)
+        if c.id in seen:
+            raise SourceError(f"{path}: duplicate claim id {c.id!r}")
+        seen.add(c.id)
+        claims.append(c)
+    return Source(path, title, citation, sp_, tuple(claims))
+
+
+def sources(path_or_dir: str) -> list[Source]:
+    """The claim files at a path: the file itself, or every ``*.toml`` of a directory."""
+    if os.path.isdir(path_or_dir):
+        files = sorted(
+            os.path.join(path_or_dir, f) for f in os.listdir(path_or_dir) if f.endswith(".toml")
+        )
+        if not files:
+            raise SourceError(f"{path_or_dir}: no *.toml claim files in this directory")
+    elif os.path.exists(path_or_dir):
+        files = [path_or_dir]
+    else:
+        raise SourceError(f"{path_or_dir}: no such file or directory")
+    out = [load_source(f) for f in files]
+    seen: dict[str, str] = {}
+    for s in out:
+        for c in s.claims:
+            if c.id in seen:
+                raise SourceError(f"duplicate claim id {c.id!r} in {seen[c.id]} and {s.path}")
+            seen[c.id] = s.path
+    return out
+
+
+def load_claims(path_or_dir: str) -> tuple[Claim, ...]:
+    """Every claim of a claim file, or of every ``*.toml`` file of a directory (sorted).
+
+    >>> import os, symtop
+    >>> ex = os.path.join(os.path.dirname(symtop.__file__), os.pardir, "examples", "gyrostat.toml")
+    >>> [c.id for c in load_claims(ex)]  # doctest: +SKIP
+    ['yehia.K']
+    """
+    return tuple(c for s in sources(path_or_dir) for c in s.claims)
+
+
+def describe_formula(c: Claim) -> str:
+    """The claim's formula as text (for ``symtop show``)."""
+    return "; ".join(f"{k} = {expr_str(v)}" for k, v in c.printed.items())

@@ -1,0 +1,503 @@
+"""Generic deciders for statements on a declared phase space, under declared hypotheses.
+
+Four kinds of statement (issue 9, item 6), each decided exactly on a
+:class:`~symtop.bodies.spaces.PhaseSpace` under :class:`~symtop.hypotheses.Hypotheses`:
+
+* :func:`integral`  — F is an integral of H: ``{F, H} = 0`` modulo the hypotheses;
+* :func:`invariant` — the relations ``f_i = 0`` are preserved by the flow of H: each
+  ``ḟ_i = {f_i, H}`` lies in (the radical of) the ideal of the relations and the
+  hypotheses (Hess's ``(M, r) = 0`` needs ``r1 ≠ 0``: Rabinowitsch);
+* :func:`identity`  — ``lhs = rhs`` on the hypotheses;
+* :func:`lax`       — ``dL/dt = [L, A] = LA − AL`` along the flow of H, and every coefficient
+  of ``det(L − μ)`` commutes with H.
+
+Every decider returns a :class:`~symtop.claims.Check` whose certificate carries the
+statement **unreduced**: the target is the derivative *as built*,
+``Σ_a (∂F/∂x_a)·(ẋ_a)`` with ``ẋ_a = {x_a, H}`` printed factor by factor (never a literal
+``0``), the generators are the hypotheses as stated, with the cofactors and the power; the
+inputs (F, H, the vector field, the kind of truth) are in ``extra``.  A third party parses
+the target, checks that it is the derivative of the stated F along the stated field, and
+recomputes ``target**power == Σ cofactor_i·generator_i``.  A refutation stores the residue
+together with the cofactors of the division (``target == Σ cofactor_i·generator_i +
+residue``).
+
+Numeric witnesses (:func:`witness`) evaluate at *physical* points: real, on the stated
+levels (reached by Newton projection from random real points), with the nonzero and real
+conditions holding, and |γ| = 1 unless a hypothesis fixes that Casimir otherwise.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from dataclasses import replace
+
+import mpmath as mp
+import sympy as sp
+from sympy.polys.rings import PolyElement
+
+from symtop.algebra import certificates as cert
+from symtop.algebra.certificates import Certificate
+from symtop.algebra.parse import parse_in_ring
+from symtop.algebra.rings import expr_str, poly_str, to_poly
+from symtop.bodies.spaces import PhaseSpace
+from symtop.claims import Check, Witness
+from symtop.hypotheses import Decision, Hypotheses, decide
+
+__all__ = [
+    "KINDS",
+    "StatementError",
+    "built_derivative",
+    "identity",
+    "integral",
+    "invariant",
+    "lax",
+    "physical_points",
+    "witness",
+]
+
+KINDS = ("integral", "invariant", "identity", "lax")
+_NONE = Hypotheses()
+
+
+class StatementError(ValueError):
+    """A statement that cannot be decided as given (not polynomial, constant, …)."""
+
+
+def _poly(e, R, what: str) -> PolyElement:
+    try:
+        return to_poly(sp.expand(sp.sympify(e)), R)
+    except ValueError as exc:
+        raise StatementError(f"{what}: {exc}") from None
+
+
+def _space_name(space: PhaseSpace) -> str:
+    return {
+        "e3": "e(3)",
+        "so4": "so(4)",
+        "so31": "so(3,1)",
+        "kappa": "the κ-bundle",
+        "e3xr3": "e(3) ⊕ R³ (two fields)",
+    }.get(space.name, space.name)
+
+
+def built_derivative(space: PhaseSpace, F: PolyElement, X: Sequence[PolyElement]) -> str:
+    """``dF/dt`` as built: ``Σ_a (∂F/∂x_a)·(ẋ_a)``, one parenthesised product per variable
+    (a term is kept even when a factor is zero, so the text is never the literal ``0``)."""
+    gens = space.gens(F.ring)
+    terms = [f"({poly_str(F.diff(x))})*({poly_str(Xa)})" for x, Xa in zip(gens, X)]
+    return " + ".join(terms)
+
+
+def _field_text(X) -> str:
+    return "Tuple(" + ", ".join(poly_str(x) for x in X) + ")"
+
+
+def _certify(d: Decision, text: str, summary: str, extra: dict) -> Check:
+    """Turn a :class:`Decision` into a Check whose certificate stores ``text`` as target."""
+    names = tuple(str(s) for s in d.ring.symbols)
+    ex = dict(extra)
+    if d.truth is not None:
+        ex["truth"] = d.truth.describe()
+        ex["truth_kind"] = d.truth.kind
+    if d.generators:
+        ex["hypotheses"] = "Tuple(" + ", ".join(poly_str(g) for g in d.generators) + ")"
+    ext = tuple((k, str(v)) for k, v in ex.items())
+    # the stored text must be the very target that was decided
+    if parse_in_ring(text, d.ring) != d.target:
+        raise ArithmeticError("the built target does not expand to the decided polynomial")
+    if d.holds is None:
+        return Check(None, Certificate("none", summary + " " + d.note, names, target=text))
+    if d.inconsistent:
+        c = cert.membership(
+            d.ring.one,
+            list(d.generators),
+            list(d.cofactors),
+            summary + " " + d.note + " — nothing is proven on an empty set.",
+        )
+        return Check(False, replace(c, extra=ext))
+    if d.holds and d.truth.kind == "identically":
+        c = Certificate(
+            "identity",
+            summary + " " + d.truth.describe() + ": the built target expands to 0.",
+            names,
+            target=text,
+            extra=ext,
+        )
+    elif d.holds:
+        c = cert.membership(
+            d.target,
+            list(d.generators),
+            list(d.cofactors),
+            summary + " " + d.truth.describe() + ".",
+            power=d.power,
+        )
+        c = replace(c, target=text, extra=ext)
+    else:
+        where = (
+            "modulo the hypotheses (normal form; target = Σ cofactor_i·generator_i + residue)"
+            if d.generators
+            else "(no hypotheses: the built target expanded)"
+        )
+        c = Certificate(
+            "nonzero",
+            summary + f" Does not vanish {where}:",
+            names,
+            target=text,
+            generators=tuple(poly_str(g) for g in d.generators),
+            cofactors=tuple(poly_str(q) for q in d.cofactors),
+            residue=poly_str(d.remainder),
+            extra=ext,
+        )
+    if not c.recheck():
+        raise ArithmeticError("certificate does not re-check; refusing to issue it")
+    return Check(bool(d.holds), c)
+
+
+def _ring_and_field(space: PhaseSpace, H, what="H"):
+    R = space.ring()
+    Hp = _poly(H, R, what)
+    X = space.vector_field(Hp)
+    if all(x == 0 for x in X):
+        raise StatementError(f"{what} is a Casimir of {space.name}: its flow is trivial")
+    return R, Hp, X
+
+
+def _derivative(space, Fp, X, Hp) -> tuple[PolyElement, str]:
+    """{F, H} computed twice (bracket, and Σ ∂F·ẋ) and the built text."""
+    b = space.derivative(Fp, Hp)
+    text = built_derivative(space, Fp, X)
+    if parse_in_ring(text, Fp.ring) != b:
+        raise ArithmeticError("{F, H} and Σ ∂F/∂x·ẋ disagree")
+    return b, text
+
+
+def integral(space: PhaseSpace, H, F, hyps: Hypotheses | None = None, summary: str = "") -> Check:
+    """F is an integral of the flow of H on ``space``: ``{F, H} = 0`` under ``hyps``.
+
+    The certificate's target is ``{F, H}`` as built (``Σ ∂F/∂x_a · {x_a, H}``), never
+    reduced first; on the hypotheses it is an ideal membership (power recorded), with
+    ``1 − t·q`` adjoined for nonzero conditions.
+
+    >>> from symtop.bodies.spaces import space
+    >>> from symtop.algebra.parse import parse_formula as p
+    >>> E = space("e3", parameters=["x"])
+    >>> H = p("(M1**2 + M2**2 + 4*M3**2)/2 - x*g1")
+    >>> F = p("M3*(M1**2 + M2**2) + x*M1*g3")
+    >>> integral(E, H, F).holds
+    False
+    >>> c = integral(E, H, F, Hypotheses.parse(on=["M1*g1 + M2*g2 + M3*g3 = 0"], names=E.names))
+    >>> c.holds, c.certificate.kind, c.certificate.recheck()
+    (True, 'ideal', True)
+    """
+    hyps = _NONE if hyps is None else hyps
+    R, Hp, X = _ring_and_field(space, H)
+    Fp = _poly(F, R, "F")
+    if all(Fp.diff(x) == 0 for x in space.gens(R)):
+        raise StatementError("F does not depend on the phase variables (trivially conserved)")
+    b, text = _derivative(space, Fp, X, Hp)
+    d = decide(b, hyps)
+    casimir = all(space.bracket(Fp, x) == 0 for x in space.gens(R))
+    s = (summary + " " if summary else "") + (
+        f"{{F, H}} on {_space_name(space)} in Q[{', '.join(map(str, R.symbols))}]"
+        + (" (F is a Casimir of the space)" if casimir else "")
+        + "."
+    )
+    extra = {
+        "statement": "{F, H} = sum_a dF/dx_a * {x_a, H} = 0",
+        "algebra": space.name,
+        "F": expr_str(Fp.as_expr()),
+        "H": expr_str(Hp.as_expr()),
+        "vector_field": _field_text(X),
+    }
+    return _certify(d, text, s, extra)
+
+
+def invariant(
+    space: PhaseSpace,
+    H,
+    relations: Sequence,
+    hyps: Hypotheses | None = None,
+    summary: str = "",
+) -> Check:
+    """The set ``{f_i = 0}`` is invariant under the flow of H: each ``{f_i, H}`` lies in
+    (the radical of) the ideal of the relations and the hypotheses' equations, where the
+    nonzero conditions hold (Rabinowitsch).  One certificate per relation (the first is
+    the main one, the others its parts)."""
+    hyps = _NONE if hyps is None else hyps
+    if not relations:
+        raise StatementError("an invariant statement needs at least one relation")
+    R, Hp, X = _ring_and_field(space, H)
+    fs = [_poly(f, R, f"relation {i + 1}") for i, f in enumerate(relations)]
+    for i, f in enumerate(fs):
+        if all(f.diff(x) == 0 for x in space.gens(R)):
+            raise StatementError(
+                f"relation {i + 1} ({poly_str(f)}) involves no phase variable; "
+                "state it under 'on' as a relation between parameters"
+            )
+    h2 = hyps.with_equations(*[f.as_expr() for f in fs], texts=[f"{poly_str(f)} = 0" for f in fs])
+    checks = []
+    for i, f in enumerate(fs):
+        b, text = _derivative(space, f, X, Hp)
+        d = decide(b, h2)
+        s = (summary + " " if summary else "") + (
+            f"Relation #{i + 1} of {len(fs)}: d/dt({poly_str(f)}) = {{f, H}} on "
+            f"{_space_name(space)}, modulo the relations and the hypotheses."
+        )
+        extra = {
+            "statement": "{f, H} = sum_a df/dx_a * {x_a, H} in the ideal of the relations",
+            "algebra": space.name,
+            "relation": poly_str(f),
+            "H": expr_str(Hp.as_expr()),
+            "vector_field": _field_text(X),
+        }
+        ch = _certify(d, text, s, extra)
+        if ch.holds is not True:
+            return ch
+        checks.append(ch)
+    main = checks[0].certificate
+    return Check(True, main.with_parts(*[c.certificate for c in checks[1:]]))
+
+
+def _rational(e, R, what):
+    """(numerator, denominator) of a rational expression as ring elements."""
+    num, den = sp.fraction(sp.together(sp.sympify(e)))
+    return _poly(num, R, what), _poly(den, R, what)
+
+
+def identity(
+    space: PhaseSpace, lhs, rhs, hyps: Hypotheses | None = None, summary: str = ""
+) -> Check:
+    """``lhs = rhs`` on the hypotheses.  With denominators, the identity is read where they
+    are nonzero: the numerator of ``lhs − rhs`` is decided with the denominator adjoined
+    to the nonzero conditions."""
+    hyps = _NONE if hyps is None else hyps
+    R = space.ring()
+    diff = sp.sympify(lhs) - sp.sympify(rhs)
+    num, den = _rational(diff, R, "lhs - rhs")
+    if den.is_ground:
+        text = f"({expr_str(sp.sympify(lhs))}) - ({expr_str(sp.sympify(rhs))})"
+        target = _poly(sp.expand(diff), R, "lhs - rhs")
+        h2 = hyps
+        note = ""
+    else:
+        text = f"({poly_str(num)})"
+        target = num
+        h2 = Hypotheses(
+            hyps.equations,
+            hyps.nonzero + (den.as_expr(),),
+            hyps.real,
+            hyps.component,
+            hyps.texts + (f"{poly_str(den)} ≠ 0 (the denominator)",) if hyps.texts else (),
+        )
+        note = f" The numerator of lhs − rhs over the denominator {poly_str(den)}."
+    d = decide(target, h2)
+    s = (summary + " " if summary else "") + f"lhs − rhs on {_space_name(space)}." + note
+    extra = {
+        "statement": "lhs - rhs = 0",
+        "lhs": expr_str(sp.sympify(lhs)),
+        "rhs": expr_str(sp.sympify(rhs)),
+    }
+    if not den.is_ground:
+        extra["denominator"] = poly_str(den)
+    return _certify(d, text, s, extra)
+
+
+def _matrix(rows, R, what) -> list[list[PolyElement]]:
+    rows = [list(r) for r in (rows.tolist() if hasattr(rows, "tolist") else rows)]
+    n = len(rows)
+    if n == 0 or any(len(r) != n for r in rows):
+        raise StatementError(f"{what} must be a square matrix (a list of n rows of n entries)")
+    return [
+        [_poly(e, R, f"{what}[{i + 1}][{j + 1}]") for j, e in enumerate(r)]
+        for i, r in enumerate(rows)
+    ]
+
+
+def lax(space: PhaseSpace, H, L, A, hyps: Hypotheses | None = None, summary: str = "") -> Check:
+    """``dL/dt = [L, A] = LA − AL`` along the flow of H (every entry, under ``hyps``), and
+    every non-constant coefficient of ``det(L − μ)`` commutes with H.  The first entry's
+    certificate is the main one; the other entries and the coefficients are its parts."""
+    hyps = _NONE if hyps is None else hyps
+    R, Hp, X = _ring_and_field(space, H)
+    Lm, Am = _matrix(L, R, "L"), _matrix(A, R, "A")
+    n = len(Lm)
+    if len(Am) != n:
+        raise StatementError(f"L is {n}×{n} but A is {len(Am)}×{len(Am)}")
+    gens = space.gens(R)
+    if all(e.diff(x) == 0 for row in Lm for e in row for x in gens):
+        raise StatementError("L does not depend on the phase variables")
+    pre = (summary + " " if summary else "") + f"Lax pair on {_space_name(space)}: "
+    base = {"algebra": space.name, "H": expr_str(Hp.as_expr()), "vector_field": _field_text(X)}
+    checks = []
+    for i in range(n):
+        for j in range(n):
+            dL = space.derivative(Lm[i][j], Hp)
+            comm = sum((Lm[i][k] * Am[k][j] - Am[i][k] * Lm[k][j] for k in range(n)), R.zero)
+            target = dL - comm
+            text = (
+                built_derivative(space, Lm[i][j], X)
+                + " - ("
+                + " + ".join(
+                    f"({poly_str(Lm[i][k])})*({poly_str(Am[k][j])}) - "
+                    f"({poly_str(Am[i][k])})*({poly_str(Lm[k][j])})"
+                    for k in range(n)
+                )
+                + ")"
+            )
+            ch = _certify(
+                decide(target, hyps),
+                text,
+                pre + f"entry ({i + 1}, {j + 1}) of dL/dt − (LA − AL).",
+                dict(base, statement="dL/dt - (L*A - A*L) = 0", entry=f"{i + 1},{j + 1}"),
+            )
+            if ch.holds is not True:
+                return ch
+            checks.append(ch)
+    mu = sp.Dummy("mu")
+    Ls = sp.Matrix([[e.as_expr() for e in row] for row in Lm])
+    cp = sp.Poly((Ls - mu * sp.eye(n)).det(method="berkowitz"), mu)
+    for k, c in enumerate(reversed(cp.all_coeffs())):
+        cpoly = _poly(c, R, f"coefficient of mu^{k}")
+        if all(cpoly.diff(x) == 0 for x in gens):
+            continue
+        b, text = _derivative(space, cpoly, X, Hp)
+        ch = _certify(
+            decide(b, hyps),
+            text,
+            pre + f"the coefficient of μ^{k} in det(L − μ) commutes with H.",
+            dict(base, statement="{c_k, H} = 0", coefficient=poly_str(cpoly), k=str(k)),
+        )
+        if ch.holds is not True:
+            return ch
+        checks.append(ch)
+    return Check(True, checks[0].certificate.with_parts(*[c.certificate for c in checks[1:]]))
+
+
+# --- numeric witnesses at physical points --------------------------------------------------
+
+DIGITS = 36
+
+
+def _mp_eval(p: PolyElement, point: dict) -> mp.mpf:
+    names = [str(s) for s in p.ring.symbols]
+    vals = [point.get(n, mp.mpf(0)) for n in names]
+    acc = mp.mpf(0)
+    for mon, c in p.terms():
+        t = mp.mpf(int(c.numerator)) / int(c.denominator)
+        for v, e in zip(vals, mon):
+            if e:
+                t *= v**e
+        acc += t
+    return acc
+
+
+def physical_points(
+    space: PhaseSpace,
+    hyps: Hypotheses,
+    n: int = 4,
+    seed: int = 20010418,
+    dps: int = DIGITS,
+    extra_equations: Sequence = (),
+    tries: int = 60,
+) -> list[dict]:
+    """Up to ``n`` real points (all declared names given mpf values) on the hypotheses'
+    equations (and ``extra_equations``), where the nonzero and real conditions hold.
+
+    Random real starts are projected on the equations by Gauss–Newton (minimum-norm
+    steps); when no equation involves the Casimir γ² (or, for two fields, α² and β²), the
+    field is put on the unit sphere (|γ| = 1: a physical level).
+    """
+    R = space.ring()
+    names = [str(s) for s in R.symbols]
+    eqs = [_poly(e, R, "hypothesis") for e in tuple(hyps.equations) + tuple(extra_equations)]
+    eqs += [_poly(e, R, "component") for e in hyps.component]
+    nz = [_poly(e, R, "nonzero") for e in hyps.nonzero]
+    rl = [(_poly(e, R, "real"), op) for e, op in hyps.real]
+    cas = [_poly(c, R, "casimir") for c in space.casimirs]
+    unit = []
+    if space.name in ("e3", "e3xr3"):
+        sq = [c for c in cas if all(str(s) not in space.M for s in c.as_expr().free_symbols)]
+        sq = [c for c in sq if c.as_expr().is_Add and all(t.is_Pow for t in c.as_expr().args)]
+        for c in sq:  # γ² (or α², β²): fix to 1 unless the hypotheses fix it
+            if not any(_casimir_fixed(e, c) for e in eqs):
+                unit.append(c - 1)
+    system = eqs + unit
+    rng = random.Random(seed)
+    out = []
+    with mp.workdps(dps + 10):
+        jac = [[e.diff(g) for g in R.gens] for e in system]
+        for _ in range(tries):
+            if len(out) >= n:
+                break
+            pt = {nm: mp.mpf(rng.randint(-900, 900)) / 700 + mp.mpf(1) / 7 for nm in names}
+            ok = True
+            for _it in range(60):
+                if not system:
+                    break
+                F = mp.matrix([_mp_eval(e, pt) for e in system])
+                if mp.norm(F) < mp.mpf(10) ** (-dps - 5):
+                    break
+                J = mp.matrix([[_mp_eval(d, pt) for d in row] for row in jac])
+                try:
+                    step = J.T * mp.lu_solve(J * J.T, F)
+                except ZeroDivisionError:
+                    ok = False
+                    break
+                for k, nm in enumerate(names):
+                    pt[nm] -= step[k]
+            else:
+                ok = False
+            if not ok or any(abs(_mp_eval(e, pt)) > mp.mpf(10) ** (-dps) for e in system):
+                continue
+            if any(abs(_mp_eval(q, pt)) < mp.mpf(10) ** -3 for q in nz):
+                continue
+            if not all(_real_holds(_mp_eval(e, pt), op) for e, op in rl):
+                continue
+            out.append(pt)
+    return out
+
+
+def _casimir_fixed(eq: PolyElement, c: PolyElement) -> bool:
+    """Does the equation fix the Casimir c (is it λ·c + constant)?"""
+    zero = (0,) * eq.ring.ngens
+    e0 = eq - eq.ring(dict(eq.terms()).get(zero, 0))
+    return bool(e0) and e0 == (e0.LC / c.LC) * c
+
+
+def _real_holds(v, op) -> bool:
+    return {">": v > 0, "<": v < 0, ">=": v >= 0, "<=": v <= 0}[op]
+
+
+def witness(
+    space: PhaseSpace,
+    targets: Sequence[PolyElement],
+    hyps: Hypotheses,
+    what: str,
+    extra_equations: Sequence = (),
+    n: int = 4,
+    dps: int = DIGITS,
+) -> Witness:
+    """max |target| over physical points on the hypotheses (mpmath, ``dps`` digits).
+
+    ``targets`` are the statement's residual polynomials (``{F, H}``, ``lhs − rhs``, …)
+    evaluated numerically — never reduced: the witness tests the hypotheses' part of the
+    proof (the cofactors) independently of the exact algebra.
+    """
+    pts = physical_points(space, hyps, n, dps=dps, extra_equations=extra_equations)
+    tol = mp.mpf(10) ** (-(dps - 10))
+    if not pts:
+        return Witness("physical points", dps, "nan", mp.nstr(tol, 3), False, "no point found")
+    with mp.workdps(dps):
+        worst = mp.mpf(0)
+        for pt in pts:
+            for t in targets:
+                worst = max(worst, abs(_mp_eval(t, pt)))
+        return Witness(
+            "physical points",
+            dps,
+            mp.nstr(worst, 5),
+            mp.nstr(tol, 3),
+            bool(worst <= tol),
+            f"{what} at {len(pts)} real points on the hypotheses (Newton-projected)",
+        )
