@@ -1,4 +1,5 @@
-"""Benchmark: one Kovalevskaya bracket {H, F3} and the Jacobi identity of e(3)/the κ-bundle.
+"""Benchmark: one Kovalevskaya bracket {H, F3}, the Jacobi identity of e(3)/the κ-bundle, and
+brackets on the nine-variable two-field space e(3) ⊕ R³ (issue 9: target ≤ 1 ms per bracket).
 
 Engines, all in the same run:
   symtop (sympy ring)   the engine symtop uses (sparse PolyRing over Q)
@@ -13,6 +14,7 @@ Prints a table with times and ratios against poissongeometry.  Run:
 from __future__ import annotations
 
 import itertools
+import math
 import statistics
 import subprocess
 import sys
@@ -21,8 +23,9 @@ import time
 import sympy as sp
 
 from symtop.algebra.rings import PHASE, phase_ring
+from symtop.bodies import spaces
 from symtop.bodies.brackets import LiePoisson, tensor_jacobiator
-from symtop.bodies.tops import kovalevskaya
+from symtop.bodies.tops import kovalevskaya, kovalevskaya_two_fields, two_field_top
 
 
 def timeit(fn, min_time=0.3, max_reps=2000):
@@ -34,6 +37,54 @@ def timeit(fn, min_time=0.3, max_reps=2000):
         out = fn()
         times.append(time.perf_counter() - t0)
     return statistics.median(times), out
+
+
+def cold(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return time.perf_counter() - t0, out
+
+
+def two_field_table() -> None:
+    """Brackets on e(3) ⊕ R³ (M, α, β): warm (median) and cold (fresh engine), against an
+    expression-tree bracket of the same polynomials measured in the same run."""
+    top = kovalevskaya_two_fields()
+    S = top.space
+    H, K = top.H, top.integrals["K"]
+    gen = two_field_top()
+    Hg = gen.H
+    Fg = sum(v**2 for v in gen.phase[:3]) * gen.phase[3] + gen.phase[7] * gen.phase[1]
+    X = sp.symbols(S.variables)
+    Pi = {(a, b): c.as_expr() for (a, b), c in S.poisson(S.ring()).tensor().items()}
+
+    def tree_bracket(f, g):
+        df = [sp.diff(f, v) for v in X]
+        dg = [sp.diff(g, v) for v in X]
+        return sp.expand(sum(c * (df[a] * dg[b] - df[b] * dg[a]) for (a, b), c in Pi.items()))
+
+    cases = [
+        ("{H, K} Kovalevskaya in two fields (x, y symbolic)", S, H, K),
+        ("{H, F} general two-field top (12 parameters)", gen.space, Hg, Fg),
+    ]
+    print()
+    print("Two-field space e(3) + R^3 (9 variables); target: a bracket <= 1 ms")
+    hdr = f"{'bracket':52s} {'warm':>10s} {'cold':>10s} {'trees':>11s} {'ratio':>8s} {'<=1ms':>6s}"
+    print(hdr)
+    print("-" * len(hdr))
+    for what, T, f, g in cases:
+        spaces._engine.cache_clear()
+        tc, _ = cold(lambda T=T, f=f, g=g: T.bracket(f, g))  # builds the engine
+        tw, out = timeit(lambda T=T, f=f, g=g: T.bracket(f, g))
+        fe, ge = f.as_expr(), g.as_expr()
+        tt, oute = timeit(lambda fe=fe, ge=ge: tree_bracket(fe, ge), min_time=0.3, max_reps=20)
+        assert sp.expand(oute - out.as_expr()) == 0
+        print(
+            f"{what:52s} {tw * 1e3:7.3f} ms {tc * 1e3:7.3f} ms {tt * 1e3:8.3f} ms "
+            f"{tt / tw:7.0f}x {tw <= 1e-3!s:>6s}"
+        )
+    tw, vf = timeit(lambda: S.vector_field(H))
+    print(f"{'vector field of H (9 components)':52s} {tw * 1e3:7.3f} ms")
+    assert len(vf) == 9
 
 
 def main() -> int:
@@ -176,7 +227,7 @@ def main() -> int:
     ]
     t0 = time.perf_counter()
     rc = subprocess.run(
-        [sys.executable, "-m", "symtop.cli", "verify", *ids], capture_output=True
+        [sys.executable, "-m", "symtop.cli", "verify", *ids], check=False, capture_output=True
     ).returncode
     rows.append(
         (
@@ -192,11 +243,16 @@ def main() -> int:
     print("-" * 124)
     for task, eng, t, ok in rows:
         base = ref.get(task)
-        ratio = f"{base / t:,.0f}x faster" if base and t == t and eng != "poissongeometry" else ""
-        tt = f"{t * 1e3:10.3f} ms" if t == t else "         n/a"
-        print(f"{task:54s} {eng:26s} {tt} {str(ok):>8s} {ratio:>19s}")
+        ratio = (
+            f"{base / t:,.0f}x faster"
+            if base and not math.isnan(t) and eng != "poissongeometry"
+            else ""
+        )
+        tt = f"{t * 1e3:10.3f} ms" if not math.isnan(t) else "         n/a"
+        print(f"{task:54s} {eng:26s} {tt} {ok!s:>8s} {ratio:>19s}")
     if not pg_ok:
         print("(poissongeometry missing: install the bench extra, pip install -e .[bench])")
+    two_field_table()
     return 0
 
 

@@ -37,7 +37,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from functools import cache, cached_property
+from functools import cache, cached_property, lru_cache
 
 import sympy as sp
 from sympy.polys.domains import QQ
@@ -250,9 +250,7 @@ class PhaseSpace:
 
     def poisson(self, R=None):
         """The :class:`~symtop.bodies.brackets.LiePoisson` bracket of this space on ``R``."""
-        from symtop.bodies.brackets import LiePoisson
-
-        return LiePoisson(self.ring() if R is None else R, space=self)
+        return _engine(self, self.ring() if R is None else R)
 
     def gens(self, R) -> tuple:
         """The generators of ``R`` that are this space's variables (in declared order)."""
@@ -302,6 +300,14 @@ class PhaseSpace:
 
     def __str__(self) -> str:
         return f"{self.name}[{', '.join(self.variables)}; {', '.join(self.parameters)}]"
+
+
+@lru_cache(maxsize=256)
+def _engine(S: PhaseSpace, R):
+    """One bracket engine per (space, ring): its grouped structure is built once."""
+    from symtop.bodies.brackets import LiePoisson
+
+    return LiePoisson(R, space=S)
 
 
 # Cyrillic and Greek letters that look like Latin ones (for "closest match" messages).
