@@ -240,6 +240,36 @@ class Family:
         return len(ws) <= 1
 
 
+SPACES = {"e3": None, "kappa": None, "e3xr3": None}  # filled below
+
+
+def describe(fam: Family) -> str:
+    """A reproducible description: ``space|H|central`` (H as a string in declared names)."""
+    from symtop.algebra.rings import expr_str
+
+    cen = ",".join(f"{n}:{w}" for n, w in fam.central)
+    return f"{fam.space.name}|{expr_str(sp.expand(fam.H))}|{cen}|{fam.param}|{int(fam.x_scaled)}"
+
+
+def family_from(desc: str, name: str = "custom") -> Family:
+    """Rebuild a family from :func:`describe` (H read by the restricted parser)."""
+    from symtop.algebra.parse import parse_formula
+
+    space_name, H, cen, param, xs = desc.split("|")
+    space = SPACES[space_name]
+    central = tuple((n, int(w)) for n, w in (c.split(":") for c in cen.split(",") if c))
+    names = list(space.variables) + [n for n, _ in central] + [param]
+    return Family(
+        name,
+        name,
+        space,
+        parse_formula(H, symbols=names),
+        param=param,
+        central=central,
+        x_scaled=bool(int(xs)),
+    )
+
+
 @cache
 def _ring(names: tuple[str, ...]) -> PolyRing:
     return PolyRing(names, QQ, "lex")
@@ -391,6 +421,15 @@ def build_block(fam: Family, red: _Reducer, ws: Sequence[int]) -> Block:
 # exact linear algebra (python-flint)
 
 
+def _pstr(p: flint.fmpq_poly, var: str) -> str:
+    """A polynomial in ``var``, factored over Q (e.g. ``(a - 1)**3*(a - 2)``)."""
+    if p.degree() <= 0:
+        return str(p) if p.degree() == 0 else "0"
+    t = sp.Symbol(var)
+    e = sp.Add(*[sp.Rational(int(c.p), int(c.q)) * t**k for k, c in enumerate(p.coeffs())])
+    return str(sp.factor(e))
+
+
 def _fq(v) -> flint.fmpq:
     v = Fraction(v)
     return flint.fmpq(v.numerator, v.denominator)
@@ -435,28 +474,44 @@ def _rows_mat(rows: list[list[Fraction]], n: int) -> flint.fmpq_mat:
     return A
 
 
-def pencil_det(P: flint.fmpq_mat, Q: flint.fmpq_mat) -> flint.fmpq_poly:
-    """det(P + a·Q) as a polynomial in a, for square P, Q (exact).
+def _interpolate(values: list) -> flint.fmpq_poly:
+    """The polynomial of degree < len(values) taking ``values[k]`` at k = 0, 1, … (Newton)."""
+    n = len(values)
+    coef = [flint.fmpq(v) for v in values]
+    for j in range(1, n):
+        for i in range(n - 1, j - 1, -1):
+            coef[i] = (coef[i] - coef[i - 1]) / j
+    p = flint.fmpq_poly([coef[n - 1]])
+    for i in range(n - 2, -1, -1):
+        p = p * flint.fmpq_poly([-i, 1]) + coef[i]
+    return p
 
-    With S = P + sQ invertible (s the first integer that works) and N = S⁻¹Q,
-    det(P + aQ) = det(S)·det(I + (a − s)N), and det(I + tN) is the reversed characteristic
-    polynomial of N: Σ_k c_k (−1)^{r−k} t^{r−k} for χ_N(z) = Σ_k c_k z^k."""
+
+def pencil_det(P: flint.fmpz_mat, Q: flint.fmpz_mat) -> flint.fmpq_poly:
+    """det(P + a·Q) as a polynomial in a, for square integer P, Q (exact): the determinant is
+    of degree ≤ r in a, so its values at a = 0, …, r (``fmpz_mat.det``, fraction-free and
+    multi-modular in FLINT) fix it; Newton interpolation over Q.  (Measured 10× faster than
+    the characteristic polynomial of (P + sQ)⁻¹Q at r = 116.)"""
     r = P.nrows()
     if r == 0:
         return flint.fmpq_poly([1])
-    for s in range(4 * r + 8):
-        S = P + Q * s
-        d = S.det()
-        if d != 0:
-            break
-    else:
-        return flint.fmpq_poly([])  # det(P + aQ) ≡ 0
-    N = S.inv() * Q
-    chi = N.charpoly()
-    c = [chi[k] for k in range(r + 1)]
-    rev = flint.fmpq_poly([c[r - j] * (-1) ** j for j in range(r + 1)])
-    shift = flint.fmpq_poly([-s, 1])
-    return d * rev(shift)
+    return _interpolate([(P + Q * k).det() for k in range(r + 1)])
+
+
+def _int_pencil(block: Block) -> tuple[flint.fmpz_mat, flint.fmpz_mat, int]:
+    """(L·B0, L·B1, L) with L the common denominator of the entries."""
+    from math import lcm
+
+    L = 1
+    for v in list(block.B0.values()) + list(block.B1.values()):
+        L = lcm(L, v.denominator)
+    m, n = block.shape
+    P, Q = flint.fmpz_mat(m, n), flint.fmpz_mat(m, n)
+    for (i, j), v in block.B0.items():
+        P[i, j] = int(v * L)
+    for (i, j), v in block.B1.items():
+        Q[i, j] = int(v * L)
+    return P, Q, L
 
 
 def projections(seed: int, r: int, m: int, n: int, tries: int = 3):
@@ -473,13 +528,13 @@ def projections(seed: int, r: int, m: int, n: int, tries: int = 3):
 def drop_polynomials(block: Block, r: int, seed: int, tries: int = 3):
     """D_t(a) = det(U_t·B(a)·V_t) for ``tries`` seeded random integer projections and their
     monic gcd: every a where rank B(a) < r is a root of each D_t (Cauchy–Binet)."""
-    P, Q = block.pencil_mats()
+    P, Q, L = _int_pencil(block)
     m, n = block.shape
     g = None
     Ds = []
     for U, V in projections(seed, r, m, n, tries):
-        Uf, Vf = flint.fmpq_mat(U), flint.fmpq_mat(V)
-        D = pencil_det(Uf * P * Vf, Uf * Q * Vf)
+        Uf, Vf = flint.fmpz_mat(U), flint.fmpz_mat(V)
+        D = pencil_det(Uf * P * Vf, Uf * Q * Vf) / flint.fmpq(L) ** r
         Ds.append(D)
         g = D if g is None else g.gcd(D)
     if g is None or g == 0:
@@ -495,7 +550,7 @@ class DropCertificate:
     recomputes each D_t at deg + 1 integer points with ``DomainMatrix.det`` (a polynomial of
     degree ≤ rank is fixed by rank + 1 values) and the gcd with SymPy."""
 
-    family: str
+    family: str  # describe(family)
     level: str | None
     weights: tuple[int, ...]
     rank: int
@@ -518,7 +573,7 @@ class DropCertificate:
     def recheck(self) -> bool:
         from sympy.polys.matrices import DomainMatrix
 
-        fam = family(self.family)
+        fam = family_from(self.family)
         R = fam.ring
         lev = level_from_text(self.level, fam).poly(R) if self.level else None
         red = _Reducer(lev)
@@ -702,7 +757,7 @@ class RankCertificate:
     matrix over GF(p) with SymPy's ``DomainMatrix`` (rank mod p ≤ rank over Q), and the
     known span's rank over Q (kernel ≥ known span gives rank ≤ ncols − dim K)."""
 
-    family: str
+    family: str  # describe(family): space|H|central|param|x_scaled
     level: str | None
     weights: tuple[int, ...]
     a: str  # a rational number, as a string
@@ -715,7 +770,7 @@ class RankCertificate:
     def statement(self) -> str:
         where = f"on {self.level}" if self.level else "on all of the space"
         return (
-            f"{self.family}, a = {self.a}, {where}, weight(s) {list(self.weights)}: the "
+            f"H = {self.family.split('|')[1]}, a = {self.a}, {where}, weight(s) {list(self.weights)}: the "
             f"coefficient matrix of {{F, H}} on {self.ncols} monomials has rank {self.rank}, "
             f"so the integrals form a space of dimension {self.ncols - self.rank} = the span "
             f"of the known ones (dimension {self.known_dim}): no further integral."
@@ -742,7 +797,7 @@ class RankCertificate:
 
         from symtop.algebra.parse import parse_in_ring
 
-        fam = family(self.family)
+        fam = family_from(self.family)
         R = fam.ring
         lev = level_from_text(self.level, fam).poly(R) if self.level else None
         red = _Reducer(lev)
@@ -1061,7 +1116,7 @@ def search(
         drops.append(drop)
         drop_certs.append(
             DropCertificate(
-                fam.name,
+                describe(fam),
                 level.text if level else None,
                 ws,
                 r,
@@ -1072,7 +1127,7 @@ def search(
         )
         generic_rank_certs.append(
             RankCertificate(
-                fam.name,
+                describe(fam),
                 level.text if level else None,
                 ws,
                 str(a_star),
@@ -1083,7 +1138,9 @@ def search(
             )
         )
         reports.append(
-            WeightReport(ws, n, m, r, kd, len(new_here), str(drop), time.perf_counter() - t0)
+            WeightReport(
+                ws, n, m, r, kd, len(new_here), _pstr(drop, fam.param), time.perf_counter() - t0
+            )
         )
     # special values: the irreducible factors of the drop polynomials
     factors: dict[str, flint.fmpq_poly] = {}
@@ -1144,7 +1201,7 @@ def _generic_certificate(fam: Family, Fa: PolyElement, level: Level | None) -> C
 
 def _decide_special(fam, level, lev, red, blocks, f, homog, wsets) -> SpecialValue:
     R = fam.ring
-    sv = SpecialValue(str(f).replace("x", fam.param), None)
+    sv = SpecialValue(_pstr(f, fam.param), None)
     if f.degree() != 1:
         for blk in blocks:
             sv.ranks[blk.weights[0] if homog else 0] = rank_over_number_field(blk, f)
@@ -1172,7 +1229,7 @@ def _decide_special(fam, level, lev, red, blocks, f, homog, wsets) -> SpecialVal
             sv.certificates.append(integral_certificate(fam, F, a0, level))
         sv.rank_certificates.append(
             RankCertificate(
-                fam.name,
+                describe(fam),
                 level.text if level else None,
                 blk.weights,
                 str(a0),
@@ -1255,6 +1312,7 @@ def _families() -> dict[str, Family]:
 
 
 FAMILIES: dict[str, Family] = _families()
+SPACES.update({"e3": E3, "kappa": KAPPA, "e3xr3": E3XR3})
 
 
 def family(name: str) -> Family:
