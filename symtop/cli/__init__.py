@@ -17,11 +17,11 @@ import argparse
 import sys
 
 from symtop import registry
-from symtop.cli import bracket, claims, diagram, report
+from symtop.cli import bracket, check, claims, diagram, integrals, report
 from symtop.cli.io import UsageError
 
 # the sub-commands, imported explicitly: a broken one fails loudly, never vanishes
-COMMANDS = (claims, bracket, report, diagram)
+COMMANDS = (claims, bracket, report, diagram, check, integrals)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -301,9 +301,9 @@ def level_from_text(text: str, fam: Family) -> Level:
         return AREA
     lhs, _, rhs = text.partition("=")
     try:
-        e = parse_formula(lhs, symbols=list(fam.names))
+        e = parse_formula(lhs.strip(), symbols=list(fam.names))
         if rhs.strip():
-            e = e - parse_formula(rhs, symbols=list(fam.names))
+            e = e - parse_formula(rhs.strip(), symbols=list(fam.names))
     except FormulaError as exc:
         raise ValueError(f"level {text!r}: {exc}") from None
     e = sp.expand(e)
