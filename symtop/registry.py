@@ -9,6 +9,7 @@ paper.  Ids are unique; a duplicate is an error at import time.
 from __future__ import annotations
 
 import difflib
+from collections.abc import Sequence
 from functools import lru_cache
 
 from symtop.claims import Claim
@@ -44,25 +45,29 @@ def claim_ids() -> list[str]:
     return [c.id for c in all_claims()]
 
 
-def get(cid: str) -> Claim:
-    for c in all_claims():
+def get(cid: str, pool: Sequence[Claim] | None = None) -> Claim:
+    """The claim ``cid`` of the paper (or of ``pool``, e.g. claims from files)."""
+    pool = all_claims() if pool is None else pool
+    for c in pool:
         if c.id == cid:
             return c
-    ids = claim_ids()
+    ids = [c.id for c in pool]
     close = difflib.get_close_matches(cid, ids, n=5, cutoff=0.5)
     close += [i for i in ids if i.startswith(cid) and i not in close][:5]
     raise UnknownClaim(cid, close)
 
 
-def select(ids: list[str] | None) -> list[Claim]:
-    """Claims by id (a label such as ``g2p4f7`` selects all its claims); all when empty."""
+def select(ids: list[str] | None, pool: Sequence[Claim] | None = None) -> list[Claim]:
+    """Claims by id (a label such as ``g2p4f7`` selects all its claims); all when empty.
+    ``pool``: choose among these claims (e.g. :func:`from_files`) instead of the paper's."""
+    pool = all_claims() if pool is None else pool
     if not ids:
-        return list(all_claims())
+        return list(pool)
     out: list[Claim] = []
     for cid in ids:
-        group = [c for c in all_claims() if c.label == cid and c.id != cid]
+        group = [c for c in pool if c.label == cid and c.id != cid]
         try:
-            one = [get(cid)]
+            one = [get(cid, pool)]
         except UnknownClaim:
             if not group:
                 raise
@@ -71,3 +76,11 @@ def select(ids: list[str] | None) -> list[Claim]:
             if c not in out:
                 out.append(c)
     return out
+
+
+def from_files(path_or_dir: str) -> tuple[Claim, ...]:
+    """The claims of a TOML claim file, or of every ``*.toml`` of a directory
+    (:func:`symtop.sources.load_claims`; a bad file raises :class:`symtop.sources.SourceError`)."""
+    from symtop.sources import load_claims
+
+    return load_claims(path_or_dir)

@@ -371,7 +371,7 @@ def claim_from_table(
         printed_latex = _latex_of(d["lhs"], sp_) + " = " + _latex_of(d["rhs"], sp_)
     else:
         printed_latex = r"\dot L = [L, A],\quad H = " + _latex_of(d["H"], sp_)
-    if hyps:
+    if hyps and "printed_latex" not in tbl:
         printed_latex += r"\quad\text{on } " + _hyps_latex(hyps, sp_)
     title = _str(tbl.get("title", f"{kind}: {cid}"), f"{where} title")
     statement = _str(tbl.get("statement", ""), f"{where} statement") or (

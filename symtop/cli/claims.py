@@ -6,18 +6,23 @@ import json
 
 from symtop import registry
 from symtop.claims import run
+from symtop.cli.check import add_claims_option, pool
 from symtop.cli.io import write_atomic
 
 
 def register(sub) -> None:
     """Add ``list``, ``show`` and ``verify`` to the ``symtop`` sub-commands."""
-    sub.add_parser("list", help="list the claims").set_defaults(fn=cmd_list)
+    ls = sub.add_parser("list", help="list the claims")
+    add_claims_option(ls)
+    ls.set_defaults(fn=cmd_list)
     s = sub.add_parser("show", help="show one claim")
     s.add_argument("id")
+    add_claims_option(s)
     s.set_defaults(fn=cmd_show)
     v = sub.add_parser("verify", help="decide claims exactly (all by default)")
     v.add_argument("ids", nargs="*", metavar="ID")
     v.add_argument("--json", action="store_true", help="machine-readable output")
+    add_claims_option(v)
     v.add_argument(
         "--latex",
         metavar="FILE",
@@ -32,13 +37,15 @@ def register(sub) -> None:
 
 
 def cmd_list(args) -> int:
-    for c in registry.all_claims():
+    for c in pool(args) or registry.all_claims():
         print(f"{c.id:32s} {c.label or '-':10s} {c.expected:12s} {c.title}")
     return 0
 
 
 def cmd_show(args) -> int:
-    c = registry.get(args.id)
+    c = registry.get(args.id, pool(args))
+    if c.source:
+        print(f"source: {c.source}")
     print(
         f"{c.id}  ({'label ' + c.label if c.label else 'unlabelled display'}, section {c.section})"
     )
@@ -58,7 +65,7 @@ def cmd_show(args) -> int:
 
 
 def cmd_verify(args) -> int:
-    claims = registry.select(args.ids)
+    claims = registry.select(args.ids, pool(args))
     results = []
     human = not args.json
     for i, c in enumerate(claims, 1):

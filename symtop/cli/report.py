@@ -23,6 +23,9 @@ def register(sub) -> None:
     """Add the ``report`` sub-command to the ``symtop`` argparse subparsers."""
     p = sub.add_parser("report", help="the verification report (Markdown, LaTeX, JSON)")
     p.add_argument("ids", nargs="*", metavar="ID", help="claims or labels (all by default)")
+    from symtop.cli.check import add_claims_option
+
+    add_claims_option(p)  # a report of claims from files, titled after their [source]
     p.add_argument("--latex", metavar="FILE", help="write a standalone LaTeX document")
     p.add_argument("--markdown", metavar="FILE", help="write Markdown")
     p.add_argument("--json", metavar="FILE", help="write JSON")
@@ -110,9 +113,12 @@ def cmd_report(args) -> int:
         raise UsageError("--pdf needs --latex FILE")
     if args.pdf and pdflatex() is None:
         raise UsageError("--pdf: pdflatex is not installed")
-    claims = registry.select(args.ids)  # UnknownClaim → exit 2 (handled by cli.main)
+    from symtop.cli.check import pool
+
+    files = pool(args)  # --claims: claims from files (no coverage of the paper's seed)
+    claims = registry.select(args.ids, files)  # UnknownClaim → exit 2 (handled by cli.main)
     try:
-        cov = coverage(registry.all_claims())
+        cov = coverage(registry.all_claims()) if files is None else None
     except SeedNotFound as exc:
         raise UsageError(str(exc)) from None
     results = [run(c, with_witness=not args.no_witness) for c in claims]

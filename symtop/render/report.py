@@ -225,6 +225,9 @@ def build(
     """The report as one JSON-ready value (see the module docstring)."""
     by_id = {r.id: r for r in results}
     entries = [claim_entry(c, by_id[c.id], recheck, times) for c in claims if c.id in by_id]
+    # claims from files (symtop.sources): titled after their sources, no paper headings
+    sources = list(dict.fromkeys(c.source for c in claims if c.source))
+    from_files = bool(claims) and all(c.source for c in claims)
     try:
         heads = [
             (h.number, " ".join(re.sub(r"\\f\s*", "--", h.title).split()))
@@ -232,6 +235,7 @@ def build(
         ]
     except FileNotFoundError:
         heads = []
+    heads = [] if from_files else heads
     known = {n for n, _ in heads}
 
     def home(sec: str) -> str:
@@ -282,6 +286,12 @@ def build(
     sections = [section(n, t) for n, t in heads]
     other = sorted({home(e["section"]) for e in entries} - known, key=_sec_key)
     sections += [section(n, f"Section {n}") for n in other]
+    if from_files:
+        src = {c.id: c.source for c in claims}
+        sections = [
+            {"number": "", "title": s, "claims": [e for e in entries if src[e["id"]] == s]}
+            for s in sources
+        ]
     entries = [e for sec in sections for e in sec["claims"]]
     statuses = sorted({e["status"] for e in entries})
     summary = {
@@ -311,7 +321,7 @@ def build(
         "python": platform.python_version(),
     }
     return {
-        "title": TITLE_MD,
+        "title": " · ".join(sources) if from_files else TITLE_MD,
         "generator": generator,
         "summary": summary,
         "sections": sections,
