@@ -34,10 +34,10 @@ from dataclasses import replace as dc_replace
 
 import sympy as sp
 
+from symtop.theory import bifurcation as B
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula, replace
-from symtop.theory import bifurcation as B
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
 a = B.a_
@@ -98,7 +98,7 @@ def _h_on(comp):
     from symtop.bodies.tops import kovalevskaya
 
     H = kovalevskaya(1).H.as_expr()
-    return B._mod_circle(H.subs(comp.parametrisation))
+    return B.mod_circle(H.subs(comp.parametrisation))
 
 
 def decide_f8(fm: Formula) -> Check:
@@ -211,7 +211,7 @@ def decide_f_star(fm: Formula) -> Check:
 
     top = kovalevskaya(1)
     vals = [
-        B._mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
+        B.mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
         for V in (top.H.as_expr(), top.integrals["F3"].as_expr())
     ]
     cer = cert.vanishing(
@@ -947,8 +947,8 @@ def witness_routes(fm: Formula):
 
     import mpmath as mp
 
-    from symtop.bodies.tops import kovalevskaya
     from symtop.claims import Witness
+    from symtop.bodies.tops import kovalevskaya
 
     mp.mp.dps = 40
     top = kovalevskaya(1)

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from symtop.algebra.rings import ring_of
-from symtop.claims import Check, Claim, Formula
 from symtop.algebra import certificates as cert
+from symtop.algebra.rings import ring_of
 from symtop.theory import bifurcation as B
+from symtop.claims import Check, Claim, Formula
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
 rho = sp.Symbol("rho")
@@ -91,8 +91,8 @@ def decide_ranges(fm: Formula) -> Check:
         "1 ∓ γ1 on II with ρ² = 1 + p and on III with ρ² = p (p ≥ 0): γ1 ∈ [−1, 1], the family is "
         "real for all such ρ.",
     )
-    h_II = B._mod_circle(H.subs(fam["II"]["point"])).subs(B.a_, a2)
-    h_III = B._mod_circle(H.subs(fam["III"]["point"])).subs(B.a_, a3)
+    h_II = B.mod_circle(H.subs(fam["II"]["point"])).subs(B.a_, a2)
+    h_III = B.mod_circle(H.subs(fam["III"]["point"])).subs(B.a_, a3)
     idI = cert.vanishing_at(
         [H - fm["I_min"] - 2 * rho**2],
         {B.M1: 0, B.M2: 0, B.M3: rho, B.g1: 1, B.g2: 0, B.g3: 0},
