@@ -1,0 +1,177 @@
+"""Benchmark: the integrator of the computer experiments (issue 12), chosen by measurement.
+
+Part 1: a Poincaré section of 10⁵ crossings of the Kovalevskaya top (x = 1, h = 1/2, c = 0,
+        plane g = π/2; 8 orbits × 12 500 crossings), cold (a fresh process: import, build,
+        JIT, integrate) and warm (the integrator reused in this process).  Targets: ≤ 5 s,
+        energy drift ≤ 1e-12.
+Part 2: one orbit to t = 20 by every integrator at the same tolerance — heyoka (Taylor,
+        LLVM), scipy DOP853 (on the generated right-hand side), and mpmath (the Taylor series
+        of symtop.bodies.numeric, Def1 coded independently) — cold and warm, the error at t = 20
+        against mpmath at 30 digits, and the energy drift.
+Part 3: section crossings per second: heyoka single orbit, heyoka SIMD batch, DOP853.
+
+Run:  pip install -e '.[experiments]' && python benchmarks/bench_experiments.py
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import time
+
+G0 = math.pi / 2
+U = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
+
+
+def _starts():
+    from symtop.bodies import canonical as cn
+    from symtop.bodies import flows, tops
+
+    S = flows.system(tops.kovalevskaya(x=1))
+    H = lambda y: S.integral_values(y)[0]  # noqa: E731
+    return S, [cn.lift_to_level(H, 0.5, 0.0, 1.0, u, G0)[0] for u in U]
+
+
+def hundred_thousand(method: str = "heyoka") -> tuple[float, int, float, float]:
+    """(seconds, crossings, max energy drift, max drift of any integral) from a cold start."""
+    t0 = time.perf_counter()
+    from symtop.bodies import flows
+
+    S, ys = _starts()
+    secs = flows.sections(S, ys, G0, 12_500, method=method)
+    dt = time.perf_counter() - t0
+    n = sum(len(s.times) for s in secs)
+    return dt, n, max(s.drift["H"] for s in secs), max(max(s.drift.values()) for s in secs)
+
+
+def part1() -> None:
+    from symtop.bodies import flows
+
+    print("Part 1: Kovalevskaya section, h = 1/2, c = 0, g = π/2, 8 orbits × 12 500 crossings")
+    print(f"{'run':28s} {'seconds':>8s} {'crossings':>10s} {'drift H':>10s} {'drift max':>10s}")
+    code = (
+        "import sys; sys.path.insert(0, 'benchmarks'); import bench_experiments as b; "
+        "print(*b.hundred_thousand())"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    dt, n, dh, dm = out.stdout.split()
+    print(
+        f"{'heyoka, cold (new process)':28s} {float(dt):8.2f} {int(n):10d} {float(dh):10.1e} {float(dm):10.1e}"
+    )
+    S, ys = _starts()
+    integ = flows.integrator(S, "heyoka", g0=G0, batch=flows.simd_batch())
+    integ.sections(ys[:1], 10, 1e6)
+    t0 = time.perf_counter()
+    secs = integ.sections(ys, 12_500, 1e7)
+    dt = time.perf_counter() - t0
+    n = sum(len(s.times) for s in secs)
+    dh = max(s.drift["H"] for s in secs)
+    dm = max(max(s.drift.values()) for s in secs)
+    print(f"{'heyoka, warm':28s} {dt:8.2f} {n:10d} {dh:10.1e} {dm:10.1e}")
+    print(
+        f"  target ≤ 5 s and energy drift ≤ 1e-12: {'met' if dt <= 5 and dh <= 1e-12 else 'NOT met'}"
+    )
+
+
+def _mp_run(y0, T, dps):
+    import mpmath as mp
+
+    from symtop.bodies import numeric
+
+    rhs = numeric.euler_poisson_rhs((1, 1, 2), (1, 0, 0))
+    with mp.workdps(dps + 5):
+        y = [mp.mpf(repr(v)) for v in y0]
+    return numeric.trajectory(rhs, y, [T], dps=dps)[0]
+
+
+def part2() -> None:
+    import mpmath as mp
+    import numpy as np
+
+    from symtop.bodies import flows
+
+    T = 20.0
+    S, ys = _starts()
+    y0 = ys[1]
+    ref = np.array([float(v) for v in _mp_run(y0, T, 30)])
+    h0 = S.integral_values(y0)[0]
+    print("\nPart 2: one orbit to t = 20 (reference: mpmath Taylor at 30 digits)")
+    print(
+        f"{'integrator':34s} {'cold s':>8s} {'warm s':>8s} {'× heyoka':>9s} {'|y−ref|':>9s} {'drift H':>9s}"
+    )
+    rows = []
+
+    def hey(tol):
+        integ = flows.integrator(S, "heyoka", tol=tol)
+        return lambda: integ.trajectory(y0, [0.0, T])[-1]
+
+    def dop(tol):
+        integ = flows.integrator(S, "dop853", tol=tol)
+        return lambda: integ.trajectory(y0, [0.0, T])[-1]
+
+    def mpm(dps):
+        return lambda: np.array([float(v) for v in _mp_run(y0, T, dps)])
+
+    cases = [
+        ("heyoka tol 1e-15", lambda: hey(1e-15)),  # JIT already cached by part 1
+        ("heyoka tol 1e-13", lambda: hey(1e-13)),
+        ("scipy DOP853 tol 1e-13 (rtol 2.3e-14)", lambda: dop(1e-13)),
+        ("scipy DOP853 tol 1e-10", lambda: dop(1e-10)),
+        ("mpmath Taylor, 13 digits (eps 1e-15)", lambda: mpm(13)),
+        ("mpmath Taylor, 16 digits", lambda: mpm(16)),
+    ]
+    for name, make in cases:
+        t0 = time.perf_counter()
+        run = make()
+        y = run()
+        cold = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        y = run()
+        warm = time.perf_counter() - t0
+        rows.append(
+            (name, cold, warm, float(np.max(np.abs(y - ref))), abs(S.integral_values(y)[0] - h0))
+        )
+    base = rows[0][2]
+    for name, cold, warm, err, dh in rows:
+        print(f"{name:34s} {cold:8.3f} {warm:8.4f} {warm / base:9.1f} {err:9.1e} {dh:9.1e}")
+    _ = mp
+
+
+def part3() -> None:
+    from symtop.bodies import flows
+
+    S, ys = _starts()
+    print("\nPart 3: section crossings per second (h = 1/2, c = 0, g = π/2), warm")
+    print(
+        f"{'integrator':28s} {'crossings':>10s} {'seconds':>8s} {'per second':>11s} {'drift max':>10s}"
+    )
+    cases = [
+        ("heyoka, one orbit", flows.integrator(S, "heyoka", g0=G0), ys[:1], 4000),
+        (
+            f"heyoka, SIMD batch of {flows.simd_batch()}",
+            flows.integrator(S, "heyoka", g0=G0, batch=flows.simd_batch()),
+            ys[: flows.simd_batch()],
+            4000,
+        ),
+        ("scipy DOP853 tol 1e-13", flows.integrator(S, "dop853", g0=G0), ys[:1], 300),
+    ]
+    for name, integ, starts, n in cases:
+        integ.sections(starts[:1], 2, 1e6)
+        t0 = time.perf_counter()
+        secs = integ.sections(starts, n, 1e8)
+        dt = time.perf_counter() - t0
+        k = sum(len(s.times) for s in secs)
+        dm = max(max(s.drift.values()) for s in secs)
+        print(f"{name:28s} {k:10d} {dt:8.2f} {k / dt:11.0f} {dm:10.1e}")
+
+
+if __name__ == "__main__":
+    from symtop.bodies import flows
+
+    if not flows.heyoka_available():
+        print("heyoka is not installed (pip install -e '.[experiments]'); only DOP853 can run.")
+        sys.exit(1)
+    part1()
+    part2()
+    part3()
