@@ -1,0 +1,129 @@
+"""The integral search (issue 14): found values, certificates, perturbations that must fail."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import sympy as sp
+
+from symtop.claims import perturbed, run
+from symtop.theory import search as S
+from symtop.theory.search_claims import CLAIMS, recheck_search
+
+M1, M2, M3, g1, g2, g3, a = sp.symbols("M1 M2 M3 g1 g2 g3 a")
+
+
+def test_kovalevskaya_family_values():
+    res = S.search(S.family("kovalevskaya-family"), 4)
+    assert res.values == ["1", "2"]
+    assert [w.drop for w in res.weights] == ["a - 1", "a - 1", "(a - 1)**2", "(a - 2)*(a - 1)**3"]
+    sv = {s.value: s for s in res.special}
+    assert [str(p.as_expr()) for p in sv["1"].new[1]] == ["M1"]
+    assert len(sv["2"].new[4]) == 1 and not sv["2"].new[3]
+    for s in res.special:
+        for c in s.certificates:
+            assert c.kind == "identity" and c.target != "0" and c.recheck()
+
+
+def test_area_level_values():
+    res = S.search(S.family("kovalevskaya-family"), 3, S.AREA)
+    assert res.values == ["1", "4"]
+    gc = next(s for s in res.special if s.value == "4")
+    (F,) = gc.new[3]
+    assert F.as_expr() == sp.expand(M3 * (M1**2 + M2**2) + M1 * g3)
+    (c,) = gc.certificates
+    assert c.kind == "ideal" and c.recheck() and c.cofactors == ("M2*x",)
+
+
+def test_lagrange_every_a():
+    res = S.search(S.family("lagrange-family"), 3)
+    assert res.values == []
+    assert [str(p.as_expr()) for p in res.generic_integrals[1]] == ["M3"]
+    assert all(c.recheck() for c in res.generic_certificates)
+
+
+def test_perturbed_family_changes_the_values():
+    """A1 ≠ A2 (A = diag(1, 3/2, a)) destroys Kovalevskaya: a = 2 must disappear."""
+    fam = S.Family("p", "p", S.E3, (M1**2 + sp.Rational(3, 2) * M2**2 + a * M3**2) / 2 - g1)
+    res = S.search(fam, 4)
+    assert "2" not in res.values
+    # and an axis-symmetric Lagrange body (r on the axis) has M3 for every a, not M1 at a = 1
+    fam2 = S.Family("q", "q", S.E3, (M1**2 + M2**2 + a * M3**2) / 2 - g3)
+    assert S.search(fam2, 2).values == []
+
+
+def test_rank_certificate_rejects_a_wrong_rank():
+    res = S.search(S.family("kovalevskaya-family"), 4)
+    c = res.generic_rank_certificates[-1]
+    assert c.recheck()
+    from dataclasses import replace
+
+    assert not replace(c, rank=c.rank - 1).recheck()
+    assert not replace(c, a="2").recheck()  # at a = 2 the rank drops
+    d = res.drop_certificates[-1]
+    assert d.recheck()
+    assert not replace(d, gcd=("1", "-3", "1")).recheck()
+
+
+def test_integral_certificate_refuses_a_non_integral():
+    fam = S.family("kovalevskaya-family")
+    R = fam.ring
+    with pytest.raises(ArithmeticError):
+        S.integral_certificate(fam, R.gens[0] * R.gens[1], 2, None)
+
+
+def test_level_parser_rejects_undeclared_names():
+    fam = S.family("kovalevskaya-family")
+    with pytest.raises(ValueError):
+        S.level_from_text("M1 + zz = 0", fam)
+    with pytest.raises(ValueError):
+        S.level_from_text("__import__('os')", fam)
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.id)
+def test_claims_verified_and_perturbations_fail(claim):
+    r = run(claim, with_witness=False)
+    assert r.status == "verified", r.error
+    assert r.check.certificate.recheck()
+    assert recheck_search(dict(r.check.certificate.extra))
+    _f, chk = perturbed(claim)
+    assert chk.holds is not True
+
+
+def test_claim_refutes_wrong_value_set():
+    c = next(c for c in CLAIMS if c.id == "search.kovalevskaya.area")
+    wrong = c.printed.replace(values=sp.FiniteSet(1, 2))
+    assert c.decide(wrong).holds is False
+
+
+def test_cli_json(capsys):
+    from symtop.cli import main
+
+    assert (
+        main(
+            [
+                "integrals",
+                "search",
+                "--family",
+                "kovalevskaya-family",
+                "--degree",
+                "3",
+                "--on",
+                "(M,g)=0",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    out = json.loads(capsys.readouterr().out)
+    assert out["values"] == ["1", "4"]
+    assert main(["integrals", "search", "--family", "nope"]) == 2
+
+
+@pytest.mark.slow
+def test_weight_six_same_values():
+    res = S.search(S.family("kovalevskaya-family"), 6)
+    assert res.values == ["1", "2"]
+    res = S.search(S.family("kovalevskaya-family"), 5, S.AREA)
+    assert res.values == ["1", "2", "4"]  # F3 restricted to the level appears at weight 4
