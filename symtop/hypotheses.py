@@ -86,10 +86,13 @@ def read(
     except FormulaError as exc:
         msg = str(exc)
         m = re.search(r"unknown symbol '([^']*)'", msg)
-        if m:
-            c = closest(m.group(1)) if closest is not None else None
-            close = [c] if c else difflib.get_close_matches(m.group(1), declared, n=1, cutoff=0.3)
-            msg = f"unknown symbol {m.group(1)!r} in {text!r}; declared: {', '.join(declared)}" + (
+        frag = re.search(r"at position \d+: '([^']*)'", msg)
+        bad = m.group(1) if m else (frag.group(1) if frag and not frag.group(1).isascii() else None)
+        if bad is not None:
+            c = closest(bad) if closest is not None else None
+            close = [c] if c else difflib.get_close_matches(bad, declared, n=1, cutoff=0.3)
+            head = f"unknown symbol {bad!r} in {text!r}" if m else msg
+            msg = f"{head}; declared: {', '.join(declared)}" + (
                 f"; closest match: {close[0]!r}" if close else ""
             )
         raise HypothesisError(msg) from None

@@ -1,0 +1,172 @@
+"""Claims from any source: TOML claim files, first-class in verify/show/list/report."""
+
+import json
+import os
+import textwrap
+
+import pytest
+
+from symtop import cli
+from symtop.claims import perturbed, run
+from symtop.sources import SourceError, load_claims, load_source
+
+EX = os.path.join(os.path.dirname(__file__), os.pardir, "examples")
+
+
+def ex(name):
+    return os.path.join(EX, name)
+
+
+EXPECTED = {
+    "gyrostat.kovalevskaya": "verified",
+    "gyrostat.goryachev-chaplygin": "verified",
+    "wrong.sign": "fails",
+    "wrong.level": "fails",
+    "twofields.K": "verified",
+    "twofields.casimir": "verified",
+    "hess.Mr": "verified",
+    "hess.generic": "fails",
+}
+
+
+@pytest.mark.parametrize("cid", sorted(EXPECTED))
+def test_example_statuses_are_computed(cid):
+    c = next(c for c in load_claims(EX) if c.id == cid)
+    assert c.source  # the [source] title travels with the claim
+    r = run(c)
+    assert r.status == EXPECTED[cid], r.error
+    assert r.witness is not None and r.witness.agrees == (r.status == "verified")
+    cert = r.check.certificate
+    assert cert.target != "0" and cert.recheck()
+    if r.status == "verified":
+        f, ch = perturbed(c)  # the perturbed statement must be refuted
+        assert ch.holds is False, f
+
+
+def test_wrong_file_expects_verified_and_is_refuted():
+    for c in load_claims(ex("wrong.toml")):
+        assert c.expected == "verified"
+        r = run(c, with_witness=False)
+        assert r.status == "fails" and not r.ok
+        assert r.check.certificate.kind == "nonzero"
+
+
+def test_hypotheses_are_part_of_the_formula():
+    """Dropping the level from the Goryachev–Chaplygin gyrostat's Formula refutes it."""
+    c = next(c for c in load_claims(ex("gyrostat.toml")) if "chaplygin" in c.id)
+    assert "on1" in c.printed
+    f = type(c.printed)([(k, v) for k, v in c.printed.items() if k != "on1"])
+    assert c.decide(c.printed).holds is True
+    assert c.decide(f).holds is False
+
+
+def write(tmp_path, text, name="c.toml"):
+    p = tmp_path / name
+    p.write_text(textwrap.dedent(text), encoding="utf-8")
+    return str(p)
+
+
+GOOD = """
+    [source]
+    title = "A test source"
+    [space]
+    algebra = "e3"
+    parameters = ["x"]
+    [[claim]]
+    id = "t.F3"
+    kind = "integral"
+    H = "(M1**2 + M2**2 + 2*M3**2)/2 - x*g1"
+    F = "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2"
+"""
+
+
+def test_good_file(tmp_path):
+    s = load_source(write(tmp_path, GOOD))
+    assert s.title == "A test source" and [c.id for c in s.claims] == ["t.F3"]
+    assert run(s.claims[0]).status == "verified"
+
+
+@pytest.mark.parametrize(
+    "change,match",
+    [
+        (("x*g1)**2 +", "X*g1)**2 +"), "unknown symbol 'X'.*declared: M1, M2, M3, g1, g2, g3, x"),
+        (("x*g1)**2 +", "x*G1)**2 +"), "closest match: 'g1'"),
+        (('kind = "integral"', 'kind = "integrall"'), "unknown kind 'integrall'.*'integral'"),
+        (
+            ('kind = "integral"', 'kind = "integral"\n    nonzero_ = ["x"]'),
+            "unknown key 'nonzero_'",
+        ),
+        (('algebra = "e3"', 'algebra = "e4"'), "unknown algebra 'e4'"),
+        (('title = "A test source"', 'titel = "A"'), "unknown key 'titel'"),
+        (('H = "', 'lhs = "'), "does not belong to kind|is missing"),
+        (('F = "((M1', 'F = "((M1 +'), "cannot parse|syntax|parse"),
+        (("[[claim]]", "[[claim]"), "not valid TOML"),
+        (('parameters = ["x"]', 'parameters = ["x", "M1"]'), "declared twice"),
+        (('id = "t.F3"', 'id = "t F3"'), "without spaces"),
+    ],
+)
+def test_bad_files_are_clear_errors(tmp_path, change, match):
+    text = GOOD.replace(*change)
+    assert text != GOOD
+    with pytest.raises(SourceError, match=match):
+        load_source(write(tmp_path, text))
+
+
+def test_cyrillic_name_is_an_error(tmp_path):
+    with pytest.raises(SourceError, match="closest match: 'M1'"):
+        load_source(write(tmp_path, GOOD.replace("(M1**2 - M2**2)", "(\u041c1**2 - M2**2)")))
+
+
+def test_duplicate_ids(tmp_path):
+    twice = GOOD + GOOD[GOOD.index("[[claim]]") :]
+    with pytest.raises(SourceError, match="duplicate claim id 't.F3'"):
+        load_source(write(tmp_path, twice))
+    write(tmp_path, GOOD, "a.toml")
+    write(tmp_path, GOOD, "b.toml")
+    os.remove(tmp_path / "c.toml")
+    with pytest.raises(SourceError, match="duplicate claim id 't.F3' in"):
+        load_claims(str(tmp_path))
+
+
+def test_cli_verify_json(capsys):
+    assert cli.main(["verify", "--claims", ex("two_fields.toml"), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert {c["id"]: c["status"] for c in data["claims"]} == {
+        "twofields.K": "verified",
+        "twofields.casimir": "verified",
+    }
+    assert cli.main(["verify", "--claims", ex("wrong.toml")]) == 1
+    out = capsys.readouterr().out
+    assert "UNEXPECTED wrong.sign: fails (expected verified)" in out
+
+
+def test_cli_bad_file_exits_2_and_writes_nothing(tmp_path, capsys):
+    bad = write(tmp_path, GOOD.replace("x*g1)**2 +", "y*g1)**2 +"))
+    out = tmp_path / "out.tex"
+    assert cli.main(["verify", "--claims", bad, "--latex", str(out)]) == 2
+    assert "unknown symbol 'y'" in capsys.readouterr().err
+    assert not out.exists()
+    assert cli.main(["show", "nope", "--claims", ex("hess.toml")]) == 2
+    assert cli.main(["verify", "--claims", str(tmp_path / "missing.toml")]) == 2
+
+
+def test_cli_show_and_list(capsys):
+    assert cli.main(["show", "hess.Mr", "--claims", ex("hess.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "source: Hess's invariant relation" in out and "r1 ≠ 0" in out
+    assert cli.main(["list", "--claims", EX]) == 0
+    out = capsys.readouterr().out
+    assert "gyrostat.kovalevskaya" in out and "g2p4f7" not in out
+
+
+def test_cli_report_carries_the_source_title(tmp_path, capsys):
+    md = tmp_path / "r.md"
+    assert (
+        cli.main(["report", "--claims", ex("gyrostat.toml"), "--markdown", str(md), "--no-times"])
+        == 0
+    )
+    text = md.read_text(encoding="utf-8")
+    assert text.startswith("# Gyrostats of Kovalevskaya")
+    assert "Borisov" not in text and "Euler--Poisson" not in text
+    assert "## 2.1" not in text and "Coverage of the seed" not in text
+    assert "gyrostat.goryachev-chaplygin" in text
