@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -17,14 +18,14 @@ import pytest
 import sympy as sp
 
 from symtop import cli, registry
-from symtop.render import report
-from symtop.render import latex as L
 from symtop.algebra.certificates import Certificate
-from symtop.claims import Check, Claim, Formula, Result, Witness, run
-from symtop.render.coverage import coverage
 from symtop.bodies.decide import identity
-from symtop.render.latex_normalize import canonical_math, normalize_latex
+from symtop.claims import Check, Claim, Formula, Result, Witness, run
 from symtop.cli.report import compile_latex, pdflatex
+from symtop.render import latex as L
+from symtop.render import report
+from symtop.render.coverage import coverage
+from symtop.render.latex_normalize import canonical_math, normalize_latex
 
 DATA = Path(__file__).parent / "data"
 a, b = sp.symbols("a b")
@@ -280,7 +281,11 @@ def test_running_text_with_inline_math_is_prose():
     )
     mixed = L.printed(r"k^2=0, $h>c^2$")  # neither text nor a display: shown as source
     assert "equation" not in mixed and r"\texttt{" in mixed
-    assert L.printed(r"\text{For $c=0$, a} ; \text{b}").startswith(r"\begin{equation*}")
+    # text groups with only punctuation between them are prose, set in text mode
+    assert L.printed(r"\text{For $c=0$, a} ; \text{b}").startswith(r"\begin{quote}")
+    assert L.printed(r"\text{a} + x^2").startswith(r"\begin{equation*}")
+    words = "This class consists of two branches, one of which corresponds to stable motions"
+    assert L.printed(words).startswith(r"\begin{quote}")
 
 
 def test_preamble_defines_the_seed_macros():
@@ -370,7 +375,7 @@ def test_cli_report_default_prints_markdown(capsys):
 
 def test_cli_report_unexpected_status_exits_1(tmp_path, monkeypatch):
     c = dataclasses.replace(registry.get("Def8"), expected="fails")
-    monkeypatch.setattr(registry, "select", lambda ids: [c])
+    monkeypatch.setattr(registry, "select", lambda ids, *rest: [c])
     assert cli.main(["report", "--no-witness", "--json", str(tmp_path / "r.json")]) == 1
     assert json.loads((tmp_path / "r.json").read_text())["summary"]["unexpected"] == ["Def8"]
 
@@ -475,3 +480,58 @@ def test_json_contract(fake):
     stable = report.build(FAKE, fake[1], None, times=False)
     assert report.to_json(stable) == report.to_json(report.build(FAKE, fake[1], None, times=False))
     assert 'seconds": 0.' not in report.to_json(stable)
+
+
+# --- the paper's notation, no code tokens, no overfull boxes (issue 10) ---------------------
+
+CODE_TOKENS = ("**", "Tuple(", "Eq(", "Symbol(", "Formula(")
+
+
+def test_no_code_tokens_in_latex_or_markdown(full, fake):
+    for rep in (full[2], fake[2]):
+        tex, md = report.to_latex(rep), report.to_markdown(rep)
+        for tok in CODE_TOKENS:
+            assert tok not in tex, tok
+            assert tok not in md, tok
+        assert "more characters" not in tex and "more characters" not in md
+
+
+def test_misprint_table_groups_by_kind_with_rendered_formulas(full):
+    rows = full[2]["misprints"]
+    assert rows, "the registry has misprints"
+    order = [report.KIND_ORDER.index(m["kind"]) for m in rows]
+    assert order == sorted(order)  # grouped, in the order of the kinds
+    tex = report.to_latex(full[2])
+    table = tex.split(r"\section*{Misprints}", 1)[1].split(r"\end{longtable}", 1)[0]
+    assert r"\boxed{" in table and r"\texttt{\textbackslash" not in table
+    assert r"\gamma_2" in table and "g_2" not in table  # γ₂, never the code name g2
+
+
+def test_certificate_kinds_and_tags_are_explained(fake):
+    tex, md = report.to_latex(fake[2]), report.to_markdown(fake[2])
+    for kind in ("identity", "ideal", "sign", "nonzero", "none"):
+        assert f"__{kind}__" in md and f"\\item[{kind}]" in tex
+    assert "Tags." in md and "tag" in tex
+    e = next(e for s in fake[2]["sections"] for e in s["claims"] if e["id"] == "fake.misprint")
+    assert "Witness" in md and ("of the printed formula" in md or "of the corrected" in md)
+    assert e["certificate"]["explained"]
+
+
+def _overfull(tex: str, tmp: Path) -> list[float]:
+    (tmp / "r.tex").write_text(tex, encoding="utf-8")
+    subprocess.run(
+        [pdflatex(), "-interaction=nonstopmode", "r.tex"],
+        cwd=tmp,
+        capture_output=True,
+        timeout=300,
+        check=False,
+    )
+    log = (tmp / "r.log").read_text(encoding="utf-8", errors="replace")
+    assert "Output written" in log, log[-2000:]
+    return [float(m) for m in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide\)", log)]
+
+
+@needs_tex
+def test_no_overfull_box_wider_than_5pt(full, tmp_path):
+    widths = _overfull(report.to_latex(full[2]), tmp_path)
+    assert max(widths, default=0) <= 5, sorted(widths)[-5:]

@@ -9,7 +9,6 @@
   compile-safe: specials escaped, Unicode mapped to LaTeX.
 * :func:`printed` / :func:`formula` — a printed formula of the seed and a
   SymPy transcription as display math.
-* :func:`document` — the full report as LaTeX (used by ``symtop verify --latex``).
 """
 
 from __future__ import annotations
@@ -453,6 +452,40 @@ def _prose(latex: str) -> str | None:
     return None
 
 
+def _text_groups(s: str) -> list[str]:
+    """The contents of the ``\\text{…}`` groups of ``s``, in order."""
+    out, i = [], 0
+    while True:
+        m = re.compile(r"\\text\s*\{").search(s, i)
+        if not m:
+            return out
+        depth, j = 1, m.end()
+        while j < len(s) and depth:
+            if s[j] in "{}" and s[j - 1] != "\\":
+                depth += 1 if s[j] == "{" else -1
+            j += 1
+        out.append(s[m.end() : j - 1])
+        i = j
+
+
+def _prose_groups(latex: str) -> str | None:
+    """English set as a formula: several ``\\text{…}`` groups with only punctuation between
+    them, or plain words with no mathematics at all (diagram.stab4's printed "formula")."""
+    s = latex.strip()
+    rest = _without_text_groups(s)
+    groups = _text_groups(s)
+    if groups and re.fullmatch(r"[\s;,.:]*", rest):
+        return "; ".join(g.strip() for g in groups)
+    words = re.findall(r"[A-Za-z]{3,}", s)
+    if (
+        len(words) >= 5
+        and not re.search(r"[\\^_=<>{}$]", s)
+        and sum(len(w) for w in words) > 0.6 * len(s.replace(" ", ""))
+    ):
+        return s
+    return None
+
+
 def _balanced(s: str) -> bool:
     d = 0
     for i, ch in enumerate(s):
@@ -512,6 +545,8 @@ def printed(latex: str) -> str:
             + "\n\\end{quote}"
         )
     prose = _prose(latex)
+    if prose is None:
+        prose = _prose_groups(latex)
     if prose is None and "$" in _without_text_groups(latex):
         # running text with inline math ("For $c^2=2$, the branches …"): prose, unless math
         # stands outside the dollars (then it can be neither text nor a display: show the source)
@@ -538,19 +573,23 @@ def printed(latex: str) -> str:
 
 _NAME_OK = re.compile(r"^[A-Za-z][A-Za-z0-9]*(_[A-Za-z0-9]+)?$")
 LONG = 4000  # characters of LaTeX beyond which a transcribed expression is summarised
+DISPLAY_WIDTH = 62  # width units (:func:`visible_length`) of a display row; longer: breakable
+PACK_WIDTH = 40  # width units up to which several short equations share one display row
 
 
-def _name(k: str) -> str:
-    if _NAME_OK.match(k):
-        return sp.latex(sp.Symbol(k))
-    return r"\text{" + text(k) + "}"
+def _name(k: str, claim: str | None = None) -> str:
+    from symtop.render.notation import key_latex
+
+    return key_latex(k, claim)
 
 
-def expr(v) -> str:
-    """One value of a Formula as LaTeX."""
+def expr(v, claim: str | None = None) -> str:
+    """One value of a Formula as LaTeX, in the paper's notation (:mod:`symtop.render.notation`)."""
+    from symtop.render.notation import expr_latex
+
     if isinstance(v, str):
         return r"\text{" + text(v) + "}"
-    s = sp.latex(v)
+    s = expr_latex(v, claim)
     if len(s) > LONG:
         n = len(sp.Add.make_args(sp.expand(v))) if isinstance(v, sp.Expr) else 0
         return (
@@ -560,20 +599,243 @@ def expr(v) -> str:
     return s
 
 
-def formula(f: Formula, width: int = 150) -> str:
-    """A transcription: ``name = expr`` items, packed into rows of a ``gather*``."""
-    items = [(_name(k) + " = " + expr(f[k])) if len(f) > 1 else expr(f[k]) for k in f]
-    rows: list[str] = []
-    cur = ""
-    for it in items:
-        if cur and len(cur) + len(it) > width:
-            rows.append(cur)
-            cur = it
+def visible_length(tex: str) -> int:
+    """A rough width of a math string in characters (commands count as one, ``\\frac`` as the
+    wider of its two parts is not attempted: an over-estimate, which only makes a row breakable)."""
+    s = re.sub(r"\\(?:left|right|big[lr]?|Big[lr]?)(?![a-zA-Z])", "", tex)
+    s = re.sub(r"\\(?:text|mathrm|operatorname)\{([^{}]*)\}", r"\1", s)
+    s = re.sub(r"\\[a-zA-Z]+", "x", s)
+    s = re.sub(r"[{}^_\s]", "", s)
+    return len(s)
+
+
+def _split_boxes(tex: str, limit: int = 30) -> str:
+    """A long ``\\boxed{…}`` (unbreakable) becomes one box per term of its top-level sum."""
+    out, i = [], 0
+    while True:
+        j = tex.find(r"\boxed{", i)
+        if j < 0:
+            out.append(tex[i:])
+            break
+        out.append(tex[i:j])
+        k, depth = j + len(r"\boxed{"), 1
+        while k < len(tex) and depth:
+            if tex[k] == "\\":
+                k += 2
+                continue
+            depth += {"{": 1, "}": -1}.get(tex[k], 0)
+            k += 1
+        inner = tex[j + len(r"\boxed{") : k - 1]
+        if visible_length(inner) <= limit:
+            out.append(tex[j:k])
         else:
-            cur = cur + r",\quad " + it if cur else it
+            pieces, cur, d, m = [], "", 0, 0
+            while m < len(inner):
+                ch = inner[m]
+                if ch == "\\":
+                    cur += inner[m : m + 2]
+                    m += 2
+                    continue
+                d += {"{": 1, "}": -1}.get(ch, 0)
+                if (
+                    d == 0
+                    and ch in "+-"
+                    and cur.strip()
+                    and not cur.rstrip().endswith(("(", "^", "_"))
+                ):
+                    pieces.append(cur)
+                    cur = ""
+                cur += ch
+                m += 1
+            pieces.append(cur)
+            out.append(
+                r" \allowbreak ".join(
+                    r"\boxed{" + _split_boxes(pc.strip(), limit) + "}"
+                    for pc in pieces
+                    if pc.strip()
+                )
+            )
+        i = k
+    return "".join(out)
+
+
+def breakable(tex: str) -> str:
+    """Inline math TeX may break at its top-level operators: ``\\left(``/``\\right)`` (which
+    make unbreakable groups) become ``\\bigl(``/``\\bigr)``, long boxes one box per term."""
+    s = re.sub(r"\\left\s*\\\{", r"\\bigl\\{", tex)
+    s = re.sub(r"\\right\s*\\\}", r"\\bigr\\}", s)
+    s = re.sub(r"\\left\s*([(\[|])", r"\\bigl\1", s)
+    s = re.sub(r"\\right\s*([)\]|])", r"\\bigr\1", s)
+    s = re.sub(r"\\(?:left|right)\s*\.", "", s)
+    return _split_boxes(s)
+
+
+def math_block(rows: list[str], width: int = DISPLAY_WIDTH, pack: int = PACK_WIDTH) -> str:
+    """Display rows: short ones packed into a ``gather*``, long ones set as breakable inline
+    math in a paragraph of their own (so nothing runs off the page)."""
+    out: list[str] = []
+    packed: list[str] = []
+    cur = ""
+    for r in rows:
+        if visible_length(r) > width:
+            if cur:
+                packed.append(cur)
+                cur = ""
+            if packed:
+                out.append("\\begin{gather*}\n" + " \\\\\n".join(packed) + "\n\\end{gather*}")
+                packed = []
+            out.append(
+                "\\begin{flushleft}\\leftskip=2em\\relax $\\displaystyle "
+                + breakable(r)
+                + "$\n\\end{flushleft}"
+            )
+            continue
+        if cur and visible_length(cur) + visible_length(r) > pack:
+            packed.append(cur)
+            cur = r
+        else:
+            cur = cur + r",\quad " + r if cur else r
     if cur:
-        rows.append(cur)
-    return "\\begin{gather*}\n" + " \\\\\n".join(rows) + "\n\\end{gather*}"
+        packed.append(cur)
+    if packed:
+        out.append("\\begin{gather*}\n" + " \\\\\n".join(packed) + "\n\\end{gather*}")
+    return "\n".join(out)
+
+
+def formula(f: Formula, width: int = DISPLAY_WIDTH, claim: str | None = None) -> str:
+    """A transcription in the paper's notation: its equations as display rows."""
+    from symtop.render.notation import formula_rows
+
+    return math_block(formula_rows(f, claim), width)
+
+
+# --- notes: prose with formulas in the seed's LaTeX -------------------------------------------
+
+_CODEWORD = re.compile(
+    r"^[(]?[A-Za-z]\w*(?:\.\w+)+[)]?[,.;:]?$|^[(]?[a-z]{2,}_[a-z_]{2,}[)]?[,.;:]?$"
+)
+_WORD = re.compile(r"^[(]?[A-Za-z][a-z]{1,}[)]?[,.;:]?[)]?$|^[(]?[A-Za-z]+'s[,.;:]?$")
+_LABEL = re.compile(r"^[(]?(?:g\dp\d+f\d+\*?|Def\d+|resh-gor)[),.:;]*$")
+_MATHY = re.compile(r"[\\^_=<>]|^[+\-*/]$|^\.\.\.$|\\to")
+
+
+def _note_words(s: str) -> list[tuple[str, str]]:
+    """Classify the words of a note: ``math``, ``text``, ``code`` or ``neutral``."""
+    out = []
+    for w in s.split(" "):
+        if w == "":
+            out.append(("", "space"))
+        elif _CODEWORD.match(w) and not w.startswith("\\"):
+            out.append((w, "code"))
+        elif _MATHY.search(w) and not re.fullmatch(r"[A-Za-z]+[,.;:]?", w):
+            out.append((w, "math"))
+        elif (
+            _LABEL.match(w)
+            or re.fullmatch(r"\([A-Za-z]+", w)
+            or _WORD.match(w)
+            and w.strip("(),.;:") not in ("diag", "mod")
+        ):
+            out.append((w, "text"))
+        else:
+            out.append((w, "neutral"))
+    return out
+
+
+def note_segments(s: str) -> list[tuple[str, str]]:
+    """A note (prose mixing the seed's LaTeX) as ``[(kind, piece)]``, kind ``text``/``math``/
+    ``code``: runs of formula words become math, English words text, dotted names code.
+    A note that already marks its math with ``$…$`` is split at the dollars."""
+    if "$" in s:
+        parts = s.split("$")
+        if len(parts) % 2 == 1:
+            return [("math" if i % 2 else "text", p) for i, p in enumerate(parts) if p]
+    words = _note_words(s)
+    kinds = [k for _, k in words]
+    # a short word between two formulas is part of them ("= dt \to")
+    for i, (w, k) in enumerate(words):
+        if (
+            k == "text"
+            and len(w) <= 2
+            and 1 < i < len(words) - 2
+            and kinds[i - 2] == "math"
+            and kinds[i + 2] == "math"
+        ):
+            kinds[i] = "math"
+    # neutral words (numbers, single letters, "(1,") join a neighbouring math run
+    for _ in range(3):
+        for i, k in enumerate(kinds):
+            if k == "neutral":
+                left = next((kinds[j] for j in range(i - 1, -1, -1) if kinds[j] != "space"), "")
+                right = next(
+                    (kinds[j] for j in range(i + 1, len(kinds)) if kinds[j] != "space"), ""
+                )
+                if "math" in (left, right):
+                    kinds[i] = "math"
+    segs: list[list[str]] = []
+    for (w, _), k in zip(words, kinds, strict=True):
+        k = "text" if k in ("neutral",) else k
+        if k == "space":
+            if segs:
+                segs[-1][1] += " "
+            continue
+        if segs and segs[-1][0] == k:
+            segs[-1][1] += (" " if not segs[-1][1].endswith(" ") else "") + w
+        else:
+            if segs and not segs[-1][1].endswith(" "):
+                segs[-1][1] += " "
+            segs.append([k, w])
+    out: list[tuple[str, str]] = []
+    for k, piece in segs:
+        if k == "math":  # trailing punctuation and unbalanced parentheses stay in the text
+            core = piece.rstrip()
+            tail = ""
+            while core and core[-1] in ".,;:":
+                tail = core[-1] + tail
+                core = core[:-1]
+            lead = ""
+            while core.startswith("(") and core.count("(") > core.count(")"):
+                lead += "("
+                core = core[1:]
+            while core.endswith(")") and core.count(")") > core.count("("):
+                tail = ")" + tail
+                core = core[:-1]
+            if lead:
+                out.append(("text", lead))
+            out.append(("math", core))
+            if tail or piece.endswith(" "):
+                out.append(("text", tail + (" " if piece.endswith(" ") else "")))
+        else:
+            out.append((k, piece))
+    return out
+
+
+def note(s: str) -> str:
+    """A claim's note (prose with the seed's LaTeX formulas) typeset: formulas in math mode,
+    words in text, code names in typewriter; a formula that would not compile is shown as
+    source."""
+    out = []
+    for k, piece in note_segments(s):
+        if k == "math":
+            m = unicode_to_latex(piece, math=True)
+            out.append(f"${m}$" if well_formed(m) and "$" not in m else tt(piece))
+        elif k == "code":
+            out.append(tt(piece))
+        else:
+            out.append(text(piece))
+    return "".join(out)
+
+
+def note_markdown(s: str) -> str:
+    """The same note for Markdown: formulas as ``$…$``, code in backticks."""
+    out = []
+    for k, piece in note_segments(s):
+        if k == "math":
+            out.append("$" + piece.strip() + "$")
+        elif k == "code":
+            out.append("`" + piece + "`")
+        else:
+            out.append(piece)
+    return "".join(out).replace("|", "\\|")
 
 
 def claim_identity(claim: Claim, result: Result | None = None) -> str:
@@ -588,10 +850,3 @@ def claim_identity(claim: Claim, result: Result | None = None) -> str:
     if result is not None:
         lines.insert(1, f"% status: {result.status} (expected {result.expected})")
     return "\n".join(lines)
-
-
-def document(claims: list[Claim], results: list[Result]) -> str:
-    """The full report (see :mod:`symtop.render.report`) as a standalone LaTeX document."""
-    from symtop.render.report import build, to_latex
-
-    return to_latex(build(claims, results))

@@ -24,9 +24,10 @@ from collections.abc import Sequence
 import mpmath
 import sympy as sp
 
-from symtop.render import latex as L
 from symtop.algebra.certificates import RECHECKABLE, Certificate
 from symtop.claims import Claim, Formula, Result
+from symtop.render import latex as L
+from symtop.render import notation as N
 from symtop.render.coverage import Coverage, headings, seed_labels, seed_text
 
 TITLE = (
@@ -35,6 +36,55 @@ TITLE = (
 )
 TITLE_MD = TITLE.replace("--", "–")
 STATUS_MARK = {True: "as expected", False: "UNEXPECTED"}
+
+KIND_ORDER = ("typo", "lost-factor", "normalization", "substantive", "unclassified")
+KIND_EXPLAINED = {
+    "typo": "An index, a sign or a letter: the corrected formula differs from the printed one in "
+    "a symbol, an index or a sign only.",
+    "lost-factor": "A dropped constant factor or square: the corrected formula is the printed one "
+    "with a factor (a constant, a parameter, a square) restored.",
+    "normalization": "The printed formula holds exactly under another convention (a rescaling of "
+    "the constants or of time, found by computation: the map is given); the mathematics is "
+    "right, the convention is not the one stated.",
+    "substantive": "No rescaling of the constants makes the printed statement true: the "
+    "mathematics as printed is wrong.",
+    "unclassified": "Not classified.",
+}
+KINDS_INTRO = (
+    "Each misprint is classified by computation (symtop.theory.taxonomy): the printed and "
+    "corrected expression trees are compared (an index, sign or letter: typo; a dropped factor "
+    "or square: lost-factor), and rescalings of the declared constants are searched with the "
+    "claim's own exact decision (normalization, with the map found); otherwise substantive."
+)
+CERTIFICATE_KINDS = {
+    "identity": "the decisive polynomial (or each rational function of a tuple), built from the "
+    "formula as stated, expands to zero over Q; re-checked by expanding the stored string in a "
+    "fresh ring.",
+    "ideal": "the target, built from the formula as stated, equals the sum of cofactor times "
+    "generator exactly (its stated power, for radical membership), so it vanishes wherever the "
+    "generators (the level set, the relations) vanish; generators and cofactors are listed in "
+    "the appendix (and in the JSON).",
+    "sign": "each stored rational function has a numerator and a denominator whose coefficients "
+    "all have one sign, so it is positive (or nonnegative) wherever its variables are "
+    "nonnegative; used for ranges, after the substitution the summary names.",
+    "nonzero": "the decisive polynomial does not reduce to zero: its normal form (the residue) "
+    "is stored, with a rational point where it is nonzero when given, so the statement as "
+    "written fails.",
+    "none": "nothing exact was shown; such a claim rests on its numeric witness and never "
+    "counts as verified.",
+}
+TAGS_EXPLAINED = (
+    "Tags. Several memberships over the same generators may be stacked into one certificate: "
+    "the i-th target is multiplied by a fresh variable e_i (a tag) and the tagged sum is "
+    "certified; the tags are independent variables, so comparing the coefficients of each e_i "
+    "proves every membership separately. A summary saying it is stacked with tags e1, e2, ... "
+    "names those variables."
+)
+WITNESS_EXPLAINED = (
+    "Witnesses. A numeric witness (mpmath, at the digits stated) evaluates the formula the "
+    "status rests on: the corrected formula for a misprint, the printed one otherwise; it says "
+    "on how many points or along which trajectory. A witness never makes a claim verified."
+)
 _TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*|\d+|\*\*|\S")
 
 
@@ -124,11 +174,17 @@ def describe_certificate(
         )
     d = {
         "kind": c.kind,
-        "summary": c.summary,
-        "shows": shows,
+        "explained": CERTIFICATE_KINDS.get(c.kind, ""),
+        "summary": plain(c.summary),
+        "shows": plain(shows),
         "power": c.power,
         "generators": len(c.generators),
         "residue": c.residue if c.kind == "nonzero" else None,
+        "residue_summary": _residue_summary(c),
+        "target": c.target if c.kind == "ideal" else None,
+        "generator_list": list(c.generators),
+        "cofactor_list": list(c.cofactors),
+        "variables": list(c.variables),
         "extra": dict(c.extra),
         "parts": len(c.parts),
         "rechecked": None,
@@ -145,11 +201,40 @@ def describe_certificate(
     return d
 
 
-def _safe_latex(f: Formula | None) -> str | None:
+_SUPDIGITS = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_SUBDIGITS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def plain(s: str) -> str:
+    """Prose for a reader: SymPy syntax inside a summary made mathematical (``M1**2`` → M1²,
+    ``g1*x`` → γ₁·x, ``Formula(c=0, m1=1)`` → (c = 0, m1 = 1)); never a Python repr."""
+    if not s:
+        return s
+    s = re.sub(r"Formula\(([^()]*)\)", lambda m: "(" + m.group(1).replace("=", " = ") + ")", s)
+    s = re.sub(r"(?:Tuple|Eq|Symbol)\(", "(", s)
+    s = re.sub(r"\*\*\(?(-?\d+)\)?", lambda m: m.group(1).translate(_SUPDIGITS), s)
+    s = s.replace("**", "^")
+    s = re.sub(r"(?<=\S)\*(?=\S)", "·", s)
+    s = re.sub(r"\bg([123])\b", lambda m: "γ" + m.group(1).translate(_SUBDIGITS), s)
+    return s
+
+
+def _residue_summary(c: Certificate) -> str | None:
+    """A nonzero residue in words: its size (the polynomial itself is in the JSON)."""
+    if c.kind != "nonzero" or not c.residue or c.residue == "0":
+        return None
+    n = c.residue.count(" + ") + c.residue.count(" - ") + 1
+    return (
+        f"a nonzero polynomial of about {n} term{'s' * (n != 1)} "
+        f"({len(c.residue)} characters; the polynomial itself is in the JSON report)"
+    )
+
+
+def _safe_latex(f: Formula | None, claim: str | None = None) -> str | None:
     if f is None:
         return None
     try:
-        return L.formula(f)
+        return L.formula(f, claim=claim)
     except Exception as exc:  # noqa: BLE001 - a printing failure must not lose the report
         return r"\text{[not printable: " + L.text(type(exc).__name__) + "]}"
 
@@ -159,6 +244,8 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
     cert = r.check.certificate if r.check else None
     ccert = r.corrected_check.certificate if r.corrected_check else None
     w = r.witness.to_dict() if r.witness else None
+    if w is not None:
+        w["target"] = witness_target(r)
     return {
         "id": c.id,
         "label": c.label,
@@ -170,14 +257,20 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
         "method": c.method,
         "printed_latex": c.printed_latex,
         "printed": r.printed,
-        "printed_tex": _safe_latex(c.printed),
+        "printed_tex": _safe_latex(c.printed, c.id),
+        "printed_rows": _rows(c.printed, c.id),
         "corrected": r.corrected,
-        "corrected_tex": _safe_latex(c.corrected),
+        "corrected_tex": _safe_latex(c.corrected, c.id),
+        "corrected_rows": _rows(c.corrected, c.id),
         "correction_note": c.correction_note,
         "changes": formula_changes(c.printed, c.corrected) if c.corrected is not None else [],
+        "difference": _difference(c),
         "status": r.status,
         "expected": r.expected,
         "ok": r.ok,
+        "misprint_kind": getattr(r, "misprint_kind", None),
+        "misprint_detail": getattr(r, "misprint_detail", ""),
+        "convention_note": getattr(r, "convention_note", ""),
         "certificate": describe_certificate(cert, recheck, times),
         "corrected_certificate": describe_certificate(ccert, recheck, times),
         "witness": w,
@@ -187,7 +280,8 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
 
 
 def misprint_rows(entries: Sequence[dict]) -> list[dict]:
-    """The misprint table: one row per claim whose *computed* status is ``misprint``."""
+    """The misprint table: one row per claim whose *computed* status is ``misprint``, in the
+    order of the kinds (:data:`KIND_ORDER`), then of the paper."""
     rows = []
     for e in entries:
         if e["status"] != "misprint":
@@ -197,18 +291,22 @@ def misprint_rows(entries: Sequence[dict]) -> list[dict]:
                 "label": e["label"],
                 "claim": e["id"],
                 "section": e["section"],
+                "kind": e.get("misprint_kind") or "unclassified",
+                "kind_detail": e.get("misprint_detail", ""),
                 "printed_latex": e["printed_latex"],
                 "printed": e["printed"],
                 "corrected": e["corrected"],
                 "printed_tex": e["printed_tex"],
                 "corrected_tex": e["corrected_tex"],
+                "difference": e.get("difference", []),
                 "changes": e["changes"],
                 "note": e["correction_note"],
                 "proof": (e["corrected_certificate"] or {}).get("shows"),
                 "refutation": (e["certificate"] or {}).get("shows"),
             }
         )
-    return rows
+    order = {k: i for i, k in enumerate(KIND_ORDER)}
+    return sorted(rows, key=lambda m: order.get(m["kind"], len(order)))
 
 
 def _sec_key(s: str) -> tuple:
@@ -338,7 +436,7 @@ def to_json(report: dict) -> str:
 
 
 def _md_inline(s: str) -> str:
-    return s.replace("|", "\\|").replace("\n", " ")
+    return s.replace("|", "\\|").replace("\n", " ").replace("**", "^")
 
 
 def _md_code(s: str) -> str:
@@ -348,36 +446,37 @@ def _md_code(s: str) -> str:
 
 
 def _md_tex(tex: str | None) -> str:
-    """A transcription (``gather*``) for Markdown/MathJax: ``$$ … $$``."""
+    """A LaTeX block of :func:`symtop.render.latex.formula` for Markdown: ``$$ … $$``."""
     if not tex:
         return ""
-    inner = tex.replace("\\begin{gather*}\n", "").replace("\n\\end{gather*}", "")
-    inner = inner.replace(" \\\\\n", r",\quad ")
+    inner = re.sub(r"\\begin\{(?:gather\*|flushleft)\}|\\end\{(?:gather\*|flushleft)\}", "", tex)
+    inner = inner.replace(r"\leftskip=2em\relax", "").replace("$", "")
+    inner = r",\quad ".join(p.strip() for p in re.split(r"\\\\|\n", inner) if p.strip())
     return "$$" + inner + "$$"
 
 
 def _md_cert(title: str, d: dict | None) -> list[str]:
     if not d:
         return []
-    re_ = {True: " Re-checked independently: yes.", False: " Re-check: **FAILED**.", None: ""}
+    re_ = {True: " Re-checked independently: yes.", False: " Re-check: __FAILED__.", None: ""}
     lines = [
-        f"- **{title}** ({d['kind']}): {_md_inline(d['summary'])} — *{_md_inline(d['shows'])}*."
+        f"- __{title}__ ({d['kind']}): {_md_inline(d['summary'])} — _{_md_inline(d['shows'])}_."
         + re_[d["rechecked"]]
     ]
-    if d.get("residue") and d["residue"] != "0":
-        r = d["residue"]
-        lines.append(f"  Residue: {_md_code(r[:300] + ('…' if len(r) > 300 else ''))}")
+    if d.get("residue_summary"):
+        lines.append(f"  Residue: {_md_inline(d['residue_summary'])}")
     return lines
 
 
 def _md_witness(w: dict | None) -> str:
     if not w:
-        return "- **Witness:** none."
-    ok = "agrees" if w["agrees"] else "**DISAGREES**"
+        return "- __Witness:__ none."
+    ok = "agrees" if w["agrees"] else "__DISAGREES__"
+    what, detail = _witness_words(w)
     return (
-        f"- **Witness** ({_md_inline(w['method'])}, {w['digits']} digits): max residual "
+        f"- __Witness__ {_md_inline(what)}: max residual "
         f"{w['max_residual']} ≤ tolerance {w['tolerance']}: {ok}"
-        + (f". {_md_inline(w['detail'])}" if w.get("detail") else "")
+        + (f". {_md_inline(detail)}" if detail else "")
         + "."
     )
 
@@ -389,25 +488,28 @@ def _md_claim(e: dict) -> list[str]:
     out = [
         f"#### `{e['id']}` — {_md_inline(e['title'])}",
         "",
-        f"- **{lab}** · status **{e['status']}** (expected {e['expected']}) {mark}{t}",
+        f"- __{lab}__ · status __{e['status']}__ (expected {e['expected']}) {mark}{t}",
     ]
+    if e.get("misprint_kind"):
+        out.append(
+            f"- __Kind of misprint:__ {e['misprint_kind']}"
+            + (f" — {_md_inline(e['misprint_detail'])}" if e.get("misprint_detail") else "")
+        )
+    if e.get("convention_note"):
+        out.append(f"- __Convention:__ {_md_inline(e['convention_note'])}")
     if e["statement"]:
-        out.append(f"- **Statement.** {_md_inline(e['statement'])}")
-    out.append(f"- **Printed** (seed): {_md_code(e['printed_latex'])}")
-    out.append(f"- **Transcription:** {_md_tex(e['printed_tex'])}")
+        out.append(f"- __Statement.__ {_md_inline(e['statement'])}")
+    out.append(f"- __Printed__ (seed): {_md_code(e['printed_latex'])}")
+    out.append(f"- __Transcription:__ {_md_math(e.get('printed_rows') or [])}")
     if e["corrected"] is not None:
-        out.append(f"- **Corrected:** {_md_tex(e['corrected_tex'])}")
+        out.append(f"- __Corrected:__ {_md_math(e.get('corrected_rows') or [])}")
+        out += _md_difference(e)
         if e["correction_note"]:
-            out.append(f"- **Change** (printed text): {_md_inline(e['correction_note'])}")
-        for ch in e["changes"]:
-            out.append(
-                f"- **Change** (computed, `{ch['key']}`): "
-                + "; ".join(_md_code(d) for d in ch["diff"])
-            )
+            out.append(f"- __Change__ (the claim's note): {L.note_markdown(e['correction_note'])}")
     for k in ("conventions", "hypotheses"):
         if e[k]:
-            out.append(f"- **{k.capitalize()}:** " + "; ".join(_md_inline(v) for v in e[k]))
-    out.append(f"- **Method:** {_md_inline(e['method'])}")
+            out.append(f"- __{k.capitalize()}:__ " + "; ".join(_md_inline(v) for v in e[k]))
+    out.append(f"- __Method:__ {_md_inline(e['method'])}")
     if e["status"] == "misprint":
         out += _md_cert("Printed formula refuted", e["certificate"])
         out += _md_cert("Corrected formula proved", e["corrected_certificate"])
@@ -415,7 +517,7 @@ def _md_claim(e: dict) -> list[str]:
         out += _md_cert("Certificate", e["certificate"])
     out.append(_md_witness(e["witness"]))
     if e["error"]:
-        out.append(f"- **Error:** {_md_code(e['error'].splitlines()[0])}")
+        out.append(f"- __Error:__ {_md_code(e['error'].splitlines()[0])}")
     return out + [""]
 
 
@@ -439,7 +541,7 @@ def coverage_markdown(cov: dict) -> list[str]:
                 + (" (via " + ", ".join(f"`{v}`" for v in e["via"]) + ")" if e["via"] else "")
             )
             if e["reason"]
-            else "**no claim yet**"
+            else "__no claim yet__"
         )
         desc = f" — {_md_inline(e['description'])}" if e["kind"] in ("display", "text") else ""
         out.append(
@@ -456,7 +558,7 @@ def coverage_markdown(cov: dict) -> list[str]:
         ),
     ]
     if cov["missing"]:
-        out += ["", "**Formulas without a claim:** " + ", ".join(f"`{k}`" for k in cov["missing"])]
+        out += ["", "__Formulas without a claim:__ " + ", ".join(f"`{k}`" for k in cov["missing"])]
     if cov.get("not_verbatim"):
         out += [
             "",
@@ -467,7 +569,7 @@ def coverage_markdown(cov: dict) -> list[str]:
         ]
     for k, title in (("problems", "Coverage problems"), ("seed_notes", "Notes on the seed")):
         if cov.get(k):
-            out += ["", f"**{title}:**", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
+            out += ["", f"__{title}:__", ""] + [f"- {_md_inline(p)}" for p in cov[k]]
     return out
 
 
@@ -492,27 +594,8 @@ def to_markdown(report: dict) -> str:
     ]
     out += [f"| {k} | {v} |" for k, v in s["by_status"].items()]
     if s["unexpected"]:
-        out += ["", "**Unexpected status:** " + ", ".join(f"`{i}`" for i in s["unexpected"])]
-    out += ["", "## Misprints", ""]
-    if report["misprints"]:
-        out += [
-            "| label | printed | corrected | smallest change | proved by |",
-            "|---|---|---|---|---|",
-        ]
-        for m in report["misprints"]:
-            ch = "; ".join(d for c in m["changes"] for d in c["diff"])
-            note = (
-                _md_code(m["note"]) + (f" (computed: {_md_code(ch)})" if ch else "")
-                if m["note"]
-                else _md_code(ch)
-            )
-            out.append(
-                f"| {m['label'] or m.get('display') or '—'} | {_md_code(m['printed_latex'])} "
-                f"| {_md_code(m['corrected'])} | {note} | `{m['claim']}` |"
-            )
-    else:
-        out.append("No claim has the status misprint.")
-    out.append("")
+        out += ["", "__Unexpected status:__ " + ", ".join(f"`{i}`" for i in s["unexpected"])]
+    out += [""] + _md_misprints(report["misprints"]) + _md_certificate_kinds()
     shown = _shown_sections(report["sections"])
     for sec in report["sections"]:
         if sec["number"] not in shown:
@@ -523,7 +606,7 @@ def to_markdown(report: dict) -> str:
             out += _md_claim(e)
         if sec.get("uncovered"):
             out += [
-                "**Formulas of this section without a claim yet:** "
+                "__Formulas of this section without a claim yet:__ "
                 + ", ".join(
                     f"`{u['key']}` ({u['kind']}, line {u['line']})" for u in sec["uncovered"]
                 ),
@@ -549,8 +632,8 @@ def _tex_cert(title: str, d: dict | None) -> list[str]:
         f"\\item[{title}] ({L.text(d['kind'])}) {L.text(d['summary'])} \\emph{{{L.text(d['shows'])}}}."
         + re_[d["rechecked"]]
     ]
-    if d.get("residue") and d["residue"] != "0":
-        out.append(r"Residue: " + L.tt(d["residue"], limit=400))
+    if d.get("residue_summary"):
+        out.append(r"Residue: " + L.text(d["residue_summary"]) + ".")
     return out
 
 
@@ -565,28 +648,33 @@ def _tex_claim(e: dict) -> list[str]:
         ),
         "",
     ]
+    if e.get("misprint_kind"):
+        out += [
+            r"\noindent\textbf{Kind of misprint:} "
+            + L.text(e["misprint_kind"])
+            + (". " + L.text(e["misprint_detail"]) if e.get("misprint_detail") else "")
+            + ".",
+            "",
+        ]
+    if e.get("convention_note"):
+        out += [r"\noindent\textbf{Convention.} " + L.text(e["convention_note"]), ""]
     if e["statement"]:
         out += [r"\noindent\textbf{Statement.} " + L.text(e["statement"]), ""]
     out += [
         r"\noindent\textbf{Printed} (the seed's \LaTeX):",
         L.printed(e["printed_latex"]),
-        r"\noindent\textbf{Transcription} (SymPy):",
+        r"\noindent\textbf{Transcription} (in the paper's notation):",
         e["printed_tex"] or "",
     ]
     if e["corrected"] is not None:
         out += [r"\noindent\textbf{Corrected:}", e["corrected_tex"] or ""]
+        for d in e.get("difference", []):
+            out += [r"\noindent\textbf{Difference} (the changed terms boxed):", ""]
+            out += _tex_rows(d["printed"], "printed")
+            out += _tex_rows(d["corrected"], "corrected")
         if e["correction_note"]:
             out += [
-                r"\noindent\textbf{Change} (printed text): "
-                + L.tt(e["correction_note"], limit=600),
-                "",
-            ]
-        for ch in e["changes"]:
-            out += [
-                r"\noindent\textbf{Change} (computed, "
-                + L.tt(ch["key"])
-                + "): "
-                + "; ".join(L.tt(d, limit=300) for d in ch["diff"]),
+                r"\noindent\textbf{Change} (the claim's note): " + L.note(e["correction_note"]),
                 "",
             ]
     out.append(r"\begin{description}")
@@ -599,16 +687,7 @@ def _tex_claim(e: dict) -> list[str]:
         out += _tex_cert("Corrected formula proved", e["corrected_certificate"])
     else:
         out += _tex_cert("Certificate", e["certificate"])
-    w = e["witness"]
-    if w:
-        ok = "agrees" if w["agrees"] else r"\textbf{disagrees}"
-        out.append(
-            f"\\item[Witness] {L.text(w['method'])}, {w['digits']} digits: max residual "
-            f"{L.text(w['max_residual'])} (tolerance {L.text(w['tolerance'])}), {ok}."
-            + (" " + L.text(w["detail"]) + "." if w.get("detail") else "")
-        )
-    else:
-        out.append(r"\item[Witness] none.")
+    out.append(_tex_witness(e["witness"]))
     if e["error"]:
         out.append(r"\item[Error] " + L.tt(e["error"].splitlines()[0], limit=300))
     out.append(r"\end{description}")
@@ -622,41 +701,45 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
     out += [
         (
             "Generated from the results: an entry exists exactly when the printed formula is refuted "
-            "exactly and the corrected one is proved.  The change is given as the claim states it "
-            "(in the seed's \\LaTeX) and as computed from the two transcriptions."
-        ),
+            "exactly and the corrected one is proved.  Printed and corrected formulas are shown in "
+            "the paper's notation with the changed terms boxed; below each, the claim's note. "
+        )
+        + L.text(KINDS_INTRO),
         "",
         (
-            r"{\small\begin{longtable}{>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.2\linewidth}"
-            r">{\raggedright\arraybackslash}p{0.56\linewidth}}"
+            r"{\small\begin{longtable}{>{\raggedright}p{0.17\linewidth}"
+            r">{\raggedright}p{0.365\linewidth}>{\raggedright\arraybackslash}p{0.365\linewidth}}"
         ),
-        r"label & claim & smallest change \\ \hline\endhead",
+        r"label, claim & printed & corrected \\ \hline\endhead",
     ]
-    for m in rows:
-        note = L.tt(m["note"], limit=300) if m["note"] else ""
-        out.append(
-            f"{L.text(m['label'] or m.get('display') or '--')} & \\texttt{{{L.text(m['claim'])}}} "
-            f"& {note} \\\\"
-        )
-    out += [r"\end{longtable}}", r"\begin{description}"]
-    for m in rows:
-        ch = "; ".join(L.tt(d, limit=300) for c in m["changes"] for d in c["diff"])
+    kinds = [k for k in KIND_ORDER if any(m["kind"] == k for m in rows)] + sorted(
+        {m["kind"] for m in rows} - set(KIND_ORDER)
+    )
+    for kind in kinds:
+        group = [m for m in rows if m["kind"] == kind]
         out += [
-            (
-                f"\\item[{L.text(m['label'] or m.get('display') or '--')}] (claim "
-                f"\\texttt{{{L.text(m['claim'])}}}) printed:"
-            ),
-            L.printed(m["printed_latex"]),
-            "corrected (transcription):",
-            m["corrected_tex"] or "",
-            "change: "
-            + (L.tt(m["note"], limit=300) + "; " if m["note"] else "")
-            + "computed: "
-            + ch
-            + ".",
-            "",
+            r"\hline\multicolumn{3}{>{\raggedright\arraybackslash}p{0.93\linewidth}}{\textbf{"
+            + L.text(kind)
+            + f"}} ({len(group)}): "
+            + L.text(KIND_EXPLAINED.get(kind, ""))
+            + r"} \\ \hline",
         ]
-    out += [r"\end{description}", ""]
+        for m in group:
+            pr = _tex_cell([r for d in m["difference"] for r in d["printed"]])
+            co = _tex_cell([r for d in m["difference"] for r in d["corrected"]])
+            out.append(
+                f"{_breakable_name(m['label'] or m.get('display') or '--')}\\newline "
+                f"{{\\footnotesize\\texttt{{{_breakable_name(m['claim'])}}}}} & {pr} & {co} \\\\*"
+            )
+            note = L.note(m["note"]) if m["note"] else ""
+            if m.get("kind_detail"):
+                note += (" " if note else "") + r"\emph{" + L.text(m["kind_detail"]) + "}"
+            if note:
+                out.append(
+                    r"\multicolumn{3}{>{\raggedright\arraybackslash}p{0.93\linewidth}}"
+                    r"{\footnotesize " + note + r"} \\[2pt]"
+                )
+    out += [r"\end{longtable}}", ""]
     return out
 
 
@@ -757,6 +840,7 @@ def to_latex(report: dict, seed: str | None = None) -> str:
         ]
     out += [r"\tableofcontents", ""]
     out += _tex_misprints(report["misprints"])
+    out += _tex_certificate_kinds()
     shown = _shown_sections(report["sections"])
     for sec in report["sections"]:
         if sec["number"] not in shown:
@@ -781,6 +865,7 @@ def to_latex(report: dict, seed: str | None = None) -> str:
             ]
     if report.get("coverage"):
         out += _tex_coverage(report["coverage"])
+    out += _tex_ideal_appendix(entries)
     out.append(r"\end{document}")
     return "\n".join(out) + "\n"
 
@@ -794,6 +879,197 @@ def _shown_sections(sections: list[dict]) -> set[str]:
 def _title_tex(t: str) -> str:
     # titles come from the seed: keep its dashes, escape everything else
     return "--".join(L.text(p) for p in t.split("--"))
+
+
+def _rows(f: Formula | None, claim: str | None = None) -> list[str]:
+    if f is None:
+        return []
+    try:
+        return N.formula_rows(f, claim)
+    except Exception as exc:  # noqa: BLE001
+        return [r"\text{[not printable: " + L.text(type(exc).__name__) + "]}"]
+
+
+def _difference(c: Claim) -> list[dict]:
+    if c.corrected is None:
+        return []
+    try:
+        return N.diff(c.printed, c.corrected, c.id)
+    except Exception as exc:  # noqa: BLE001
+        return [{"keys": [], "printed": [], "corrected": [], "error": type(exc).__name__}]
+
+
+def witness_target(r: Result) -> str:
+    """Which formula the witness tested: ``run`` witnesses the corrected one of a misprint."""
+    return "corrected" if r.status == "misprint" else "printed"
+
+
+def _md_math(rows: list[str]) -> str:
+    """Equations for Markdown/MathJax: ``$$ … $$`` (rows joined by a quad)."""
+    if not rows:
+        return ""
+    return "$$" + r",\quad ".join(rows) + "$$"
+
+
+def _witness_words(w: dict) -> str:
+    """What a witness tested, in words: which formula, how (points or a trajectory)."""
+    target = w.get("target", "printed")
+    detail = plain(re.sub(r"\b1 samples\b", "1 sample", w.get("detail") or ""))
+    return f"of the {target} formula ({w['method']}, {w['digits']} digits)", detail
+
+
+def _md_difference(e: dict) -> list[str]:
+    out = []
+    for d in e.get("difference", []):
+        if d.get("printed") or d.get("corrected"):
+            out.append(
+                "- __Difference__ (changed terms boxed): printed "
+                + _md_math(d["printed"])
+                + " corrected "
+                + _md_math(d["corrected"])
+            )
+    return out
+
+
+def _md_misprints(rows: list[dict]) -> list[str]:
+    out = ["## Misprints", ""]
+    if not rows:
+        return out + ["No claim has the status misprint.", ""]
+    out += [KINDS_INTRO, ""]
+    for kind in [k for k in KIND_ORDER if any(m["kind"] == k for m in rows)] + sorted(
+        {m["kind"] for m in rows} - set(KIND_ORDER)
+    ):
+        group = [m for m in rows if m["kind"] == kind]
+        out += [
+            f"### {kind} ({len(group)})",
+            "",
+            KIND_EXPLAINED.get(kind, ""),
+            "",
+            "| label | claim | printed (changed terms boxed) | corrected | note |",
+            "|---|---|---|---|---|",
+        ]
+        for m in group:
+            pr = " ".join(_md_math([r]) for d in m["difference"] for r in d["printed"])
+            co = " ".join(_md_math([r]) for d in m["difference"] for r in d["corrected"])
+            note = L.note_markdown(m["note"]) if m["note"] else ""
+            if m.get("kind_detail"):
+                note = (note + " " if note else "") + "_" + _md_inline(m["kind_detail"]) + "_"
+            out.append(
+                f"| {m['label'] or m.get('display') or '—'} | `{m['claim']}` | "
+                f"{pr.replace('|', chr(92) + '|')} | {co.replace('|', chr(92) + '|')} | {note} |"
+            )
+        out.append("")
+    return out
+
+
+def _md_certificate_kinds() -> list[str]:
+    out = ["## How to read the certificates", ""]
+    out += [f"- __{k}__ — {v}" for k, v in CERTIFICATE_KINDS.items()]
+    out += ["", TAGS_EXPLAINED, "", WITNESS_EXPLAINED, ""]
+    return out
+
+
+def _tex_rows(rows: list[str], label: str) -> list[str]:
+    if not rows:
+        return [r"\noindent\textit{" + label + r":} (no such entry)", ""]
+    return [r"\noindent\textit{" + label + ":}", L.math_block(rows)]
+
+
+def _tex_witness(w: dict | None) -> str:
+    if not w:
+        return r"\item[Witness] none."
+    ok = "agrees" if w["agrees"] else r"\textbf{disagrees}"
+    what, detail = _witness_words(w)
+    return (
+        f"\\item[Witness] {L.text(what)}: max residual "
+        f"{L.text(w['max_residual'])} (tolerance {L.text(w['tolerance'])}), {ok}."
+        + (" " + L.text(detail) + "." if detail else "")
+    )
+
+
+def _breakable_name(s: str) -> str:
+    """A claim id or display name, breakable after its dots and hyphens."""
+    return re.sub(r"([.\-=])", r"\1\\allowbreak{}", L.text(s))
+
+
+def _tex_cell(rows: list[str]) -> str:
+    return r"\newline ".join("$" + L.breakable(r) + "$" for r in rows) or "--"
+
+
+def _tex_certificate_kinds() -> list[str]:
+    out = [
+        r"\section*{How to read the certificates}",
+        r"\addcontentsline{toc}{section}{How to read the certificates}",
+        r"\begin{description}",
+    ]
+    out += [
+        f"\\item[{L.text(k)}] {L.text(v[0].upper() + v[1:])}" for k, v in CERTIFICATE_KINDS.items()
+    ]
+    out += [r"\end{description}", L.text(TAGS_EXPLAINED), "", L.text(WITNESS_EXPLAINED), ""]
+    return out
+
+
+def _poly_tex(sv: str, variables: list[str], limit: int = 1500) -> str:
+    """A stored polynomial string in the paper's notation (parsed by the restricted parser)."""
+    from symtop.algebra.parse import parse_formula
+
+    if len(sv) > limit:
+        n = sv.count(" + ") + sv.count(" - ") + 1
+        return r"\text{(about " + str(n) + r" terms; in the JSON report)}"
+    try:
+        return N.expr_latex(parse_formula(sv, variables or None))
+    except Exception:  # noqa: BLE001 - shown as source rather than lost
+        return r"\text{" + L.text(sv) + "}"
+
+
+def _ideal_certs(entries: list[dict]) -> list[tuple[str, str, dict]]:
+    out = []
+    for e in entries:
+        for key, what in (("certificate", "printed"), ("corrected_certificate", "corrected")):
+            d = e.get(key)
+            if d and d["kind"] == "ideal" and d.get("generator_list"):
+                out.append((e["id"], what, d))
+    return out
+
+
+def _tex_ideal_appendix(entries: list[dict]) -> list[str]:
+    certs = _ideal_certs(entries)
+    if not certs:
+        return []
+    out = [
+        r"\section*{Appendix: generators and cofactors of the ideal certificates}",
+        r"\addcontentsline{toc}{section}{Appendix: ideal certificates}",
+        (
+            "For each ideal certificate: the target and, for each generator, its cofactor, so "
+            "that target (to its power) equals the sum of cofactor times generator. Long "
+            "polynomials are given in the JSON report (certificate.cofactor\\_list)."
+        ),
+        "",
+    ]
+    for cid, what, d in certs:
+        v = d.get("variables") or []
+        out += [
+            r"\subsubsection*{\texttt{" + L.text(cid) + "} (" + what + r" formula)}",
+            r"\noindent " + L.text(d["summary"]),
+            "",
+            r"\begin{flushleft}\small",
+            "target"
+            + (f" (power {d['power']})" if d.get("power", 1) != 1 else "")
+            + ": $"
+            + L.breakable(_poly_tex(d.get("target") or "0", v, 600))
+            + "$",
+            r"\begin{enumerate}",
+        ]
+        for g, c in zip(d["generator_list"], d.get("cofactor_list") or [], strict=False):
+            out.append(
+                r"\item generator $"
+                + L.breakable(_poly_tex(g, v, 600))
+                + r"$,\quad cofactor $"
+                + L.breakable(_poly_tex(c, v, 600))
+                + "$"
+            )
+        out += [r"\end{enumerate}", r"\end{flushleft}", ""]
+    return out
 
 
 __all__ = [
