@@ -160,6 +160,41 @@ def default_perturb(f: Formula) -> Formula:
 
 @dataclass(frozen=True)
 class Claim:
+    """A statement to decide: the formula as printed, its transcription, and how to decide it.
+
+    Parameters
+    ----------
+    id : str
+        Unique id (``"g2p4f7"``, ``"gyrostat.kovalevskaya"``).
+    label : str or None
+        The paper's LaTeX label; None for an unlabelled display or a claim from a file.
+    section, title : str
+        Where it stands, and what it is, in words.
+    printed_latex : str
+        The formula exactly as printed (the seed's LaTeX, or a claim file's).
+    printed : Formula
+        Its transcription; ``decide(printed)`` is the exact decision.
+    decide : callable
+        ``Formula -> Check``; the same function decides the printed, the corrected and the
+        perturbed formula.
+    expected : str
+        The status the registry (or the claim file) expects; one of :data:`STATUSES`.
+    source : str
+        The title of the claim file the claim comes from (``""`` for the paper's).
+
+    Examples
+    --------
+    >>> from symtop import claim, run
+    >>> c = claim(H="(M1**2 + M2**2)/2 + M3**2 - x*g3", F="M3", parameters=["x"],
+    ...           id="lagrange.M3", source="Lagrange's top")
+    >>> c.id, c.expected, c.source
+    ('lagrange.M3', 'verified', "Lagrange's top")
+    >>> run(c, with_witness=False).status
+    'verified'
+    >>> print(c._repr_markdown_().splitlines()[0])
+    **`lagrange.M3`** — integral: lagrange.M3 (Lagrange's top)
+    """
+
     id: str
     label: str | None  # the paper's LaTeX label, e.g. "g2p4f7"; None for an unlabeled display
     section: str  # "1", "2.1", "2.2", … (the paper's section/subsection)
@@ -183,9 +218,57 @@ class Claim:
         if self.expected not in STATUSES:
             raise ValueError(f"{self.id}: unknown expected status {self.expected!r}")
 
+    def _repr_latex_(self) -> str:
+        """Jupyter: a claim file's LaTeX; for the paper's claims the transcription (MathJax-safe;
+        the printed LaTeX uses the seed's own macros)."""
+        if self.source:  # a claim file's LaTeX (or the one symtop wrote for it, with its names)
+            return "$" + self.printed_latex + "$"
+        try:
+            return "$" + self.printed.latex() + "$"
+        except Exception:  # noqa: BLE001 - display must never raise
+            return "$" + _latex(self.printed_latex) + "$"
+
+    def _repr_markdown_(self) -> str:
+        """Jupyter: id, title, source, statement, hypotheses, expected status."""
+        head = f"**`{self.id}`** — {self.title}" + (f" ({self.source})" if self.source else "")
+        lines = [head, ""]
+        if self.statement:
+            lines.append(f"*Statement.* {self.statement}")
+        if self.hypotheses:
+            lines.append("*Hypotheses:* " + "; ".join(self.hypotheses))
+        lines.append(f"*Expected:* {self.expected}")
+        lines += ["", "$" + self._repr_latex_() + "$"]  # display math
+        return "\n".join(lines)
+
 
 @dataclass(frozen=True)
 class Result:
+    """The computed outcome of :func:`run` on a claim (immutable).
+
+    Attributes
+    ----------
+    status : str
+        Computed, one of :data:`STATUSES` (never copied from ``expected``).
+    expected : str
+        What the claim expects; :attr:`ok` is ``status == expected``.
+    check, corrected_check : Check or None
+        The exact decisions of the printed and (for a misprint) the corrected formula.
+    witness : Witness or None
+        The numeric witness (mpmath); it never makes a claim verified.
+
+    Examples
+    --------
+    >>> from symtop import claim, run
+    >>> r = run(claim(H="(M1**2 + M2**2)/2 + M3**2 - x*g3", F="M1", parameters=["x"],
+    ...               id="not.an.integral"), with_witness=False)
+    >>> r.status, r.ok, r.certificate.kind
+    ('fails', False, 'nonzero')
+    >>> r.certificate.recheck()
+    True
+    >>> r._repr_markdown_().splitlines()[0]
+    '**`not.an.integral`**: **fails** (expected verified) ✗'
+    """
+
     id: str
     label: str | None
     status: str
@@ -208,6 +291,27 @@ class Result:
         if self.status == "misprint" and self.corrected_check is not None:
             return self.corrected_check.certificate
         return self.check.certificate if self.check else None
+
+    def _repr_markdown_(self) -> str:
+        """Jupyter: status against expected, the certificate and the witness."""
+        mark = "✓" if self.ok else "✗"
+        lines = [f"**`{self.id}`**: **{self.status}** (expected {self.expected}) {mark}"]
+        c = self.certificate
+        if c is not None:
+            lines.append(f"- certificate ({c.kind}): {c.summary}")
+        if self.witness is not None:
+            w = self.witness
+            lines.append(
+                f"- witness ({w.method}, {w.digits} digits): max residual {w.max_residual}, "
+                + ("agrees" if w.agrees else "disagrees")
+            )
+        if self.error:
+            lines.append(f"- error: {self.error.splitlines()[0]}")
+        return "\n".join(lines)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter: ``id: status`` as LaTeX text."""
+        return "$" + _latex(f"{self.id}: {self.status} (expected {self.expected})") + "$"
 
     def to_dict(self) -> dict:
         d = dict(

@@ -476,8 +476,8 @@ def load_claims(path_or_dir: str) -> tuple[Claim, ...]:
 
     >>> import os, symtop
     >>> ex = os.path.join(os.path.dirname(symtop.__file__), os.pardir, "examples", "gyrostat.toml")
-    >>> [c.id for c in load_claims(ex)]  # doctest: +SKIP
-    ['yehia.K']
+    >>> [c.id for c in load_claims(ex)]
+    ['gyrostat.kovalevskaya', 'gyrostat.goryachev-chaplygin']
     """
     return tuple(c for s in sources(path_or_dir) for c in s.claims)
 

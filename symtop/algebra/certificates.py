@@ -53,6 +53,22 @@ KINDS = RECHECKABLE + ("none",)
 
 @dataclass(frozen=True)
 class Certificate:
+    """What was shown, stored as strings that :meth:`recheck` recomputes (kinds: module doc).
+
+    Examples
+    --------
+    >>> from dataclasses import replace
+    >>> from symtop.algebra.rings import ring_of
+    >>> M1, g1, c = ring_of(["M1", "g1", "c"]).gens
+    >>> cert = membership(M1**2 * g1 - c * M1, [M1 * g1 - c], [M1], "vanishes on M1 g1 = c")
+    >>> cert.kind, cert.target, cert.generators, cert.cofactors
+    ('ideal', 'M1**2*g1 - M1*c', ('M1*g1 - c',), ('M1',))
+    >>> cert.recheck()
+    True
+    >>> replace(cert, cofactors=("M1 + 1",)).recheck()  # a wrong cofactor does not re-check
+    False
+    """
+
     kind: str  # one of KINDS: "identity" | "ideal" | "sign" | "nonzero" | "none"
     summary: str  # one sentence: what was shown, where (ring, level)
     variables: tuple[str, ...] = ()
