@@ -9,6 +9,7 @@ import pytest
 import sympy
 
 from symtop import cli, registry
+from symtop.algebra.parse import read_formula
 
 
 def run_cli(*args):
@@ -32,9 +33,9 @@ def test_verify_json_contract(capsys):
             "certificate",
             "seconds",
         } <= set(c)
-        sympy.parse_expr(c["printed"])  # the contract: formulas SymPy reads
+        read_formula(c["printed"])  # the contract: formulas the safe reader reads back
         if c["corrected"] is not None:
-            sympy.parse_expr(c["corrected"])
+            read_formula(c["corrected"])
     st = {c["id"]: c["status"] for c in data["claims"]}
     # a label selects every claim carrying it: Def5 and Def5.kappa
     assert st == {
@@ -51,7 +52,7 @@ def test_verify_json_contract(capsys):
 
 def test_unexpected_status_exits_1(monkeypatch, capsys):
     c = dataclasses.replace(registry.get("Def8"), expected="fails")
-    monkeypatch.setattr(registry, "select", lambda ids: [c])
+    monkeypatch.setattr(registry, "select", lambda ids, *a, **k: [c])
     assert cli.main(["verify", "--no-witness"]) == 1
     assert "UNEXPECTED Def8" in capsys.readouterr().out
 
@@ -77,7 +78,7 @@ def test_bracket_rejects_code(text):
 def test_bracket_computes(capsys):
     assert cli.main(["bracket", "M1*g2", "M3"]) == 0
     out = capsys.readouterr().out.strip()
-    assert sympy.expand(sympy.parse_expr(out) - sympy.parse_expr("M2*g2 - M1*g1")) == 0
+    assert sympy.expand(read_formula(out) - read_formula("M2*g2 - M1*g1")) == 0
     assert cli.main(["bracket", "g1", "g2", "--kappa", "kappa"]) == 0
     assert capsys.readouterr().out.strip() == "-M3*kappa"
 

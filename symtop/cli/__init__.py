@@ -7,42 +7,282 @@
     symtop report [ID …] [--latex F] [--markdown F] [--json F] [--pdf] [--coverage] [--no-times]
     symtop diagram kovalevskaya --c C -o FILE.png  |  symtop diagram goryachev-chaplygin -o FILE.png
 
-Exit codes: 0 when every claim has its expected status, 1 otherwise, 2 for usage errors.
-Nothing is written when a command fails.
+Every command takes ``--timeout SECONDS`` (default 3600) and ``--max-memory SIZE`` (default 4G,
+the address space, e.g. 512M, 2G); ``0`` lifts a limit.  A formula that begins with ``-`` goes
+after ``--``:  symtop bracket -- "-M1*g2" M3.
+
+Exit codes: 0 when every claim has its expected status, 1 otherwise; 2 for bad input, a file
+that cannot be written, a refused formula or a time or memory limit hit (the message says what
+was being computed); 3 for an internal error (a bug: set SYMTOP_TRACEBACK=1 to see where);
+130 / 143 when interrupted (SIGINT / SIGTERM); 141 when the output pipe was closed.
+Nothing is written when a command fails, and no temporary file is left behind.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import os
+import re
+import signal
 import sys
+import threading
+import traceback
 
 from symtop import registry
 from symtop.cli import bracket, check, claims, diagram, integrals, report
+from symtop.cli import io as _io
 from symtop.cli.io import UsageError
 
 # the sub-commands, imported explicitly: a broken one fails loudly, never vanishes
 COMMANDS = (claims, bracket, report, diagram, check, integrals)
 
+DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
+DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)
+GRACE = 10.0  # seconds after the timeout before the watchdog ends a process stuck in C code
+
+
+class LimitHit(BaseException):
+    """The wall-clock limit was reached (a BaseException: claim runners do not swallow it)."""
+
+
+class Terminated(BaseException):
+    """SIGTERM arrived."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with a hint for formulas that look like options."""
+
+    def error(self, message):
+        hint = ""
+        if re.search(
+            r"unrecognized arguments: -|expected one argument|the following arguments", message
+        ):
+            hint = (
+                "\n  (a formula that begins with '-' goes after '--', e.g. "
+                'symtop bracket -- "-M1*g2" M3)'
+            )
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {message}{hint}\n")
+
+
+def _add_limits(p: argparse.ArgumentParser, default) -> None:
+    g = p.add_argument_group("limits")
+    g.add_argument(
+        "--timeout",
+        metavar="SECONDS",
+        default=default if default is argparse.SUPPRESS else str(DEFAULT_TIMEOUT),
+        help=f"wall-clock limit of the whole command (default {DEFAULT_TIMEOUT:g} s; 0: none)",
+    )
+    g.add_argument(
+        "--max-memory",
+        metavar="SIZE",
+        default=default if default is argparse.SUPPRESS else DEFAULT_MAX_MEMORY,
+        help=f"address-space limit, e.g. 512M, 2G (default {DEFAULT_MAX_MEMORY}; 0: none)",
+    )
+
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="symtop", description=__doc__.split("\n\n")[0])
+    p = _Parser(
+        prog="symtop",
+        description=__doc__.split("\n\n")[0],
+        epilog="A formula that begins with '-' goes after '--': symtop bracket -- \"-M1*g2\" M3",
+    )
+    _add_limits(p, None)
     sub = p.add_subparsers(dest="cmd", required=True)
     for mod in COMMANDS:
         mod.register(sub)
+    for sp in sub.choices.values():  # the limits are accepted after the sub-command too
+        _add_limits(sp, argparse.SUPPRESS)
     return p
 
 
+_SIZE = re.compile(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*([kmgt]?)(?:i?b)?\s*\Z", re.IGNORECASE)
+_UNIT = {"k": 2**10, "m": 2**20, "g": 2**30, "t": 2**40}
+
+
+def parse_size(text: str) -> int | None:
+    """Bytes of ``--max-memory`` (``512M``, ``2G``, ``1.5g``, ``0`` for none → None)."""
+    m = _SIZE.match(str(text))
+    if not m or (not m.group(2) and float(m.group(1)) != 0):
+        raise UsageError(
+            f"--max-memory: not a size: {text!r} (a number with K, M, G or T: 512M, 2G; 0: none)"
+        )
+    value = float(m.group(1)) * _UNIT.get(m.group(2).lower(), 1)
+    if value == 0:
+        return None
+    if not math.isfinite(value) or value > 2**62:
+        raise UsageError(f"--max-memory: out of range: {text!r}")
+    return int(value)
+
+
+def parse_timeout(text: str) -> float | None:
+    """Seconds of ``--timeout`` (a finite number ≥ 0); None for ``0``."""
+    try:
+        t = float(str(text).strip())
+    except ValueError:
+        raise UsageError(f"--timeout: not a number of seconds: {text!r}") from None
+    if not math.isfinite(t) or t < 0 or t > 1e7:
+        raise UsageError(f"--timeout: must be a finite number of seconds in [0, 1e7]: {text!r}")
+    return t or None
+
+
+def _vm_size() -> int:
+    try:
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("VmSize:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0
+
+
+class _Guard:
+    """The limits of one command: RLIMIT_AS, an interval timer, a watchdog thread, SIGTERM.
+
+    Everything is restored on exit (``main`` may be called in-process, by tests)."""
+
+    def __init__(self, memory: int | None, timeout: float | None):
+        self.memory, self.timeout = memory, timeout
+        self.saved: list = []
+
+    def __enter__(self):
+        main_thread = threading.current_thread() is threading.main_thread()
+        if self.memory is not None:
+            import resource
+
+            soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+            need = _vm_size() + 64 * 2**20
+            if self.memory < need:
+                raise UsageError(
+                    f"--max-memory {self.memory / 2**20:.0f}M is below what symtop needs to "
+                    f"start ({need / 2**20:.0f}M)"
+                )
+            lim = self.memory if hard == resource.RLIM_INFINITY else min(self.memory, hard)
+            if soft == resource.RLIM_INFINITY or lim < soft:
+                resource.setrlimit(resource.RLIMIT_AS, (lim, hard))
+                self.saved.append(lambda: resource.setrlimit(resource.RLIMIT_AS, (soft, hard)))
+        if main_thread:
+            old_term = signal.signal(signal.SIGTERM, _on_term)
+            self.saved.append(lambda: signal.signal(signal.SIGTERM, old_term))
+        if self.timeout is not None:
+            if main_thread:
+                old_alarm = signal.signal(signal.SIGALRM, _on_alarm)
+                signal.setitimer(signal.ITIMER_REAL, self.timeout)
+                self.saved.append(lambda: signal.signal(signal.SIGALRM, old_alarm))
+                self.saved.append(lambda: signal.setitimer(signal.ITIMER_REAL, 0))
+            dog = threading.Timer(self.timeout + GRACE, _watchdog, (self.timeout,))
+            dog.daemon = True
+            dog.start()
+            self.saved.append(dog.cancel)
+        return self
+
+    def __exit__(self, *exc):
+        while self.saved:
+            self.saved.pop()()
+
+
+def _on_term(signum, frame):
+    raise Terminated()
+
+
+def _on_alarm(signum, frame):
+    raise LimitHit()
+
+
+def _watchdog(timeout: float) -> None:
+    """The last resort when the main thread is stuck in C code past the timeout."""
+    _io.remove_staged()
+    try:
+        os.write(
+            2,
+            f"symtop: error: time limit ({timeout:g} s) hit while computing {_io.doing()}; "
+            "stopped\n".encode(),
+        )
+    finally:
+        os._exit(2)
+
+
+def _what(exc: BaseException) -> str:
+    """What was being computed: the innermost claim on the stack, else the command."""
+    tb = exc.__traceback__
+    found = None
+    while tb is not None:
+        c = tb.tb_frame.f_locals.get("claim") or tb.tb_frame.f_locals.get("c")
+        if c is not None and isinstance(getattr(c, "id", None), str):
+            found = f"claim {c.id}"
+        tb = tb.tb_next
+    return found or _io.doing()
+
+
+def _quiet_stdout() -> None:
+    try:
+        fd = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(fd, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def _err(msg: str) -> None:
+    try:
+        print(f"symtop: error: {msg}", file=sys.stderr)
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run one ``symtop`` command; the exit code (see the module docstring)."""
+    from symtop.algebra.parse import FormulaError
+
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
-        return int(exc.code or 0) if exc.code in (0, None) else 2
+        return 0 if exc.code in (0, None) else 2
+    _io.doing(f"symtop {args.cmd}")
     try:
-        return args.fn(args)
-    except (UsageError, registry.UnknownClaim) as exc:
-        print(f"symtop: error: {exc}", file=sys.stderr)
+        memory = parse_size(args.max_memory)
+        timeout = parse_timeout(args.timeout)
+        with _Guard(memory, timeout):
+            code = args.fn(args)
+            sys.stdout.flush()  # a closed pipe is reported here, not at interpreter exit
+            return code
+    except (UsageError, registry.UnknownClaim, FormulaError) as exc:
+        _err(str(exc))
         return 2
+    except LimitHit as exc:
+        _err(f"time limit ({args.timeout} s, --timeout) hit while computing {_what(exc)}")
+        return 2
+    except MemoryError as exc:
+        _err(f"memory limit ({args.max_memory}, --max-memory) hit while computing {_what(exc)}")
+        return 2
+    except RecursionError as exc:
+        _err(f"input nested too deeply while computing {_what(exc)}")
+        return 2
+    except BrokenPipeError:
+        _quiet_stdout()
+        return 141
+    except KeyboardInterrupt:
+        _err("interrupted; nothing written")
+        return 130
+    except Terminated:
+        _err("terminated; nothing written")
+        return 143
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        _err(f"{where}{exc.strerror or exc}")
+        return 2
+    except Exception as exc:  # noqa: BLE001 — a bug: one line, the traceback only on request
+        if os.environ.get("SYMTOP_TRACEBACK"):
+            traceback.print_exc()
+        _err(
+            f"internal error while computing {_what(exc)}: {type(exc).__name__}: "
+            f"{str(exc)[:300]} (a bug; SYMTOP_TRACEBACK=1 shows where)"
+        )
+        return 3
+    finally:
+        _io.remove_staged()
 
 
 if __name__ == "__main__":

@@ -26,6 +26,8 @@ __all__ = [
     "Outputs",
     "UsageError",
     "check_output",
+    "check_outputs",
+    "doing",
     "remove_staged",
     "write_atomic",
     "write_bytes_atomic",
@@ -33,12 +35,22 @@ __all__ = [
 
 PREFIX = ".symtop-"
 
+_DOING = ["symtop"]  # what is being computed (for the messages of a limit hit)
 _STAGED: set[str] = set()  # temporaries that exist right now (for the watchdog's cleanup)
 _LOCK = threading.Lock()
 
 
 class UsageError(Exception):
     """Bad input from the command line: reported as ``symtop: error: …``, exit 2."""
+
+
+def doing(what: str | None = None) -> str:
+    """Say what is being computed now (``doing("claim Def3")``); return it.
+
+    The command line names it when a time or memory limit is hit."""
+    if what is not None:
+        _DOING[0] = what
+    return _DOING[0]
 
 
 def _umask() -> int:
