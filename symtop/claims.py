@@ -281,6 +281,8 @@ class Result:
     seconds: float
     error: str | None = None
     correction_note: str = ""
+    misprint_kind: str | None = None  # symtop.theory.taxonomy: typo/lost-factor/normalization/…
+    misprint_detail: str = ""  # what changed, or the map of a normalization
 
     @property
     def ok(self) -> bool:
@@ -329,6 +331,9 @@ class Result:
             seconds=round(self.seconds, 4),
             correction_note=self.correction_note,
         )
+        if self.misprint_kind is not None:
+            d["misprint_kind"] = self.misprint_kind
+            d["misprint_detail"] = self.misprint_detail
         if self.error:
             d["error"] = self.error
         return d
