@@ -32,7 +32,13 @@ def register(sub) -> None:
     p.add_argument(
         "--pdf",
         action="store_true",
-        help="also compile the LaTeX (needs --latex and pdflatex); the PDF goes beside it",
+        help="also compile the LaTeX (needs --latex); the PDF goes beside it; without "
+        "pdflatex it is skipped (said on stderr, exit code unchanged)",
+    )
+    p.add_argument(
+        "--require-pdf",
+        action="store_true",
+        help="like --pdf, but a missing pdflatex is an error (exit 2, before any work)",
     )
     p.add_argument(
         "--no-witness",
@@ -87,7 +93,7 @@ def compile_latex(tex: str, runs: int = 2, timeout: float = 120) -> bytes:
 def cmd_report(args) -> int:
     from symtop import registry
     from symtop.claims import run
-    from symtop.cli.io import UsageError, write_atomic, write_bytes_atomic
+    from symtop.cli.io import Outputs, UsageError, check_outputs, doing
     from symtop.render.coverage import SeedNotFound, coverage
     from symtop.render.report import build, coverage_markdown, to_json, to_latex, to_markdown
 
@@ -101,18 +107,19 @@ def cmd_report(args) -> int:
         sys.stdout.write("\n".join(coverage_markdown(cov.to_dict())) + "\n")
         return 0 if not cov.missing() and not cov.problems else 1
     outs = [f for f in (args.latex, args.markdown, args.json) if f]
-    if len(set(map(os.path.abspath, outs))) != len(outs):
-        raise UsageError("the same file is named for two outputs")
-    for f in outs:
-        d = os.path.dirname(os.path.abspath(f))
-        if not os.path.isdir(d):
-            raise UsageError(f"directory does not exist: {d}")
-        if os.path.isdir(f):
-            raise UsageError(f"is a directory: {f}")
-    if args.pdf and not args.latex:
+    want_pdf = args.pdf or args.require_pdf
+    if want_pdf and not args.latex:
         raise UsageError("--pdf needs --latex FILE")
-    if args.pdf and pdflatex() is None:
-        raise UsageError("--pdf: pdflatex is not installed")
+    pdf_path = os.path.splitext(args.latex)[0] + ".pdf" if want_pdf else None
+    # every output path is checked before any work (directory exists and is writable, the path
+    # is not a directory, no file named twice)
+    named = [("--latex", args.latex), ("--markdown", args.markdown), ("--json", args.json)]
+    check_outputs([(opt, f) for opt, f in named + [("--pdf", pdf_path)] if f])
+    if args.require_pdf and pdflatex() is None:
+        raise UsageError("--require-pdf: pdflatex is not installed")
+    if want_pdf and pdflatex() is None:
+        print("PDF skipped: pdflatex not found", file=sys.stderr)
+        pdf_path = None
     from symtop.cli.check import pool
 
     files = pool(args)  # --claims: claims from files (no coverage of the paper's seed)
@@ -121,7 +128,11 @@ def cmd_report(args) -> int:
         cov = coverage(registry.all_claims()) if files is None else None
     except SeedNotFound as exc:
         raise UsageError(str(exc)) from None
-    results = [run(c, with_witness=not args.no_witness) for c in claims]
+    results = []
+    for c in claims:
+        doing(f"claim {c.id}")
+        results.append(run(c, with_witness=not args.no_witness))
+    doing("the report")
     rep = build(claims, results, cov, recheck=not args.no_recheck, times=not args.no_times)
     rendered: list[tuple[str, str]] = []
     if args.latex:
@@ -131,22 +142,26 @@ def cmd_report(args) -> int:
     if args.json:
         rendered.append((args.json, to_json(rep)))
     pdf = None
-    if args.pdf:
+    if pdf_path is not None:
+        doing("pdflatex")
         try:
             pdf = compile_latex(rendered[0][1])
         except (RuntimeError, subprocess.TimeoutExpired) as exc:
             raise UsageError(str(exc)) from None
-    for path, text in rendered:
-        write_atomic(path, text)
-    if pdf is not None:
-        write_bytes_atomic(os.path.splitext(args.latex)[0] + ".pdf", pdf)
+    # all or nothing: every file staged to its own temporary, renamed only when all are complete
+    with Outputs() as staged:
+        for path, text in rendered:
+            staged.add(path, text)
+        if pdf is not None:
+            staged.add(pdf_path, pdf)
+        staged.commit()
     if not outs:
         sys.stdout.write(to_markdown(rep))
     else:
         s = rep["summary"]
         print(
             f"{s['as_expected']}/{s['total']} claims have their expected status; wrote "
-            + ", ".join(outs + ([os.path.splitext(args.latex)[0] + ".pdf"] if pdf else [])),
+            + ", ".join(outs + ([pdf_path] if pdf else [])),
             file=sys.stderr,
         )
     return 0 if rep["summary"]["all_as_expected"] else 1
