@@ -271,6 +271,8 @@ class HeyokaIntegrator:
     def __init__(self, sys: System, tol: float = 1e-15, g0: float | None = None, batch: int = 1):
         import heyoka as hy
 
+        # the event root finder logs benign domain warnings to stderr; keep errors only
+        hy.set_logger_level_error()
         self.system, self.g0, self.tol, self.batch = sys, g0, tol, batch
         xs = hy.make_vars(*PHASE_NAMES)
         eqs = [(x, _hy_poly(m, xs)) for x, m in zip(xs, sys.vector_field)]

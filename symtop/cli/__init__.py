@@ -32,10 +32,11 @@ import traceback
 from symtop import registry
 from symtop.cli import bracket, check, claims, diagram, integrals, report
 from symtop.cli import io as _io
+from symtop.cli import portrait
 from symtop.cli.io import UsageError
 
 # the sub-commands, imported explicitly: a broken one fails loudly, never vanishes
-COMMANDS = (claims, bracket, report, diagram, check, integrals)
+COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait)
 
 DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
 DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)

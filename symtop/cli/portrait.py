@@ -1,0 +1,141 @@
+"""``symtop portrait``: a Poincaré section (phase portrait) in the Andoyer–Deprit variables.
+
+    symtop portrait kovalevskaya --c 0 --h 0.5 --section g=pi/2 -o k2b.png
+    symtop portrait goryachev-chaplygin --h 1.3 --section g=pi/2 -o gb3.svg --json gb3.json
+    symtop portrait goryachev-chaplygin --h 1.5 --perturb c=0.1 -o gb4p.pdf
+
+The format follows the extension (.png, .pdf, .svg).  ``--json FILE`` writes every crossing
+(time, state, l, L/G) of every orbit, the drift of every integral and the periodic points with
+their checks.  Every output path is validated before any work; a bad value is a usage error
+(exit 2) and nothing is written.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+from fractions import Fraction
+
+from symtop.cli.io import UsageError, check_output, write_atomic, write_bytes_atomic
+
+_PI = re.compile(r"^\s*(?:(\d+)\s*\*?\s*)?(?:pi|π)\s*(?:/\s*(\d+))?\s*$")
+_NUM = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*$|^\s*[-+]?\d+\s*/\s*\d+\s*$")
+
+
+def parse_number(text: str, what: str) -> float:
+    """A decimal or p/q (no expressions are evaluated)."""
+    if not isinstance(text, str) or not _NUM.match(text):
+        raise UsageError(f"{what}: not a number: {text!r}")
+    try:
+        v = float(Fraction(text.replace(" ", "")))
+    except (ValueError, ZeroDivisionError) as exc:
+        raise UsageError(f"{what}: not a number: {text!r}") from exc
+    if not math.isfinite(v):
+        raise UsageError(f"{what}: not finite: {text!r}")
+    return v
+
+
+def parse_section(text: str) -> tuple[float, str]:
+    """'g=pi/2', 'g=π', 'g=3pi/2', 'g=0' or 'g=1.25' → (g0, text)."""
+    m = re.match(r"^\s*g\s*=\s*(.+)$", text or "")
+    if not m:
+        raise UsageError(f"--section: expected g=VALUE (e.g. g=pi/2), got {text!r}")
+    rhs = m.group(1)
+    pm = _PI.match(rhs)
+    if pm:
+        num = int(pm.group(1) or 1)
+        den = int(pm.group(2) or 1)
+        if den == 0:
+            raise UsageError(f"--section: division by zero in {text!r}")
+        return num * math.pi / den, rhs.strip()
+    return parse_number(rhs, "--section") % (2 * math.pi), rhs.strip()
+
+
+def parse_perturb(text: str) -> float:
+    m = re.match(r"^\s*c\s*=\s*(.+)$", text or "")
+    if not m:
+        raise UsageError(f"--perturb: expected c=VALUE (the area constant), got {text!r}")
+    return parse_number(m.group(1), "--perturb")
+
+
+def register(sub) -> None:
+    """Add the ``portrait`` sub-command."""
+    from symtop.render.portraits import TOPS
+
+    p = sub.add_parser("portrait", help="a phase portrait (Poincaré section g = const)")
+    p.add_argument("top", choices=TOPS)
+    p.add_argument("--h", required=True, help="energy h")
+    p.add_argument("--c", default="0", help="area constant c = (M, γ) (default 0)")
+    p.add_argument(
+        "--perturb",
+        metavar="c=VALUE",
+        help="Goryachev–Chaplygin perturbed by the area constant (same as --c VALUE)",
+    )
+    p.add_argument("--section", default="g=pi/2", help="the plane g = VALUE (default g=pi/2)")
+    p.add_argument("--orbits", type=int, default=32, help="number of orbits (default 32)")
+    p.add_argument("--crossings", type=int, default=400, help="crossings per orbit (default 400)")
+    p.add_argument("--method", choices=("heyoka", "dop853"), help="integrator (default: heyoka)")
+    p.add_argument("--no-periodic", action="store_true", help="do not mark periodic solutions")
+    p.add_argument("-o", "--output", required=True, help="the figure (.png, .pdf or .svg)")
+    p.add_argument("--json", metavar="FILE", help="also write every crossing as JSON")
+    p.set_defaults(fn=cmd_portrait)
+
+
+def _format(path: str) -> str:
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext not in ("png", "pdf", "svg"):
+        raise UsageError(f"-o: the figure must end in .png, .pdf or .svg: {path!r}")
+    return ext
+
+
+def build_spec(args):
+    from symtop.bodies import flows
+    from symtop.render.portraits import Spec
+
+    h = parse_number(args.h, "--h")
+    c = parse_number(args.c, "--c")
+    if args.perturb is not None:
+        if args.top != "goryachev-chaplygin":
+            raise UsageError("--perturb applies to goryachev-chaplygin (its area constant)")
+        c = parse_perturb(args.perturb)
+    g0, gtext = parse_section(args.section)
+    if not 1 <= args.orbits <= 2000:
+        raise UsageError("--orbits must be between 1 and 2000")
+    if not 1 <= args.crossings <= 200_000:
+        raise UsageError("--crossings must be between 1 and 200000")
+    if args.method == "heyoka" and not flows.heyoka_available():
+        raise UsageError(
+            "--method heyoka: heyoka is not installed (pip install -e '.[experiments]')"
+        )
+    return Spec(
+        args.top,
+        h,
+        c,
+        g0,
+        gtext,
+        args.orbits,
+        args.crossings,
+        args.method,
+        not args.no_periodic,
+    )
+
+
+def cmd_portrait(args) -> int:
+    fmt = _format(args.output)
+    out = check_output(args.output, "-o")
+    js = check_output(args.json, "--json") if args.json else None
+    if js is not None and os.path.realpath(js) == os.path.realpath(out):
+        raise UsageError("--json and -o name the same file")
+    spec = build_spec(args)
+    from symtop.render import portraits as pr
+
+    P = pr.compute(spec)
+    if not P.sections:
+        raise UsageError(f"no motion at h = {spec.h:g}, c = {spec.c:g} on the plane {spec.g0_text}")
+    data = pr.figure_bytes(P, fmt)
+    if js is not None:
+        write_atomic(js, json.dumps(pr.to_json(P), indent=1) + "\n")
+    write_bytes_atomic(out, data)
+    return 0

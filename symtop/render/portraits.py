@@ -1,0 +1,265 @@
+"""Phase portraits: Poincaré sections g = g0 in the Andoyer–Deprit variables (l, L/G)
+(Section 2.3, Figures k2, k3; Section 3.2, Figures gb2, gb3, and the perturbation of
+Goryachev–Chaplygin by the area constant, the first figure labelled gb4).
+
+A portrait is fixed by the top, the energy h, the area constant c = (M, γ) and the plane
+g = g0.  Orbits are chosen to fill the section: candidate starts on a grid of (l, L/G) are
+lifted to the level (:func:`symtop.bodies.canonical.lift_to_level`), and each round of
+integration (a SIMD batch with heyoka) takes the candidates farthest from every crossing seen
+so far.  Grey is the non-physical part of the section (no state of energy h there).  The
+periodic solutions of the Appelrot classes at (h, c) (exact families of
+:mod:`symtop.theory.bifurcation.stability`) are marked: a circle when the section finds them
+elliptic, a cross when hyperbolic, each checked to be a fixed point of the k-th return map
+(:func:`symtop.paper.sec2_3_andoyer.periodic_points`).  Floating point draws; it never decides.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from symtop.bodies import canonical as cn
+from symtop.bodies import flows, tops
+from symtop.paper import sec2_3_andoyer as sa
+
+TOPS = ("kovalevskaya", "goryachev-chaplygin")
+FORMATS = ("png", "pdf", "svg")
+
+
+@dataclass(frozen=True)
+class Spec:
+    """What a portrait shows."""
+
+    top: str
+    h: float
+    c: float
+    g0: float
+    g0_text: str = ""
+    orbits: int = 32
+    crossings: int = 400
+    method: str | None = None
+    periodic: bool = True
+    grid: tuple[int, int] = (48, 25)  # candidate starts in (l, L/G)
+
+
+@dataclass
+class Portrait:
+    spec: Spec
+    sections: list = field(default_factory=list)  # flows.Section per orbit
+    starts: list = field(default_factory=list)  # (l, L/G) of each orbit's start
+    physical: np.ndarray | None = None  # bool grid (nu, nl): some state of energy h there
+    periodic: list = field(default_factory=list)  # sec2_3_andoyer.PeriodicPoint
+    seconds: float = 0.0
+    method: str = ""
+
+    @property
+    def crossings(self) -> int:
+        return sum(len(s.times) for s in self.sections)
+
+    def drift(self) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for s in self.sections:
+            for k, v in s.drift.items():
+                out[k] = max(out.get(k, 0.0), v)
+        return out
+
+
+def system_for(top: str, c: float) -> flows.System:
+    """The flow of the top (x = 1).  For Goryachev–Chaplygin F is reported only at c = 0 (it is
+    an integral only there); at c ≠ 0 the drift of F measures the perturbation."""
+    if top == "kovalevskaya":
+        return flows.system(tops.kovalevskaya(x=1))
+    if top == "goryachev-chaplygin":
+        return flows.system(tops.goryachev_chaplygin(x=1))
+    raise ValueError(f"unknown top {top!r}; choose one of {', '.join(TOPS)}")
+
+
+def compute(spec: Spec) -> Portrait:
+    """Integrate the orbits of a portrait and locate its periodic points."""
+    t0 = time.perf_counter()
+    S = system_for(spec.top, spec.c)
+    method = spec.method or flows.default_method()
+    energy = lambda y: S.integral_values(y)[0]
+    nl, nu = spec.grid
+    ls = [2 * math.pi * (i + 0.5) / nl for i in range(nl)]
+    us = [-0.985 + 1.97 * j / (nu - 1) for j in range(nu)]
+    physical = np.zeros((nu, nl), dtype=bool)
+    cands: list[tuple[float, float, list]] = []
+    for j, u in enumerate(us):
+        for i, lv in enumerate(ls):
+            ys = cn.lift_to_level(energy, spec.h, spec.c, lv, u, spec.g0, n_grid=80)
+            if ys:
+                physical[j, i] = True
+                for y in ys:
+                    cands.append((lv, u, y))
+    P = Portrait(spec, physical=physical, method=method)
+    if cands:
+        batch = flows.simd_batch() if method == "heyoka" else 1
+        integ = flows.integrator(S, method, g0=spec.g0, batch=batch)
+        pts = np.array([(a, b) for a, b, _ in cands])
+        dmin = np.full(len(cands), np.inf)  # distance of each candidate to everything seen
+        taken = np.zeros(len(cands), dtype=bool)
+        per_round = max(batch, 4)
+        while len(P.sections) < spec.orbits and not taken.all():
+            k = min(per_round, spec.orbits - len(P.sections))
+            chosen = []
+            for _ in range(k):
+                free = np.flatnonzero(~taken)
+                if len(free) == 0:
+                    break
+                if np.isinf(dmin[free]).all():
+                    idx = int(free[len(free) // 2])
+                else:
+                    idx = int(free[np.argmax(dmin[free])])
+                chosen.append(idx)
+                taken[idx] = True
+                dmin = np.minimum(dmin, _cyl_dist(pts, pts[idx : idx + 1]))
+            if not chosen:
+                break
+            secs = integ.sections([cands[i][2] for i in chosen], spec.crossings, 1e6)
+            for i, s in zip(chosen, secs):
+                P.sections.append(s)
+                P.starts.append((cands[i][0], cands[i][1]))
+                if len(s.points):
+                    step = max(1, len(s.points) // 200)
+                    dmin = np.minimum(dmin, _cyl_dist(pts, s.points[::step]))
+    if spec.periodic:
+        try:
+            P.periodic = sa.periodic_points(spec.top, spec.h, spec.c, spec.g0, method)
+        except ValueError:
+            P.periodic = []
+    P.seconds = time.perf_counter() - t0
+    return P
+
+
+def _cyl_dist(pts: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """For each point, the distance to the nearest reference point (l periodic)."""
+    out = np.full(len(pts), np.inf)
+    for start in range(0, len(ref), 2048):
+        r = ref[start : start + 2048]
+        dl = np.abs(pts[:, None, 0] - r[None, :, 0])
+        dl = np.minimum(dl, 2 * math.pi - dl) / math.pi
+        du = np.abs(pts[:, None, 1] - r[None, :, 1])
+        out = np.minimum(out, np.sqrt(dl * dl + du * du).min(axis=1))
+    return out
+
+
+def title(spec: Spec) -> str:
+    name = {"kovalevskaya": "Kovalevskaya", "goryachev-chaplygin": "Goryachev–Chaplygin"}[spec.top]
+    g = spec.g0_text or f"{spec.g0:.4g}"
+    return f"{name}: h = {spec.h:g}, c = {spec.c:g}, section g = {g}"
+
+
+def figure_bytes(P: Portrait, fmt: str) -> bytes:
+    """The portrait drawn by matplotlib (Agg) in ``fmt`` (png, pdf, svg)."""
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown format {fmt!r}")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.9))
+    if P.physical is not None:
+        ax.imshow(
+            ~P.physical,
+            extent=(0, 2 * math.pi, -1, 1),
+            origin="lower",
+            aspect="auto",
+            cmap="Greys",
+            vmin=0,
+            vmax=2.2,
+            interpolation="nearest",
+            zorder=0,
+        )
+    cmap = plt.get_cmap("tab20")
+    for i, s in enumerate(P.sections):
+        if len(s.points):
+            ax.plot(
+                s.points[:, 0], s.points[:, 1], ",", ms=0.6, color=cmap(i % 20), rasterized=True
+            )
+    for p in P.periodic:
+        if p.k is None:
+            continue
+        mk = {"elliptic": "o", "hyperbolic": "x", "parabolic": "s"}.get(p.section_kind or "", "d")
+        for lv, u in p.points:
+            ax.plot(
+                [lv],
+                [u],
+                mk,
+                ms=6,
+                mfc="none",
+                mec="k" if p.agrees is not False else "r",
+                mew=1.3,
+                zorder=5,
+            )
+            ax.annotate(
+                p.family.split(" ")[0],
+                (lv, u),
+                xytext=(4, 4),
+                textcoords="offset points",
+                fontsize=7,
+            )
+    ax.set_xlim(0, 2 * math.pi)
+    ax.set_ylim(-1, 1)
+    ax.set_xticks([0, math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi])
+    ax.set_xticklabels(["0", "π/2", "π", "3π/2", "2π"])
+    ax.set_xlabel("l")
+    ax.set_ylabel("L/G")
+    ax.set_title(title(P.spec), fontsize=9)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format=fmt, dpi=150)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def to_json(P: Portrait) -> dict:
+    """Every crossing (time, state, l, L/G) of every orbit, its drift, and the periodic points."""
+    sp_ = P.spec
+    return {
+        "top": sp_.top,
+        "h": sp_.h,
+        "c": sp_.c,
+        "section": {"g": sp_.g0, "text": sp_.g0_text},
+        "integrator": P.method,
+        "seconds": round(P.seconds, 3),
+        "crossings": P.crossings,
+        "drift": P.drift(),
+        "orbits": [
+            {
+                "start": list(st),
+                "t_end": s.t_end,
+                "drift": s.drift,
+                "crossings": [
+                    {
+                        "t": float(t),
+                        "l": float(p[0]),
+                        "L/G": float(p[1]),
+                        "state": list(map(float, y)),
+                    }
+                    for t, p, y in zip(s.times, s.points, s.states)
+                ],
+            }
+            for st, s in zip(P.starts, P.sections)
+        ],
+        "periodic": [
+            {
+                "family": p.family,
+                "crossings_per_period": p.k,
+                "closing": p.closing,
+                "points": [list(map(float, q)) for q in p.points],
+                "beta2": p.beta2,
+                "exact": p.exact_kind,
+                "section": p.section_kind,
+                "trace": p.trace,
+                "det": p.det,
+                "agrees": p.agrees,
+            }
+            for p in P.periodic
+        ],
+    }

@@ -1,0 +1,115 @@
+"""Phase portraits (Figures k2, k3, gb2, gb3, the perturbed GC figure): sections, the periodic
+points of the Appelrot classes as fixed points, stability agreement, the CLI contract."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from symtop.bodies import flows
+from symtop.cli import main
+from symtop.paper import sec2_3_andoyer as sa
+from symtop.render import portraits as pr
+
+G0 = math.pi / 2
+
+
+@pytest.fixture(scope="module")
+def k2b():
+    return pr.compute(pr.Spec("kovalevskaya", 0.5, 0.0, G0, "π/2", orbits=8, crossings=60))
+
+
+def test_portrait_orbits_and_drift(k2b):
+    assert len(k2b.sections) == 8 and k2b.crossings == 8 * 60
+    assert max(k2b.drift().values()) < 1e-10
+    assert k2b.physical.any() and not k2b.physical.all()  # a grey (non-physical) part exists
+    # orbits were spread: starts pairwise distinct
+    assert len({(round(a, 6), round(b, 6)) for a, b in k2b.starts}) == 8
+
+
+def test_periodic_points_are_fixed_and_stability_agrees(k2b):
+    pts = [p for p in k2b.periodic if p.k is not None]
+    kinds = {p.exact_kind for p in pts if p.agrees}
+    assert {"elliptic", "hyperbolic"} <= kinds
+    for p in pts:
+        assert p.closing < 1e-7
+        assert p.agrees is not False, (p.family, p.exact_kind, p.section_kind, p.trace)
+        if p.det is not None and abs(p.trace) < 10:
+            # the return map preserves area (strongly hyperbolic points: the central
+            # differences at ε = 1e-6 are too coarse for the determinant, not for the trace)
+            assert abs(p.det - 1) < 1e-3
+
+
+def test_gc_branches_II_hyperbolic_III_elliptic():
+    pts = sa.periodic_points("goryachev-chaplygin", 1.3, 0.0, G0)
+    by = {(p.family, p.section_kind) for p in pts if p.k is not None}
+    assert ("II", "hyperbolic") in by and ("III", "elliptic") in by
+    assert all(p.agrees is not False for p in pts)
+
+
+def test_a_non_periodic_point_is_not_fixed():
+    """Move a family point off its periodic orbit (on the same level): no closing within 6."""
+    S = pr.system_for("goryachev-chaplygin", 0.0)
+    _fam, y, _vals = sa.gc_family_points(1.3)[0]
+    integ = flows.integrator(S, g0=G0)
+    y0 = integ.section(y, 1, 200.0).states[0]
+    l0, u0 = flows.cylinder(y0)
+    from symtop.bodies import canonical as cn
+
+    cands = cn.lift_to_level(lambda s: S.integral_values(s)[0], 1.3, 0.0, l0 + 0.3, u0, G0)
+    ret = integ.section(cands[0], 6, 2000.0)
+    assert min(float(np.max(np.abs(s - cands[0]))) for s in ret.states) > 1e-3
+
+
+def test_stability_disagreement_is_reported():
+    p = sa.PeriodicPoint("II", [0.0] * 6, 12.0, "hyperbolic", section_kind="elliptic", k=1)
+    assert p.agrees is False
+    p.section_kind = "parabolic"
+    assert p.agrees is None
+
+
+@pytest.mark.parametrize("ext,magic", [("png", b"\x89PNG"), ("svg", b"<?xml"), ("pdf", b"%PDF")])
+def test_cli_formats_and_json(tmp_path, ext, magic):
+    out, js = tmp_path / f"p.{ext}", tmp_path / "p.json"
+    argv = ["portrait", "goryachev-chaplygin", "--h", "0.3", "--orbits", "4", "--crossings", "20"]
+    argv += ["-o", str(out)] + (["--json", str(js)] if ext == "png" else ["--no-periodic"])
+    assert main(argv) == 0
+    assert out.read_bytes()[:5].startswith(magic)
+    if ext == "png":
+        d = json.loads(js.read_text())
+        assert d["crossings"] == 80 and len(d["orbits"]) == 4
+        assert set(d["drift"]) == {"H", "(M,g)", "g^2", "F"}
+        c0 = d["orbits"][0]["crossings"][0]
+        assert set(c0) == {"t", "l", "L/G", "state"} and len(c0["state"]) == 6
+        assert any(p["family"] == "III" and p["agrees"] for p in d["periodic"])
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [
+        ["--h", "abc"],
+        ["--h", "1", "--section", "g=__import__('os')"],
+        ["--h", "1", "--section", "l=pi"],
+        ["--h", "1", "--perturb", "c=0.1"],  # only for goryachev-chaplygin
+        ["--h", "1", "--orbits", "0"],
+    ],
+)
+def test_cli_usage_errors_write_nothing(tmp_path, extra):
+    out = tmp_path / "x.png"
+    assert main(["portrait", "kovalevskaya", "-o", str(out)] + extra) == 2
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_cli_bad_extension(tmp_path):
+    assert main(["portrait", "kovalevskaya", "--h", "1", "-o", str(tmp_path / "x.gif")]) == 2
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_section_parser():
+    from symtop.cli.portrait import parse_section
+
+    assert parse_section("g=pi/2")[0] == pytest.approx(math.pi / 2)
+    assert parse_section("g=π")[0] == pytest.approx(math.pi)
+    assert parse_section("g = 3pi/2")[0] == pytest.approx(1.5 * math.pi)
+    assert parse_section("g=0.5")[0] == pytest.approx(0.5)
