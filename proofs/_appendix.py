@@ -8,6 +8,7 @@ running it now: the status, what the certificate shows, the numeric witness and 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 import textwrap
@@ -18,10 +19,10 @@ try:
 except ImportError:  # running from a clone without installation
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from symtop.render import latex as L
 from symtop import registry
-from symtop.render import report
 from symtop.claims import run
+from symtop.render import latex as L
+from symtop.render import report
 from symtop.render.coverage import headings, seed_text
 
 
@@ -34,6 +35,31 @@ def _in(section: str, prefix: str) -> bool:
 
 
 def main(prefix: str, argv: list[str] | None = None) -> int:
+    """Walk through one section; exit 0 when every claim has its expected status, 1 otherwise,
+    2 for bad input (an unknown subsection, one without claims, an unwritable --latex file)."""
+    from symtop.cli.io import UsageError, remove_staged
+
+    try:
+        return _main(prefix, argv)
+    except UsageError as exc:
+        print(f"{Path(sys.argv[0]).name}: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
+        return 141
+    except KeyboardInterrupt:
+        print("interrupted; nothing written", file=sys.stderr)
+        return 130
+    finally:
+        remove_staged()
+
+
+def _main(prefix: str, argv: list[str] | None) -> int:
+    from symtop.cli.io import UsageError, check_output
+
     p = argparse.ArgumentParser(
         description=f"Section {prefix} of Borisov & Mamaev (2001), checked."
     )
@@ -41,11 +67,21 @@ def main(prefix: str, argv: list[str] | None = None) -> int:
     p.add_argument("--only", metavar="SUBSECTION", help="one subsection, e.g. 2.2")
     p.add_argument("--latex", metavar="FILE", help="also write the section's report as LaTeX")
     args = p.parse_args(argv)
-    want = args.only or prefix
+    want = (args.only or prefix).strip()
+    if not re.fullmatch(r"\d+(\.\d+)*", want) or not _in(want, prefix):
+        raise UsageError(f"--only {args.only!r}: not a subsection of section {prefix}")
+    if args.latex:
+        check_output(args.latex, "--latex")  # before any work
     titles = {
         h.number: " ".join(re.sub(r"\\f\s*", "–", h.title).split()) for h in headings(seed_text())
     }
     claims = [c for c in registry.all_claims() if _in(c.section, want)]
+    if not claims:
+        have = sorted({c.section for c in registry.all_claims() if _in(c.section, prefix)})
+        raise UsageError(
+            f"no claims in section {want}; the subsections of {prefix} with claims: "
+            + ", ".join(have)
+        )
     print(f"Section {want}: {titles.get(want, '')} — {len(claims)} claims\n")
     bad, current, results = [], None, []
     for i, c in enumerate(claims, 1):
