@@ -97,8 +97,14 @@ def test_euler_lax_pair():
 
 def test_identity_with_a_denominator():
     c = st.identity(E, p("(M1**2 - x**2)/(M1 - x)"), p("M1 + x"))
-    assert c.holds and "denominator" in dict(c.certificate.extra)
+    assert c.holds and c.certificate.kind == "identity" and c.certificate.recheck()
     assert st.identity(E, p("(M1**2 - x**2)/(M1 - x)"), p("M1 - x")).holds is False
+    # M1/x = M2 on M1 = x*M2: the denominator x is assumed nonzero (Rabinowitsch)
+    h = Hypotheses.parse(on=["M1 = x*M2"], names=E.names)
+    c = st.identity(E, p("M1/x"), p("M2"), h)
+    assert c.holds and "denominator" in dict(c.certificate.extra)
+    assert "numerator" in c.certificate.summary and c.certificate.recheck()
+    assert st.identity(E, p("M1/x"), p("M2 + 1"), h).holds is False
 
 
 def test_degenerate_statements_are_errors():

@@ -34,12 +34,13 @@ from dataclasses import replace
 
 import mpmath as mp
 import sympy as sp
+from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyElement
 
 from symtop.algebra import certificates as cert
 from symtop.algebra.certificates import Certificate
 from symtop.algebra.parse import parse_in_ring
-from symtop.algebra.rings import expr_str, poly_str, to_poly
+from symtop.algebra.rings import expr_str, field_of, poly_str, to_poly
 from symtop.bodies.spaces import PhaseSpace
 from symtop.claims import Check, Witness
 from symtop.hypotheses import Decision, Hypotheses, decide
@@ -93,8 +94,50 @@ def _field_text(X) -> str:
     return "Tuple(" + ", ".join(poly_str(x) for x in X) + ")"
 
 
-def _certify(d: Decision, text: str, summary: str, extra: dict) -> Check:
-    """Turn a :class:`Decision` into a Check whose certificate stores ``text`` as target."""
+_DEFAULT_NAMES = {
+    "e3": ("M1", "M2", "M3", "g1", "g2", "g3"),
+    "so4": ("M1", "M2", "M3", "g1", "g2", "g3"),
+    "so31": ("M1", "M2", "M3", "g1", "g2", "g3"),
+    "kappa": ("M1", "M2", "M3", "g1", "g2", "g3"),
+    "e3xr3": ("M1", "M2", "M3", "al1", "al2", "al3", "be1", "be2", "be3"),
+}
+
+
+def _structure_of(space: PhaseSpace) -> tuple[str, list[tuple[str, str]]]:
+    """The structure name ``bracket`` means in a certificate (symtop.recheck), and any inputs
+    it needs: the algebra's name when its variables have their default names (and κ is
+    called ``kappa``), else ``table`` with every entry Π_ab = {x_a, x_b} as an input."""
+    named = tuple(space.variables) == _DEFAULT_NAMES.get(space.name) and (
+        space.name != "kappa" or space.kappa == "kappa"
+    )
+    if named:
+        return space.name, []
+    R = space.ring()
+    x = space.gens(R)
+    pi: dict[tuple[int, int], object] = {}
+    for a, b, c, p, k in space.structure:
+        v = R(c) * (R.gens[space.names.index(p)] if p else R.one) * x[k]
+        pi[(a, b)] = pi.get((a, b), R.zero) + v
+    return "table", [
+        (f"pi_{space.variables[a]}_{space.variables[b]}", poly_str(v)) for (a, b), v in pi.items()
+    ]
+
+
+def _bind(c: Certificate, space: PhaseSpace, inputs, construction: str) -> Certificate:
+    """The certificate with its statement (inputs, construction, structure), when the
+    Certificate type carries them (see :func:`symtop.algebra.certificates.bound`)."""
+    if "inputs" not in getattr(Certificate, "__dataclass_fields__", {}):
+        return c
+    name, extra = _structure_of(space)
+    ins = tuple((k, v if isinstance(v, str) else poly_str(v)) for k, v in inputs)
+    return replace(c, inputs=tuple(extra) + ins, construction=construction, structure=name)
+
+
+def _certify(
+    d: Decision, text: str, summary: str, extra: dict, binding: tuple | None = None
+) -> Check:
+    """Turn a :class:`Decision` into a Check whose certificate stores ``text`` as target
+    (and, with ``binding = (space, inputs, construction)``, the statement it comes from)."""
     names = tuple(str(s) for s in d.ring.symbols)
     ex = dict(extra)
     if d.truth is not None:
@@ -104,7 +147,12 @@ def _certify(d: Decision, text: str, summary: str, extra: dict) -> Check:
         ex["hypotheses"] = "Tuple(" + ", ".join(poly_str(g) for g in d.generators) + ")"
     ext = tuple((k, str(v)) for k, v in ex.items())
     # the stored text must be the very target that was decided
-    if parse_in_ring(text, d.ring) != d.target:
+    K = field_of(d.ring.symbols)
+    if (
+        parse_in_ring(text, K) != K(d.target.as_expr())
+        if "/" in text
+        else (parse_in_ring(text, d.ring) != d.target)
+    ):
         raise ArithmeticError("the built target does not expand to the decided polynomial")
     if d.holds is None:
         return Check(None, Certificate("none", summary + " " + d.note, names, target=text))
@@ -149,6 +197,8 @@ def _certify(d: Decision, text: str, summary: str, extra: dict) -> Check:
             residue=poly_str(d.remainder),
             extra=ext,
         )
+    if binding is not None:
+        c = _bind(c, *binding)
     if not c.recheck():
         raise ArithmeticError("certificate does not re-check; refusing to issue it")
     return Check(bool(d.holds), c)
@@ -210,7 +260,7 @@ def integral(space: PhaseSpace, H, F, hyps: Hypotheses | None = None, summary: s
         "H": expr_str(Hp.as_expr()),
         "vector_field": _field_text(X),
     }
-    return _certify(d, text, s, extra)
+    return _certify(d, text, s, extra, (space, [("F", Fp), ("H", Hp)], "bracket(F, H)"))
 
 
 def invariant(
@@ -251,7 +301,7 @@ def invariant(
             "H": expr_str(Hp.as_expr()),
             "vector_field": _field_text(X),
         }
-        ch = _certify(d, text, s, extra)
+        ch = _certify(d, text, s, extra, (space, [("f", f), ("H", Hp)], "bracket(f, H)"))
         if ch.holds is not True:
             return ch
         checks.append(ch)
@@ -269,17 +319,21 @@ def identity(
     space: PhaseSpace, lhs, rhs, hyps: Hypotheses | None = None, summary: str = ""
 ) -> Check:
     """``lhs = rhs`` on the hypotheses.  With denominators, the identity is read where they
-    are nonzero: the numerator of ``lhs − rhs`` is decided with the denominator adjoined
-    to the nonzero conditions."""
+    are nonzero: the numerator of ``lhs − rhs`` (in Q(variables)) is decided with the
+    denominator adjoined to the nonzero conditions."""
     hyps = _NONE if hyps is None else hyps
     R = space.ring()
-    diff = sp.sympify(lhs) - sp.sympify(rhs)
-    num, den = _rational(diff, R, "lhs - rhs")
-    if den.is_ground:
-        text = f"({expr_str(sp.sympify(lhs))}) - ({expr_str(sp.sympify(rhs))})"
-        target = _poly(sp.expand(diff), R, "lhs - rhs")
-        h2 = hyps
-        note = ""
+    K = field_of(R.symbols)
+    ltext, rtext = expr_str(sp.sympify(lhs)), expr_str(sp.sympify(rhs))
+    try:
+        val = K.from_expr(sp.sympify(lhs)) - K.from_expr(sp.sympify(rhs))
+    except Exception as exc:  # noqa: BLE001 - sympy raises several types for non-rational input
+        raise StatementError(f"lhs - rhs is not a rational function of the declared names: {exc}")
+    num, den = val.numer.set_ring(R), val.denom.set_ring(R)
+    if den.is_ground:  # a polynomial identity (possibly after cancelling)
+        text = f"({ltext}) - ({rtext})"
+        target = num * (QQ(1) / den.LC)
+        h2, note, construction = hyps, "", "lhs - rhs"
     else:
         text = f"({poly_str(num)})"
         target = num
@@ -291,16 +345,13 @@ def identity(
             hyps.texts + (f"{poly_str(den)} ≠ 0 (the denominator)",) if hyps.texts else (),
         )
         note = f" The numerator of lhs − rhs over the denominator {poly_str(den)}."
+        construction = "numer(lhs - rhs)"
     d = decide(target, h2)
     s = (summary + " " if summary else "") + f"lhs − rhs on {_space_name(space)}." + note
-    extra = {
-        "statement": "lhs - rhs = 0",
-        "lhs": expr_str(sp.sympify(lhs)),
-        "rhs": expr_str(sp.sympify(rhs)),
-    }
+    extra = {"statement": "lhs - rhs = 0", "lhs": ltext, "rhs": rtext}
     if not den.is_ground:
         extra["denominator"] = poly_str(den)
-    return _certify(d, text, s, extra)
+    return _certify(d, text, s, extra, (space, [("lhs", ltext), ("rhs", rtext)], construction))
 
 
 def _matrix(rows, R, what) -> list[list[PolyElement]]:
@@ -345,11 +396,25 @@ def lax(space: PhaseSpace, H, L, A, hyps: Hypotheses | None = None, summary: str
                 )
                 + ")"
             )
+            ins = [(f"L{i + 1}{k + 1}", Lm[i][k]) for k in range(n)]
+            ins += [(f"L{k + 1}{j + 1}", Lm[k][j]) for k in range(n) if k != i]
+            ins += [(f"A{i + 1}{k + 1}", Am[i][k]) for k in range(n)]
+            ins += [(f"A{k + 1}{j + 1}", Am[k][j]) for k in range(n) if k != i]
+            ins = list(dict(ins).items()) + [("H", Hp)]
+            cons = (
+                f"bracket(L{i + 1}{j + 1}, H) - ("
+                + " + ".join(
+                    f"L{i + 1}{k + 1}*A{k + 1}{j + 1} - A{i + 1}{k + 1}*L{k + 1}{j + 1}"
+                    for k in range(n)
+                )
+                + ")"
+            )
             ch = _certify(
                 decide(target, hyps),
                 text,
                 pre + f"entry ({i + 1}, {j + 1}) of dL/dt − (LA − AL).",
                 dict(base, statement="dL/dt - (L*A - A*L) = 0", entry=f"{i + 1},{j + 1}"),
+                (space, ins, cons),
             )
             if ch.holds is not True:
                 return ch
@@ -367,6 +432,7 @@ def lax(space: PhaseSpace, H, L, A, hyps: Hypotheses | None = None, summary: str
             text,
             pre + f"the coefficient of μ^{k} in det(L − μ) commutes with H.",
             dict(base, statement="{c_k, H} = 0", coefficient=poly_str(cpoly), k=str(k)),
+            (space, [("c", cpoly), ("H", Hp)], "bracket(c, H)"),
         )
         if ch.holds is not True:
             return ch
