@@ -128,3 +128,26 @@ def test_clebsch_needs_its_condition():
     g1 = top.phase[3]
     bad = tops.Top("x", top.space, top.H + eps * g1**2, dict(top.integrals))
     assert bad.dot(bad.integrals["F"]) != 0
+
+
+def test_evaluate_in_another_field_and_as_written():
+    from sympy.polys.fields import FracField
+
+    top = tops.kovalevskaya("x")
+    K = FracField(("s", "t", "x"), sp.QQ, "lex")
+    s, t, x = K.gens
+    pt = {"M1": s, "M2": t, "M3": s / t, "g1": 1 - s, "g2": t, "g3": s * t, "x": x}
+    out = top.evaluate(pt)
+    R = top.ring()
+    sub = {sp.Symbol(k): v.as_expr() for k, v in pt.items()}
+    for name in ("H", "F3", "k1", "k2"):
+        expect = sp.sympify(top.poly(name).as_expr()).xreplace(sub)
+        assert sp.simplify(out[name].as_expr() - expect) == 0
+    assert len(R.gens) == 7
+    # as written: the factored form a transcription would type, not the expanded polynomial
+    M1, M2, g1, g2, x_ = sp.symbols("M1 M2 g1 g2 x")
+    assert top.expr_of("F3") == ((M1**2 - M2**2) / 2 + x_ * g1) ** 2 + (M1 * M2 + x_ * g2) ** 2
+    assert tops.kovalevskaya(1).at({}).builder is not None
+    assert tops.kovalevskaya("x").at({"x": 1}).expr_of("F3") == tops.kovalevskaya(1).expr_of("F3")
+    with pytest.raises(ValueError):
+        top.evaluate({"M1": 1})

@@ -26,10 +26,11 @@ Conventions (stated once, here):
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
+import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyElement, PolyRing
@@ -125,6 +126,45 @@ class Top:
     conventions: tuple[str, ...] = ()
     levels: dict[str, tuple[PolyElement, ...]] = field(default_factory=dict)
     quantities: dict[str, PolyElement] = field(default_factory=dict)
+    builder: Callable[[Mapping[str, object]], dict[str, object]] | None = None
+
+    # -- the formulas at any point: ring elements, field elements, SymPy symbols, numbers --
+    def evaluate(self, point: Mapping[str, object] | Sequence) -> dict[str, object]:
+        """H, the integrals and the quantities computed *by the top's own formulas* at
+        ``point`` (declared name → element, or a sequence in the order of ``space.names``).
+
+        The elements may be anything with + − × and / by an integer: generators of another
+        ring or field (a parametrisation of a level), SymPy symbols, mpmath numbers.
+
+        >>> import sympy as sp
+        >>> m1, m2, m3 = sp.symbols("m1 m2 m3")
+        >>> kovalevskaya(1).evaluate(dict(M1=m1, M2=m2, M3=m3, g1=0, g2=0, g3=1))["H"]
+        m1**2/2 + m2**2/2 + m3**2
+        """
+        if self.builder is None:
+            raise ValueError(f"{self.name} was built without formulas")
+        if not isinstance(point, Mapping):
+            point = dict(zip(self.space.names, point))
+        missing = [n for n in self.space.names if n not in point]
+        if missing:
+            raise ValueError(f"no value for {missing}")
+        return self.builder(point)
+
+    def expr_of(self, name: str, **values) -> sp.Expr:
+        """A formula of the top as a SymPy expression *as written* (not expanded), with
+        parameters (or variables) replaced by ``values`` (numbers or SymPy expressions).
+
+        >>> kovalevskaya().expr_of("F3", x=1)
+        (M1*M2 + g2)**2 + (M1**2/2 - M2**2/2 + g1)**2
+        """
+        pt = {n: sp.sympify(values[n]) if n in values else sp.Symbol(n) for n in self.space.names}
+        bad = [k for k in values if k not in self.space.names]
+        if bad:
+            raise ValueError(f"{self.name} does not declare {bad}")
+        out = self.evaluate(pt)
+        if name not in out:
+            raise KeyError(f"{self.name} has no {name!r}; it has {sorted(out)}")
+        return sp.sympify(out[name])
 
     # -- rings ----------------------------------------------------------------------------
     @property
@@ -164,6 +204,7 @@ class Top:
             self.conventions,
             {k: tuple(_set_ring(v, R) for v in vs) for k, vs in self.levels.items()},
             {k: _set_ring(v, R) for k, v in self.quantities.items()},
+            self.builder,
         )
 
     def at(self, values: Mapping[str, object]) -> Top:
@@ -201,6 +242,7 @@ class Top:
             self.conventions + tuple(f"{k} = {v}" for k, v in values.items()),
             {k: tuple(ev(v) for v in vs) for k, vs in self.levels.items()},
             {k: ev(v) for k, v in self.quantities.items()},
+            None if self.builder is None else _fixed(self.builder, dict(values)),
         )
 
     # -- the original API -----------------------------------------------------------------
@@ -250,11 +292,33 @@ def _set_ring(p: PolyElement, R: PolyRing) -> PolyElement:
     return p.set_ring(R)  # reorders the generators and converts the coefficients' domain
 
 
-def _value(v, R: PolyRing, name: str):
-    """A parameter: its generator when ``v`` is a name, else the number ``v`` in ``R``."""
-    if isinstance(v, str):
-        return R.gens[[str(s) for s in R.symbols].index(v)]
-    return R(sp.Rational(str(Fraction(str(v)))))
+def _fixed(builder, values: dict):
+    """``builder`` with some parameters fixed to numbers."""
+
+    def b(v):
+        like = next(iter(v.values()))
+        return builder({**v, **{k: _num(x, like) for k, x in values.items()}})
+
+    return b
+
+
+# -- builders: each top's formulas written once, as arithmetic on any kind of element --------
+#
+# A builder takes ``v`` (declared name → element: ring generators, field elements, SymPy
+# symbols, mpmath numbers) and returns {"H": …, integral or quantity name: …}.  Parameters
+# given as numbers are folded into the builder with :func:`_num`.
+
+
+def _num(value, like):
+    """The number ``value`` (int, 'p/q', Fraction, SymPy Rational) as an element like ``like``."""
+    q = Fraction(str(value))
+    if isinstance(like, mp.mpf):
+        return mp.mpf(q.numerator) / q.denominator
+    return like**0 * sp.Rational(q.numerator, q.denominator)
+
+
+def _get(v: Mapping, spec, like):
+    return v[spec] if isinstance(spec, str) else _num(spec, like)
 
 
 def _names(*vals) -> tuple[str, ...]:
@@ -265,7 +329,7 @@ def _names(*vals) -> tuple[str, ...]:
     return tuple(out)
 
 
-def _quadratic(A, M) -> PolyElement:
+def _quadratic(A, M):
     return (A[0] * M[0] ** 2 + A[1] * M[1] ** 2 + A[2] * M[2] ** 2) / 2
 
 
@@ -273,49 +337,99 @@ def _dot(u, v):
     return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 
 
-def _rigid(name, a, r, mu=1, lam=(0, 0, 0), kappa=False, params=None):
-    """H = ½(A(M + λ), M + λ) − μ(r, γ) on e(3) (or the κ-bundle).
+def _vec(v: Mapping, names) -> list:
+    return [v[n] for n in names]
 
-    ``params``: the order of the declared parameters (default: as they occur)."""
+
+def _rigid_H(v: Mapping, a, r, mu, lam):
+    """H = ½(A(M + λ), M + λ) − μ(r, γ)."""
+    M, g = _vec(v, ("M1", "M2", "M3")), _vec(v, ("g1", "g2", "g3"))
+    A = [_get(v, s, M[0]) for s in a]
+    rr = [_get(v, s, M[0]) for s in r]
+    L = [_get(v, s, M[0]) for s in lam]
+    ML = [M[i] + L[i] if lam[i] != 0 else M[i] for i in range(3)]
+    return _quadratic(A, ML) - _get(v, mu, M[0]) * _dot(rr, g)
+
+
+def _kovalevskaya_k(v: Mapping, x):
+    """Kovalevskaya's k1 = (M1² − M2²)/2 + xγ1, k2 = M1M2 + xγ2 (F3 = k1² + k2²)."""
+    M1, M2, g1, g2 = v["M1"], v["M2"], v["g1"], v["g2"]
+    X = _get(v, x, M1)
+    return (M1**2 - M2**2) / 2 + X * g1, M1 * M2 + X * g2
+
+
+def _make(name, S, builder, conventions=(), integrals=(), quantities=(), levels=None) -> Top:
+    R = S.ring()
+    out = builder(dict(zip(S.names, R.gens)))
+    lev = {}
+    if levels:
+        lev = {k: tuple(vs(dict(zip(S.names, R.gens)))) for k, vs in levels.items()}
+    return Top(
+        name,
+        S,
+        out["H"],
+        {k: out[k] for k in integrals},
+        tuple(conventions),
+        lev,
+        {k: out[k] for k in quantities},
+        builder,
+    )
+
+
+def _area(v: Mapping):
+    return _dot(_vec(v, ("M1", "M2", "M3")), _vec(v, ("g1", "g2", "g3")))
+
+
+def _rigid_top(name, a, r, mu=1, lam=(0, 0, 0), kappa=False, params=None, extra=None, **kw):
+    """A rigid body (or gyrostat) H plus ``extra(v)`` → more named formulas."""
     params = (params or _names(*a, *r, mu, *lam)) + (("kappa",) if kappa else ())
     S = space("kappa" if kappa else "e3", parameters=params)
-    R = S.ring()
-    M, g = R.gens[:3], R.gens[3:6]
-    A = [_value(v, R, name) for v in a]
-    rr = [_value(v, R, name) for v in r]
-    L = [_value(v, R, name) for v in lam]
-    m = _value(mu, R, name)
-    ML = [M[i] + L[i] for i in range(3)]
-    H = _quadratic(A, ML) - m * _dot(rr, g)
-    return S, R, H
+
+    def builder(v):
+        out = {"H": _rigid_H(v, a, r, mu, lam)}
+        if extra is not None:
+            out.update(extra(v))
+        return out
+
+    return _make(name, S, builder, **kw)
 
 
 def general_top(kappa: bool = False) -> Top:
     """H = ½(a1 M1² + a2 M2² + a3 M3²) − μ(r1 γ1 + r2 γ2 + r3 γ3), all symbolic (Def4)."""
-    S, _R, H = _rigid("general", ("a1", "a2", "a3"), ("r1", "r2", "r3"), "mu", kappa=kappa)
-    return Top("general", S, H, {}, ("A = diag(a1, a2, a3) = I^-1", "r = (r1, r2, r3)"))
+    return _rigid_top(
+        "general",
+        ("a1", "a2", "a3"),
+        ("r1", "r2", "r3"),
+        "mu",
+        kappa=kappa,
+        conventions=("A = diag(a1, a2, a3) = I^-1", "r = (r1, r2, r3)"),
+    )
 
 
 def euler() -> Top:
     """Euler's case r = 0: the additional integral is M² (Section 2, first paragraph)."""
-    S, R, H = _rigid("euler", ("a1", "a2", "a3"), (0, 0, 0))
-    M = R.gens[:3]
-    return Top("euler", S, H, {"M^2": _dot(M, M)}, ("r = 0",))
+    return _rigid_top(
+        "euler",
+        ("a1", "a2", "a3"),
+        (0, 0, 0),
+        extra=lambda v: {"M^2": _dot(*[_vec(v, ("M1", "M2", "M3"))] * 2)},
+        integrals=("M^2",),
+        conventions=("r = 0",),
+    )
 
 
 def lagrange() -> Top:
     """Lagrange's case a1 = a2, r = (0, 0, r3): the additional integral is M3."""
-    S, R, H = _rigid(
-        "lagrange", ("a1", "a1", "a3"), (0, 0, "r3"), "mu", params=("a1", "a3", "mu", "r3")
+    return _rigid_top(
+        "lagrange",
+        ("a1", "a1", "a3"),
+        (0, 0, "r3"),
+        "mu",
+        params=("a1", "a3", "mu", "r3"),
+        extra=lambda v: {"M3": v["M3"]},
+        integrals=("M3",),
+        conventions=("a1 = a2", "r = (0, 0, r3)"),
     )
-    return Top("lagrange", S, H, {"M3": R.gens[2]}, ("a1 = a2", "r = (0, 0, r3)"))
-
-
-def _kovalevskaya_parts(R, X):
-    M1, M2, _M3, g1, g2, _g3 = R.gens[:6]
-    k1 = (M1**2 - M2**2) / 2 + X * g1
-    k2 = M1 * M2 + X * g2
-    return k1, k2
 
 
 def kovalevskaya(x: object = "x", kappa: bool = False) -> Top:
@@ -325,15 +439,20 @@ def kovalevskaya(x: object = "x", kappa: bool = False) -> Top:
     normalization the paper uses from g2p4f1 on).  ``kappa``: the same H and F3 on the
     κ-bundle (F3 is not an integral there for κ ≠ 0; Def3.kappa's claims use it so).
     """
-    S, R, H = _rigid("kovalevskaya", (1, 1, 2), (x, 0, 0), kappa=kappa)
-    k1, k2 = _kovalevskaya_parts(R, _value(x, R, "x"))
-    return Top(
+
+    def extra(v):
+        k1, k2 = _kovalevskaya_k(v, x)
+        return {"F3": k1**2 + k2**2, "k1": k1, "k2": k2}
+
+    return _rigid_top(
         "kovalevskaya",
-        S,
-        H,
-        {"F3": k1**2 + k2**2},
-        ("a = (1, 1, 2)", f"r = ({x}, 0, 0)", "mu = 1"),
-        quantities={"k1": k1, "k2": k2},
+        (1, 1, 2),
+        (x, 0, 0),
+        kappa=kappa,
+        extra=extra,
+        integrals=("F3",),
+        quantities=("k1", "k2"),
+        conventions=("a = (1, 1, 2)", f"r = ({x}, 0, 0)", "mu = 1"),
     )
 
 
@@ -342,17 +461,19 @@ def goryachev_chaplygin(x: object = "x") -> Top:
 
     F is an integral only on the level (M, γ) = 0.
     """
-    S, R, H = _rigid("goryachev-chaplygin", (1, 1, 4), (x, 0, 0))
-    M1, M2, M3, _g1, _g2, g3 = R.gens[:6]
-    X = _value(x, R, "x")
-    F = M3 * (M1**2 + M2**2) + X * M1 * g3
-    return Top(
+
+    def extra(v):
+        M1, M2, M3, g3 = v["M1"], v["M2"], v["M3"], v["g3"]
+        return {"F": M3 * (M1**2 + M2**2) + _get(v, x, M1) * M1 * g3}
+
+    return _rigid_top(
         "goryachev-chaplygin",
-        S,
-        H,
-        {"F": F},
-        ("a = (1, 1, 4)", f"r = ({x}, 0, 0)", "mu = 1", "(M, γ) = 0"),
-        levels={"F": (_dot(R.gens[:3], R.gens[3:6]),)},
+        (1, 1, 4),
+        (x, 0, 0),
+        extra=extra,
+        integrals=("F",),
+        levels={"F": lambda v: (_area(v),)},
+        conventions=("a = (1, 1, 4)", f"r = ({x}, 0, 0)", "mu = 1", "(M, γ) = 0"),
     )
 
 
@@ -363,9 +484,11 @@ def bobylev_steklov(a: object = "a", x: object = 1) -> Top:
     a = 1 only when the diagonal is read as A = I⁻¹ (H = ½(M1² + aM2² + 2M3²) − xγ1), and
     the solution M2 = 0, M1 = m exists for that reading (claim sec2.2.BS.invariant).
     """
-    S, _R, H = _rigid("bobylev-steklov", (1, a, 2), (x, 0, 0))
-    return Top(
-        "bobylev-steklov", S, H, {}, ("A = I^-1 = diag(1, a, 2)", f"r = ({x}, 0, 0)", "mu = 1")
+    return _rigid_top(
+        "bobylev-steklov",
+        (1, a, 2),
+        (x, 0, 0),
+        conventions=("A = I^-1 = diag(1, a, 2)", f"r = ({x}, 0, 0)", "mu = 1"),
     )
 
 
@@ -378,15 +501,16 @@ def gyrostat(
     """A gyrostat with constant gyrostatic moment λ: H = ½(A(M + λ), M + λ) − μ(r, γ).
 
     At r = 0 (Zhukovsky–Volterra) M² is an integral; it is recorded only then."""
-    S, R, H = _rigid("gyrostat", a, r, mu, lam)
-    M = R.gens[:3]
-    integrals = {"M^2": _dot(M, M)} if all(v == 0 for v in r) else {}
-    return Top(
+    free = all(v == 0 for v in r)
+    return _rigid_top(
         "gyrostat",
-        S,
-        H,
-        integrals,
-        ("H = ½(A(M+λ), M+λ) − μ(r, γ)", "ω = A(M + λ)", f"λ = {tuple(lam)}"),
+        a,
+        r,
+        mu,
+        lam,
+        extra=(lambda v: {"M^2": _dot(*[_vec(v, ("M1", "M2", "M3"))] * 2)}) if free else None,
+        integrals=("M^2",) if free else (),
+        conventions=("H = ½(A(M+λ), M+λ) − μ(r, γ)", "ω = A(M + λ)", f"λ = {tuple(lam)}"),
     )
 
 
@@ -395,18 +519,23 @@ def kovalevskaya_gyrostat(x: object = "x", lam: object = "l") -> Top:
     − xγ1, and the integral F = F3 − 2lM3(M1² + M2²) − 4lxM1γ3 − 4l²(M1² + M2²) (found by
     an exact ansatz modulo (M, γ); {F, H} vanishes identically; tests/test_tops.py checks
     it and that a perturbed F fails)."""
-    S, R, H = _rigid("kovalevskaya-gyrostat", (1, 1, 2), (x, 0, 0), 1, (0, 0, lam))
-    M1, M2, M3, _g1, _g2, g3 = R.gens[:6]
-    X, L = _value(x, R, "x"), _value(lam, R, "l")
-    k1, k2 = _kovalevskaya_parts(R, X)
-    F = k1**2 + k2**2 - 2 * L * M3 * (M1**2 + M2**2) - 4 * L * X * M1 * g3
-    F -= 4 * L**2 * (M1**2 + M2**2)
-    return Top(
+
+    def extra(v):
+        M1, M2, M3, g3 = v["M1"], v["M2"], v["M3"], v["g3"]
+        X, L = _get(v, x, M1), _get(v, lam, M1)
+        k1, k2 = _kovalevskaya_k(v, x)
+        m2 = M1**2 + M2**2
+        return {"F": k1**2 + k2**2 - 2 * L * M3 * m2 - 4 * L * X * M1 * g3 - 4 * L**2 * m2}
+
+    return _rigid_top(
         "kovalevskaya-gyrostat",
-        S,
-        H,
-        {"F": F},
-        ("a = (1, 1, 2)", f"r = ({x}, 0, 0)", f"λ = (0, 0, {lam})"),
+        (1, 1, 2),
+        (x, 0, 0),
+        1,
+        (0, 0, lam),
+        extra=extra,
+        integrals=("F",),
+        conventions=("a = (1, 1, 2)", f"r = ({x}, 0, 0)", f"λ = (0, 0, {lam})"),
     )
 
 
@@ -414,28 +543,40 @@ def kirchhoff(
     a: tuple = ("a1", "a2", "a3"), b: tuple = ("b1", "b2", "b3"), c: tuple = (0, 0, 0)
 ) -> Top:
     """Kirchhoff's equations, H = ½(AM, M) + (CM, γ) + ½(Bγ, γ), A, B, C diagonal."""
-    params = _names(*a, *b, *c)
-    S = space("e3", parameters=params)
-    R = S.ring()
-    M, g = R.gens[:3], R.gens[3:6]
-    A, B, C = ([_value(v, R, "") for v in t] for t in (a, b, c))
-    H = _quadratic(A, M) + _quadratic(B, g) + sum((C[i] * M[i] * g[i] for i in range(3)), R.zero)
-    return Top("kirchhoff", S, H, {}, ("H = ½(AM, M) + (CM, γ) + ½(Bγ, γ)",))
+
+    def builder(v):
+        M, g = _vec(v, ("M1", "M2", "M3")), _vec(v, ("g1", "g2", "g3"))
+        A, B, C = ([_get(v, s, M[0]) for s in t] for t in (a, b, c))
+        mixed = C[0] * M[0] * g[0] + C[1] * M[1] * g[1] + C[2] * M[2] * g[2]
+        return {"H": _quadratic(A, M) + mixed + _quadratic(B, g)}
+
+    S = space("e3", parameters=_names(*a, *b, *c))
+    return _make("kirchhoff", S, builder, ("H = ½(AM, M) + (CM, γ) + ½(Bγ, γ)",))
 
 
 def clebsch(a: tuple = ("a1", "a2", "a3"), eps: object = "eps") -> Top:
     """Clebsch's case of Kirchhoff's equations: B = ε diag(a2a3, a3a1, a1a2), with the
     integral F = ½ M² − ½ ε (Aγ, γ)."""
-    params = _names(*a, eps)
-    S = space("e3", parameters=params)
-    R = S.ring()
-    M, g = R.gens[:3], R.gens[3:6]
-    A = [_value(v, R, "") for v in a]
-    e = _value(eps, R, "eps")
-    B = [e * A[1] * A[2], e * A[2] * A[0], e * A[0] * A[1]]
-    H = _quadratic(A, M) + _quadratic(B, g)
-    F = _dot(M, M) / 2 - e * _quadratic(A, g)
-    return Top("clebsch", S, H, {"F": F}, ("b_i = ε a_j a_k",))
+
+    def builder(v):
+        M, g = _vec(v, ("M1", "M2", "M3")), _vec(v, ("g1", "g2", "g3"))
+        A = [_get(v, s, M[0]) for s in a]
+        e = _get(v, eps, M[0])
+        B = [e * A[1] * A[2], e * A[2] * A[0], e * A[0] * A[1]]
+        return {
+            "H": _quadratic(A, M) + _quadratic(B, g),
+            "F": _dot(M, M) / 2 - e * _quadratic(A, g),
+        }
+
+    S = space("e3", parameters=_names(*a, eps))
+    return _make("clebsch", S, builder, ("b_i = ε a_j a_k",), integrals=("F",))
+
+
+def _two_field_H(v, a, r, s):
+    M = _vec(v, ("M1", "M2", "M3"))
+    al, be = _vec(v, ("al1", "al2", "al3")), _vec(v, ("be1", "be2", "be3"))
+    A, rr, ss = ([_get(v, q, M[0]) for q in t] for t in (a, r, s))
+    return _quadratic(A, M) - _dot(rr, al) - _dot(ss, be)
 
 
 def two_field_top(
@@ -443,27 +584,33 @@ def two_field_top(
 ) -> Top:
     """A top in two fields on e(3) ⊕ R³: H = ½(AM, M) − (r, α) − (s, β)."""
     S = space("e3xr3", parameters=_names(*a, *r, *s))
-    R = S.ring()
-    M, al, be = R.gens[:3], R.gens[3:6], R.gens[6:9]
-    A, rr, ss = ([_value(v, R, "") for v in t] for t in (a, r, s))
-    H = _quadratic(A, M) - _dot(rr, al) - _dot(ss, be)
-    return Top("two-field", S, H, {}, ("H = ½(AM, M) − (r, α) − (s, β)",))
+    return _make(
+        "two-field",
+        S,
+        lambda v: {"H": _two_field_H(v, a, r, s)},
+        ("H = ½(AM, M) − (r, α) − (s, β)",),
+    )
 
 
 def kovalevskaya_two_fields(x: object = "x", y: object = "y") -> Top:
     """Kovalevskaya's body in two fields (Bogoyavlensky; Reyman–Semenov-Tian-Shansky):
     H = ½(M1² + M2² + 2M3²) − xα1 − yβ2, K = ((M1² − M2²)/2 + xα1 − yβ2)² + (M1M2 + xα2 + yβ1)²."""
-    top = two_field_top((1, 1, 2), (x, 0, 0), (0, y, 0))
-    R = top.H.ring
-    M1, M2, _M3, a1, a2, _a3, b1, b2, _b3 = R.gens[:9]
-    X, Y = _value(x, R, "x"), _value(y, R, "y")
-    K = ((M1**2 - M2**2) / 2 + X * a1 - Y * b2) ** 2 + (M1 * M2 + X * a2 + Y * b1) ** 2
-    return Top(
+    a, r, s = (1, 1, 2), (x, 0, 0), (0, y, 0)
+
+    def builder(v):
+        M1, M2 = v["M1"], v["M2"]
+        X, Y = _get(v, x, M1), _get(v, y, M1)
+        k1 = (M1**2 - M2**2) / 2 + X * v["al1"] - Y * v["be2"]
+        k2 = M1 * M2 + X * v["al2"] + Y * v["be1"]
+        return {"H": _two_field_H(v, a, r, s), "K": k1**2 + k2**2}
+
+    S = space("e3xr3", parameters=_names(*a, *r, *s))
+    return _make(
         "kovalevskaya-two-fields",
-        top.space,
-        top.H,
-        {"K": K},
+        S,
+        builder,
         ("a = (1, 1, 2)", f"r = ({x}, 0, 0)", f"s = (0, {y}, 0)"),
+        integrals=("K",),
     )
 
 
