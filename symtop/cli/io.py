@@ -81,8 +81,12 @@ def check_output(path: str, what: str = "output", suffix: str | None = None) -> 
         raise UsageError(f"{what}: not a directory: {d}")
     if os.path.isdir(full):
         raise UsageError(f"{what}: is a directory: {path}")
-    if not os.access(d, os.W_OK | os.X_OK):
-        raise UsageError(f"{what}: directory is not writable: {d}")
+    try:  # a real probe: permissions (root ignores them), read-only and pseudo file systems
+        fd, probe = tempfile.mkstemp(dir=d, prefix=PREFIX, suffix=".probe")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise UsageError(f"{what}: cannot write in {d}: {exc.strerror or exc}") from None
     return full
 
 
