@@ -30,17 +30,30 @@ import threading
 import traceback
 
 from symtop import registry
-from symtop.cli import bracket, check, claims, diagram, integrals, report
+from symtop.cli import bracket, check, claims, diagram, integrals, motion, portrait, report
 from symtop.cli import io as _io
-from symtop.cli import portrait
 from symtop.cli.io import UsageError
 
 # the sub-commands, imported explicitly: a broken one fails loudly, never vanishes
-COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait)
+COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait, motion)
 
 DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
 DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)
 GRACE = 10.0  # seconds after the timeout before the watchdog ends a process stuck in C code
+
+
+# options that name a file to write, in any sub-command: checked before any work is done
+OUTPUT_OPTIONS = ("latex", "markdown", "json", "output", "pdf_out", "svg", "png")
+
+
+def check_output_options(args: argparse.Namespace) -> None:
+    """Every output path given on the command line is writable — before any work."""
+    named = [
+        (f"--{k.replace('_', '-')}" if k != "output" else "-o", v)
+        for k in OUTPUT_OPTIONS
+        if isinstance(v := getattr(args, k, None), str)
+    ]
+    _io.check_outputs(named)
 
 
 class LimitHit(BaseException):
@@ -245,6 +258,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         memory = parse_size(args.max_memory)
         timeout = parse_timeout(args.timeout)
+        check_output_options(args)
         with _Guard(memory, timeout):
             code = args.fn(args)
             sys.stdout.flush()  # a closed pipe is reported here, not at interpreter exit
