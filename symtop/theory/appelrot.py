@@ -29,6 +29,7 @@ from symtop.algebra import certificates as cert
 from symtop.algebra.ideals import Reducer, time_derivative
 from symtop.algebra.rings import PHASE, phase_ring, to_poly
 from symtop.bodies.brackets import LiePoisson
+from symtop.bodies.tops import general_top, goryachev_chaplygin, kovalevskaya
 from symtop.claims import Check, Formula, Witness
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
@@ -47,8 +48,9 @@ class Body:
     x: object = 1
 
     def H(self) -> sp.Expr:
+        # the general top's H (Def4, bodies.tops) at A = diag(A), r = (x, 0, 0), μ = 1
         a1, a2, a3 = self.A
-        return (a1 * M1**2 + a2 * M2**2 + a3 * M3**2) / 2 - self.x * g1
+        return general_top().expr_of("H", a1=a1, a2=a2, a3=a3, r1=self.x, r2=0, r3=0, mu=1)
 
 
 KOVALEVSKAYA = Body((1, 1, 2), 1)
@@ -56,13 +58,13 @@ GORYACHEV_CHAPLYGIN = Body((1, 1, 4), 1)
 
 
 def kovalevskaya_F3(x=1) -> sp.Expr:
-    """Def8's F3 = ((M1² − M2²)/2 + xγ1)² + (M1M2 + xγ2)²."""
-    return ((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2
+    """Def8's F3 = ((M1² − M2²)/2 + xγ1)² + (M1M2 + xγ2)² (from bodies.tops)."""
+    return kovalevskaya().expr_of("F3", x=x)
 
 
 def gc_F(x=1) -> sp.Expr:
-    """Section 3: F = M3(M1² + M2²) + xM1γ3."""
-    return M3 * (M1**2 + M2**2) + x * M1 * g3
+    """Section 3: F = M3(M1² + M2²) + xM1γ3 (from bodies.tops)."""
+    return goryachev_chaplygin().expr_of("F", x=x)
 
 
 def invert(expr: sp.Expr) -> sp.Expr:
