@@ -278,6 +278,15 @@ def _matrices(f: Formula, conv=lambda e: e):
     return L, A
 
 
+def _flow(*args) -> Witness | None:
+    """The trajectory witness (flow derived from the bracket), or None when the numeric
+    module cannot give one — then the pointwise witness is used instead."""
+    try:
+        return st.flow_witness(*args)
+    except (ArithmeticError, AttributeError, TypeError, ValueError, ZeroDivisionError):
+        return None
+
+
 def _witness(kind: str, sp_: PhaseSpace, hyps_of):
     """An mpmath witness: the statement's residuals at physical points on the hypotheses."""
 
@@ -290,10 +299,14 @@ def _witness(kind: str, sp_: PhaseSpace, hyps_of):
             return st.witness(sp_, [poly(num)], h, "lhs − rhs")
         H = poly(f["H"])
         if kind == "integral":
-            return st.witness(sp_, [sp_.bracket(poly(f["F"]), H)], h, "{F, H}")
+            F = poly(f["F"])
+            w = _flow(sp_, H, [F], h, "F")
+            return w or st.witness(sp_, [sp_.bracket(F, H)], h, "{F, H}")
         if kind == "invariant":
             rels = [poly(f[k]) for k in f if k.startswith("relation")]
-            return st.witness(
+            eqs = [r.as_expr() for r in rels]
+            w = _flow(sp_, H, rels, h, "the relations", False, eqs)
+            return w or st.witness(
                 sp_,
                 [sp_.bracket(r, H) for r in rels],
                 h,

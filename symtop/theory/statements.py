@@ -567,3 +567,57 @@ def witness(
             bool(worst <= tol),
             f"{what} at {len(pts)} real points on the hypotheses (Newton-projected)",
         )
+
+
+def flow_witness(
+    space: PhaseSpace,
+    H: PolyElement,
+    quantities: Sequence[PolyElement],
+    hyps: Hypotheses,
+    what: str,
+    conserved: bool = True,
+    extra_equations: Sequence = (),
+    n: int = 2,
+    t_end="1/2",
+    steps: int = 2,
+    dps: int = DIGITS,
+) -> Witness | None:
+    """Along the flow of H derived from the bracket (``symtop.bodies.numeric.flow_rhs``),
+    from physical starts on the hypotheses: max |q(y(t)) − q(y(0))| (``conserved``: an
+    integral) or max |q(y(t))| (the relations of an invariant set).  None when the numeric
+    module has no bracket-derived flow."""
+    from symtop.bodies import numeric
+
+    flow_rhs = getattr(numeric, "flow_rhs", None)
+    if flow_rhs is None:
+        return None
+    pts = physical_points(space, hyps, n, dps=dps, extra_equations=extra_equations)
+    tol = mp.mpf(10) ** (-(dps - 10))
+    if not pts:
+        return Witness("trajectory", dps, "nan", mp.nstr(tol, 3), False, "no physical start found")
+    worst = mp.mpf(0)
+    with mp.workdps(dps):
+        for pt in pts:
+            vals = {k: mp.nstr(pt[k], dps + 8) for k in space.parameters}
+            rhs = flow_rhs(space, H, vals)
+            y0 = [pt[v] for v in space.variables]
+            times = [numeric.mpf(t_end, dps) * (i + 1) / steps for i in range(steps)]
+            ys = numeric.trajectory(rhs, y0, times, dps)
+            for q in quantities:
+                q0 = _mp_eval(q, pt)
+                scale = max(mp.mpf(1), abs(q0))
+                for y in ys:
+                    at = dict(pt)
+                    at.update(zip(space.variables, y))
+                    v = _mp_eval(q, at)
+                    worst = max(worst, abs(v - q0 if conserved else v) / scale)
+        return Witness(
+            "trajectory",
+            dps,
+            mp.nstr(worst, 5),
+            mp.nstr(tol, 3),
+            bool(worst <= tol),
+            f"{what} along the flow of H derived from the bracket of {space.name}, "
+            f"t in [0, {t_end}], {steps} samples, from {len(pts)} physical starts on the "
+            "hypotheses",
+        )
