@@ -74,9 +74,10 @@ def integrals_in_field() -> dict[str, FracElement]:
     """H, F3 (= k²), the area constant c = (M, γ) and |γ|² in Q(M, γ, x)."""
     K = phase_field()
     m1, m2, m3, G1, G2, G3, X = K.gens
+    body = kovalevskaya("x").evaluate((m1, m2, m3, G1, G2, G3, X))  # Def8, bodies.tops
     return {
-        "H": (m1**2 + m2**2 + 2 * m3**2) / 2 - X * G1,
-        "F3": ((m1**2 - m2**2) / 2 + X * G1) ** 2 + (m1 * m2 + X * G2) ** 2,
+        "H": body["H"],
+        "F3": body["F3"],
         "c": m1 * G1 + m2 * G2 + m3 * G3,
         "gamma2": G1**2 + G2**2 + G3**2,
     }
