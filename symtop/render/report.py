@@ -249,6 +249,7 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
     return {
         "id": c.id,
         "label": c.label,
+        "source": c.source,
         "section": c.section,
         "title": c.title,
         "statement": c.statement,
@@ -499,7 +500,8 @@ def _md_claim(e: dict) -> list[str]:
         out.append(f"- __Convention:__ {_md_inline(e['convention_note'])}")
     if e["statement"]:
         out.append(f"- __Statement.__ {_md_inline(e['statement'])}")
-    out.append(f"- __Printed__ (seed): {_md_code(e['printed_latex'])}")
+    where = "source" if e.get("source") else "seed"
+    out.append(f"- __Printed__ ({where}): {_md_code(e['printed_latex'])}")
     out.append(f"- __Transcription:__ {_md_math(e.get('printed_rows') or [])}")
     if e["corrected"] is not None:
         out.append(f"- __Corrected:__ {_md_math(e.get('corrected_rows') or [])}")
@@ -661,7 +663,9 @@ def _tex_claim(e: dict) -> list[str]:
     if e["statement"]:
         out += [r"\noindent\textbf{Statement.} " + L.text(e["statement"]), ""]
     out += [
-        r"\noindent\textbf{Printed} (the seed's \LaTeX):",
+        r"\noindent\textbf{Printed} (the "
+        + ("source" if e.get("source") else "seed")
+        + r"'s \LaTeX):",
         L.printed(e["printed_latex"]),
         r"\noindent\textbf{Transcription} (in the paper's notation):",
         e["printed_tex"] or "",
