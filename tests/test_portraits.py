@@ -113,3 +113,41 @@ def test_section_parser():
     assert parse_section("g=π")[0] == pytest.approx(math.pi)
     assert parse_section("g = 3pi/2")[0] == pytest.approx(1.5 * math.pi)
     assert parse_section("g=0.5")[0] == pytest.approx(0.5)
+
+
+# --- motions (Figures d1-fig … d6, b1 … b4, gv1, gv3, ga1 … ga4, GA4) ---------------------------
+
+
+def test_delone_c0_figure_eights_cross_at_the_lowest_point():
+    """Section 2.3: for c = 0 the self-intersections of the figure-eight curves of the Delone
+    solution coincide at γ = (1, 0, 0); at c = 1.15 the curves miss that point."""
+    from symtop.render import motion as mo
+
+    curves, _ = mo.compute(mo.Spec("delone", 0.0, (0.5, 2.0), t_end=12.0, samples=6000))
+    for cv in curves:
+        d = np.min(np.linalg.norm(cv.states[:, 3:6] - np.array([1.0, 0.0, 0.0]), axis=1))
+        assert d < 5e-3, (cv.label, d)
+        assert max(cv.drift.values()) < 1e-9
+    curves, _ = mo.compute(mo.Spec("delone", 1.15, (2.0,), t_end=12.0, samples=6000))
+    d = np.min(np.linalg.norm(curves[0].states[:, 3:6] - np.array([1.0, 0.0, 0.0]), axis=1))
+    assert d > 0.05
+
+
+def test_attitude_frame_stays_orthonormal():
+    from symtop.render import motion as mo
+
+    curves, _ = mo.compute(mo.Spec("gc-III", 0.0, (2.0,), t_end=10.0, samples=500))
+    A = flows.apexes(curves[0].states)  # rows: body axes in the fixed frame
+    err = np.max(np.abs(np.einsum("nij,nkj->nik", A, A) - np.eye(3)))
+    assert err < 1e-10
+
+
+def test_motion_cli(tmp_path):
+    out = tmp_path / "gv3.svg"
+    argv = ["motion", "goryachev", "--h", "-0.7", "--phi", "0.1,0.5", "--t", "5", "-o", str(out)]
+    assert main(argv) == 0 and out.read_bytes()[:5] == b"<?xml"
+    bad = tmp_path / "x.png"
+    for extra in (["--h", "0.5", "--c", "2"], ["--h", "q"], ["--h", "1", "--axes", "4"]):
+        assert main(["motion", "delone", "-o", str(bad)] + extra) == 2
+    assert main(["motion", "delone", "--h", "1", "--phi", "1", "-o", str(bad)]) == 2
+    assert not bad.exists()
