@@ -170,3 +170,13 @@ def test_cli_report_carries_the_source_title(tmp_path, capsys):
     assert "Borisov" not in text and "Euler--Poisson" not in text
     assert "## 2.1" not in text and "Coverage of the seed" not in text
     assert "gyrostat.goryachev-chaplygin" in text
+
+
+def test_standalone_recheck_of_the_examples(capsys):
+    """Every certificate of the examples re-checks from the JSON alone, bound to its statement."""
+    recheck = pytest.importorskip("symtop.recheck")
+    assert cli.main(["verify", "--claims", EX, "--json", "--no-witness"]) == 1  # wrong.toml
+    doc = json.loads(capsys.readouterr().out)
+    counts, unbound, failures = recheck.check_file(doc, require_construction=True)
+    assert failures == []
+    assert sum(counts.values()) >= 8

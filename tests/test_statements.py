@@ -128,3 +128,16 @@ def test_physical_points_lie_on_the_hypotheses():
     b = E.bracket(R.from_expr(GC_F), R.from_expr(GC_H))
     assert st.witness(E, [b], LEVEL0, "{F, H}").agrees
     assert not st.witness(E, [b], Hypotheses(), "{F, H}").agrees  # off the level it fails
+
+
+def test_custom_variable_names_bind_an_explicit_structure():
+    S = space("e3", variables=["L1", "L2", "L3", "n1", "n2", "n3"], parameters=["x"])
+    H = p("(L1**2 + L2**2 + 4*L3**2)/2 - x*n1")
+    F = p("L3*(L1**2 + L2**2) + x*L1*n3")
+    h = Hypotheses.parse(on=["L1*n1 + L2*n2 + L3*n3 = 0"], names=S.names)
+    c = st.integral(S, H, F, h)
+    assert c.holds and c.certificate.recheck()
+    if hasattr(c.certificate, "structure"):  # the statement is bound (symtop.recheck)
+        assert c.certificate.structure == "table"
+        assert ("pi_L1_L2", "-L3") in c.certificate.inputs
+    assert st.integral(S, H, F).holds is False
