@@ -16,6 +16,7 @@ import mpmath as mp
 import sympy as sp
 
 from symtop.algebra.rings import PHASE
+from symtop.bodies.tops import kovalevskaya
 from symtop.theory.appelrot import (
     AREA,
     GAMMA2,
@@ -52,8 +53,8 @@ def _mp(*vals):
 
 # --- class I: Delone ------------------------------------------------------------------------
 
-XI1 = (M1**2 - M2**2) / 2 + x * g1
-XI2 = M1 * M2 + x * g2
+XI1 = kovalevskaya().expr_of("k1")  # (M1² − M2²)/2 + xγ1 (bodies.tops)
+XI2 = kovalevskaya().expr_of("k2")  # M1M2 + xγ2
 KOV_X = Body((1, 1, 2), x)
 DELONE = [Eq(XI1, 0), Eq(XI2, 0)]
 
@@ -69,7 +70,7 @@ def delone_point():
 def _levels_of(y):
     with mp.workdps(DPS):
         m1, m2, m3, G1, G2, G3 = y
-        H = (m1**2 + m2**2 + 2 * m3**2) / 2 - G1
+        H = kovalevskaya(1).evaluate(y)["H"]
         C = m1 * G1 + m2 * G2 + m3 * G3
         return {"h": H, "c": C}
 
@@ -106,7 +107,7 @@ def decide_g2p4f3_k2(f: Formula) -> Check:
 DELONE_LEVELS = (
     GAMMA2 - 1,
     AREA - c,
-    (M1**2 + M2**2 + 2 * M3**2) / 2 - x * g1 - h,
+    KOV_X.H() - h,
     z - (M1**2 + M2**2) / 2,
 )
 ZDEF = {"z": (M1**2 + M2**2) / 2}
@@ -214,7 +215,7 @@ def witness_g2p4f5(f: Formula):
 II_LEVELS = (
     GAMMA2 - 1,
     AREA - c,
-    (M1**2 + M2**2 + 2 * M3**2) / 2 - g1 - h,
+    KOVALEVSKAYA.H() - h,
     kovalevskaya_F3(1) - k2,
     k2 - k**2,
     k - (c**2 - h),
@@ -285,7 +286,7 @@ def decide_parabola_c0(f: Formula) -> Check:
         [f["parabola"]],
         PENDULUM,
         KOVALEVSKAYA,
-        (GAMMA2 - 1, (M1**2 + M2**2 + 2 * M3**2) / 2 - g1 - h, kovalevskaya_F3(1) - k2),
+        (GAMMA2 - 1, KOVALEVSKAYA.H() - h, kovalevskaya_F3(1) - k2),
         prefer=("h", "k2"),
         summary=(
             "x = 1: (h − c²)² − k² with c = 0 lies in the ideal of the pendulum set M1 = M3 = γ2 = 0 "
@@ -349,7 +350,7 @@ def decide_bs_on_set(f: Formula) -> Check:
         _rels(f),
         BS_SET,
         BS_BODY,
-        BS_LEVELS + ((M1**2 + a * M2**2 + 2 * M3**2) / 2 - g1 - h,),
+        BS_LEVELS + (BS_BODY.H() - h,),
         prefer=("h", "k2", "c"),
         summary=(
             "x = 1, a symbolic, m ≠ 0 (mi = 1/m): each relation (roots squared) lies in the ideal of "
@@ -362,9 +363,8 @@ def decide_bs_on_set(f: Formula) -> Check:
 def witness_bs_on_set(f: Formula):
     y0, mm, cc = bs_point()
     with mp.workdps(DPS):
-        m1, m2, m3, G1, G2, _G3 = y0
-        H = (m1**2 + m2**2 + 2 * m3**2) / 2 - G1
-        F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
+        body = kovalevskaya(1).evaluate(y0)
+        H, F3 = body["H"], body["F3"]
     return trajectory_witness(
         _rels(f),
         KOVALEVSKAYA,
@@ -397,8 +397,7 @@ def decide_g2p4f14(f: Formula) -> Check:
 def witness_g2p4f14(f: Formula):
     y0, mm, cc = bs_point()
     with mp.workdps(DPS):
-        m1, m2, _m3, G1, G2, _G3 = y0
-        F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
+        F3 = kovalevskaya(1).evaluate(y0)["F3"]
     rel = f["dM3"]
     e = Eq(g2, rel.rhs)  # Ṁ3 = γ2 along Def1 (x = 1)
     return trajectory_witness(
@@ -714,7 +713,7 @@ def decide_g2p4f7_component(f: Formula) -> Check:
     from symtop.algebra.rings import to_poly
     from symtop.theory.appelrot import decide_targets, invert, level_polys, polynomialize, setting
 
-    Hs = (M1**2 + M2**2 + 2 * M3**2) / 2 - g1
+    Hs = KOVALEVSKAYA.H()
     levels = (GAMMA2 - 1, AREA - c, Hs - h)
     rel = polynomialize(f["r2"]).subs(k, c**2 - h)
     comp = [polynomialize(r) for r in II_COMPONENT]
