@@ -262,6 +262,6 @@ def _uv_numeric():
 
 def chaplygin_integrals(state, x_val=1):
     """(h, f) = (H, F) of a state (Section 3, H with −xγ1)."""
-    m1, m2, m3, q1, _, q3 = (mp.mpmathify(q) for q in state)
-    xv = mp.mpmathify(x_val)
-    return (m1**2 + m2**2 + 4 * m3**2) / 2 - xv * q1, m3 * (m1**2 + m2**2) + xv * m1 * q3
+    y = [mp.mpmathify(q) for q in state] + [mp.mpmathify(x_val)]
+    body = goryachev_chaplygin("x").evaluate(y)  # Section 3's H and F, bodies.tops
+    return body["H"], body["F"]
