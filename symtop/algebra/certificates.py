@@ -36,8 +36,8 @@ import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyRing
 
-from symtop.algebra.parse import parse_formula, parse_in_ring
-from symtop.algebra.rings import expr_str, field_of, poly_str, ring_of
+from symtop.algebra import recompute
+from symtop.algebra.rings import expr_str, poly_str, ring_of
 
 _SHOW = 400  # characters of a long polynomial shown in human output
 
@@ -80,12 +80,19 @@ class Certificate:
     point: tuple[tuple[str, str], ...] = ()
     extra: tuple[tuple[str, str], ...] = field(default_factory=tuple)
     parts: tuple[Certificate, ...] = ()  # further certificates the claim rests on, all re-checked
+    # the statement: named formula strings (read in order, each may use the earlier ones), the
+    # construction that builds the target from them, and the Lie–Poisson structure its
+    # ``bracket`` means (see :mod:`symtop.recheck` for the language)
+    inputs: tuple[tuple[str, str], ...] = ()
+    construction: str = ""
+    structure: str = ""
 
     def to_dict(self) -> dict:
         d = {k: v for k, v in asdict(self).items() if k != "parts"}
         d["point"] = dict(self.point)
         d["extra"] = dict(self.extra)
         d["parts"] = [p.to_dict() for p in self.parts]
+        d["inputs"] = [list(p) for p in self.inputs]
         return d
 
     @classmethod
@@ -96,6 +103,7 @@ class Certificate:
         for k in ("variables", "generators", "cofactors"):
             d[k] = tuple(d.get(k, ()))
         d["parts"] = tuple(cls.from_dict(p) for p in d.get("parts", ()))
+        d["inputs"] = tuple(tuple(p) for p in d.get("inputs", ()))
         return cls(**d)
 
     def with_parts(self, *parts: Certificate, note: str = "") -> Certificate:
@@ -128,47 +136,18 @@ class Certificate:
         return text
 
     def recheck(self) -> bool:
-        """Redo the certified computation from the stored strings (and every part's)."""
-        return self._recheck_self() and all(p.recheck() for p in self.parts)
+        """Redo the certified computation from the stored strings (and every part's).
 
-    def _recheck_self(self) -> bool:
-        """Redo the certified computation from the stored strings.
+        The strings are read by the kernel :mod:`symtop.algebra.recompute` (no code of the
+        module that issued the certificate is used): the target is recomputed from the stated
+        inputs by the construction when there is one, then the relation of the kind is checked
+        (for ``nonzero``: that the residue really is nonzero, and nonzero at ``point`` if given).
+        A literal-zero target is not refused here (``failures`` and ``symtop.recheck`` do)."""
+        return not recompute.check(self.to_dict(), refuse_literal_zero=False)
 
-        The strings are parsed straight into a fresh ring Q[variables] (or its fraction
-        field for an identity of rational functions) by the restricted parser — no code
-        of the module that issued the certificate is used.  Returns True when the
-        certificate holds as stated (for ``nonzero``: when the residue really is nonzero,
-        and nonzero at ``point`` if given).
-        """
-        names = self.variables or ("_t",)
-        if self.kind == "identity":
-            K = field_of(names)
-            val = parse_in_ring(self.target, K)
-            parts = val if isinstance(val, tuple) else (val,)
-            return all(p == 0 for p in parts)
-        if self.kind == "sign":
-            K = field_of(names)
-            val = parse_in_ring(self.target, K)
-            parts = val if isinstance(val, tuple) else (val,)
-            return all(_one_signed(p, strict=self.power == 1) for p in parts)
-        R = ring_of(names)
-        if self.kind == "ideal":
-            if len(self.generators) != len(self.cofactors):
-                return False
-            lhs = parse_in_ring(self.target, R) ** self.power
-            rhs = R.zero
-            for c, g in zip(self.cofactors, self.generators):
-                rhs += parse_in_ring(c, R) * parse_in_ring(g, R)
-            return lhs == rhs
-        if self.kind == "nonzero":
-            r = parse_in_ring(self.residue, field_of(names))
-            if r == 0:
-                return False
-            if self.point:
-                pt = {sp.Symbol(k): parse_formula(v) for k, v in self.point}
-                return sp.sympify(r.as_expr()).subs(pt) != 0
-            return True
-        return False
+    def failures(self, require_construction: bool = False) -> list[str]:
+        """What does not re-check (literal-zero targets included); [] when all is well."""
+        return recompute.check(self.to_dict(), require_construction)
 
 
 def _coeff_sign(poly) -> int:
@@ -194,9 +173,7 @@ def _one_signed(f, strict: bool) -> bool:
     zero = (0,) * len(num.ring.gens)
     if dict(den.terms()).get(zero, 0) == 0:
         return False  # the denominator must not vanish at the origin either
-    if strict and dict(num.terms()).get(zero, 0) == 0:
-        return False
-    return True
+    return not (strict and dict(num.terms()).get(zero, 0) == 0)
 
 
 def nonnegative(parts, variables, summary: str, strict: bool = False) -> Certificate:
@@ -269,6 +246,39 @@ def nonzero(residue, summary: str, point: dict | None = None) -> Certificate:
 
 def undecided(summary: str) -> Certificate:
     return Certificate("none", summary)
+
+
+def literal_zero(text: str) -> bool:
+    """The text is a bare ``0`` or a Tuple of zeros: it states nothing."""
+    t = text.replace(" ", "")
+    return "0" in t and set(t) <= set("0,()Tuple")
+
+
+def bound(
+    c: Certificate, inputs=(), construction: str = "", structure: str = "", variables=None
+) -> Certificate:
+    """``c`` with its statement: the ``inputs`` (``(name, formula)`` pairs; SymPy objects or
+    ring elements are printed), the ``construction`` that builds the target (the residue, for
+    ``nonzero``) from them, and the ``structure`` of ``bracket`` (``variables``: all the names
+    the statement uses, when the certificate's own are fewer).  An ``identity`` whose stored
+    target is a literal zero gets the construction itself as its target (unreduced)."""
+    ins = tuple((str(k), v if isinstance(v, str) else poly_str(v)) for k, v in inputs)
+    c = replace(c, inputs=c.inputs + ins, construction=construction, structure=structure)
+    if variables is not None:
+        c = replace(c, variables=tuple(str(v) for v in variables))
+    if c.kind in ("identity", "ideal") and literal_zero(c.target) and construction:
+        # zero before any relation is used: an identity, its target the unreduced construction
+        note = "" if c.kind == "identity" else " (Zero before any relation is used: an identity.)"
+        c = replace(
+            c,
+            kind="identity",
+            target=construction,
+            generators=(),
+            cofactors=(),
+            power=1,
+            summary=c.summary + note,
+        )
+    return c
 
 
 def proves(*certs: Certificate) -> bool:
@@ -389,15 +399,25 @@ def _written_in(exprs, point: dict) -> list[str]:
     return [pat.sub(lambda m: vals[m.group(1)], expr_str(e)) for e in exprs]
 
 
+def _at_point(exprs, point: dict) -> tuple[tuple[str, ...], list, str, list[str]]:
+    """(variables, inputs p1…pn, construction Tuple(subs(p_i, x, v, …)), written-in texts)."""
+    exprs = [_plain(e) for e in exprs]
+    names = sorted({str(k) for k in point} | set(_names(exprs)) - {"_t"}) or ["_t"]
+    ins = [(f"p{i + 1}", expr_str(e)) for i, e in enumerate(exprs)]
+    at = ", ".join(f"{k}, {expr_str(sp.sympify(v))}" for k, v in point.items())
+    construction = "Tuple(" + ", ".join(f"subs({n}, {at})" if at else n for n, _ in ins) + ")"
+    return tuple(names), ins, construction, _written_in(exprs, point)
+
+
 def vanishing_at(polys, point: dict, summary: str, names) -> Certificate:
     """``identity`` certificate that every polynomial in ``polys`` vanishes at the exact rational
-    ``point``: the stored text is each polynomial with the coordinates written in (so re-checking
-    redoes the evaluation); else a ``nonzero`` certificate of the first one that does not, with the
-    point."""
+    ``point``: the statement is the polynomials and the point, the target each polynomial with the
+    coordinates written in (so re-checking redoes the evaluation); else a ``nonzero`` certificate
+    of the first one that does not, with the point."""
     polys = [_plain(q) for q in polys]
-    texts = _written_in(polys, point)
-    keep = tuple(n_ for n_ in _names(polys) if n_ not in {str(k) for k in point}) or ("_t",)
-    cer = Certificate("identity", summary, keep, target="Tuple(" + ", ".join(texts) + ")")
+    variables, ins, construction, texts = _at_point(polys, point)
+    target = "Tuple(" + ", ".join(texts) + ")"
+    cer = bound(Certificate("identity", summary, variables, target=target), ins, construction)
     if cer.recheck():
         return cer
     R = ring_of(tuple(sorted(set(map(str, names)) | set(_names(polys)) - {"_t"})))
@@ -412,15 +432,17 @@ def vanishing_at(polys, point: dict, summary: str, names) -> Certificate:
 
 def positive_at(exprs, point: dict, summary: str) -> Certificate:
     """``sign`` certificate that each expression is > 0 at the exact rational ``point`` (stored
-    with the coordinates written in, so re-checking redoes the arithmetic); ``none`` if not."""
-    texts = _written_in([_plain(e) for e in exprs], point)
+    with the coordinates written in, so re-checking redoes the arithmetic, and bound to the
+    expressions and the point); ``none`` if not."""
+    variables, ins, construction, texts = _at_point(exprs, point)
     cer = Certificate(
         "sign",
         summary + " Each part is > 0 (exact rational arithmetic).",
-        ("_t",),
+        variables,
         target="Tuple(" + ", ".join(texts) + ")",
         power=1,
     )
+    cer = bound(cer, ins, construction)
     return cer if cer.recheck() else Certificate("none", summary + " (not > 0)", target=cer.target)
 
 
@@ -475,9 +497,11 @@ __all__ = [
     "RECHECKABLE",
     "REFUTING",
     "Certificate",
+    "bound",
     "equal_products",
     "identity",
     "identity_of",
+    "literal_zero",
     "membership",
     "minus",
     "nonnegative",

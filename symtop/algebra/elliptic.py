@@ -40,6 +40,7 @@ from sympy.polys.fields import FracElement, FracField
 from sympy.polys.rings import PolyElement, PolyRing
 
 from symtop.algebra import certificates as cert
+from symtop.algebra.rings import poly_str
 
 # --------------------------------------------------------------------------- functions
 
@@ -218,7 +219,9 @@ class Tower:
         nf, cof = self.reduce(num)
         if nf == 0:
             return True, cert.membership(num, self.relations(), cof, summary)
-        return False, cert.nonzero(nf, summary + " Normal form modulo the relations:")
+        c = cert.nonzero(nf, summary + " Normal form modulo the relations:")
+        rels = tuple(poly_str(r) for r in self.relations())
+        return False, replace(c, generators=rels, cofactors=tuple(poly_str(q) for q in cof))
 
 
 @dataclass(frozen=True)
@@ -361,13 +364,15 @@ def decide_stacked(
         return True, replace(c, extra=legend)
     R0 = parts[0][1].ring
     R = PolyRing(tuple(str(s) for s in R0.symbols) + tuple(tags), QQ, R0.order)
-    nfs = R.zero
-    for e, (_n, _p, nf, _c) in zip(R.gens[len(R0.symbols) :], reduced):
+    nfs, cof = R.zero, [R.zero for _ in rels]
+    for e, (_n, _p, nf, c) in zip(R.gens[len(R0.symbols) :], reduced):
         nfs += e * nf.set_ring(R)
+        cof = [a + e * b.set_ring(R) for a, b in zip(cof, c)]
     c = cert.nonzero(
         nfs, summary + " Normal forms of the parts, stacked with free tags " + ", ".join(tags) + ":"
     )
-    return False, replace(c, extra=legend)
+    gens = tuple(poly_str(r) for r in rels)
+    return False, replace(c, extra=legend, generators=gens, cofactors=tuple(map(poly_str, cof)))
 
 
 __all__ = [

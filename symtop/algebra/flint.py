@@ -95,8 +95,9 @@ def flint_to_ring_inv(p, ctx):
 
 
 def _fstr(p) -> str:
-    """flint's own printing ('^' for powers), which symtop's parser reads; fast for long polynomials."""
-    return str(p)
+    """flint's own printing, fast for long polynomials, with '**' for its '^' (so that every
+    reader of the JSON, Python's grammar included, reads powers as powers)."""
+    return str(p).replace("^", "**")
 
 
 def _membership_flint(

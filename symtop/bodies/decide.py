@@ -5,10 +5,12 @@ whose certificate records exactly what was computed.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import sympy as sp
 
 from symtop.algebra import certificates as cert
-from symtop.algebra.rings import expr_str, ring_for, to_poly
+from symtop.algebra.rings import expr_str, poly_str, ring_for, to_poly
 from symtop.bodies.brackets import LiePoisson
 from symtop.claims import Check
 
@@ -26,10 +28,9 @@ def commutes(H, F, summary: str, kappa: bool = False) -> Check:
     R = ring_for(H, F, params=("kappa",) if kappa else ())
     LP = LiePoisson(R, R.gens[[str(s) for s in R.symbols].index("kappa")] if kappa else 0)
     b = LP.bracket(to_poly(F, R), to_poly(H, R))
-    return Check(
-        b == 0,
-        cert.identity(b, summary + f" Computed {{F, H}} in Q[{', '.join(map(str, R.symbols))}]."),
-    )
+    c = cert.identity(b, summary + f" Computed {{F, H}} in Q[{', '.join(map(str, R.symbols))}].")
+    statement = [("F", expr_str(F)), ("H", expr_str(H))]
+    return Check(b == 0, cert.bound(c, statement, "bracket(F, H)", "kappa" if kappa else "e3"))
 
 
 def commutes_modulo(H, F, g, summary: str) -> Check:
@@ -39,6 +40,11 @@ def commutes_modulo(H, F, g, summary: str) -> Check:
     b = LP.bracket(to_poly(F, R), to_poly(H, R))
     gp = to_poly(g, R)
     q, r = b.div([gp])
+    statement = ([("F", expr_str(F)), ("H", expr_str(H))], "bracket(F, H)", "e3")
     if r == 0:
-        return Check(True, cert.membership(b, [gp], [q[0]], summary))
-    return Check(False, cert.nonzero(r, summary + " Remainder of {F, H} on division by g:"))
+        return Check(True, cert.bound(cert.membership(b, [gp], [q[0]], summary), *statement))
+    c = cert.nonzero(r, summary + " Remainder of {F, H} on division by g:")
+    return Check(
+        False,
+        cert.bound(replace(c, generators=(poly_str(gp),), cofactors=(poly_str(q[0]),)), *statement),
+    )

@@ -144,12 +144,10 @@ def decide_def6(f: Formula) -> Check:
         "{x_a, H} computed from Def3 with symbolic partials H_M1..H_g3 minus Def6 is the zero "
         "polynomial in each component, so Def6 = Def2 for every H."
     )
-    return Check(
-        not bad,
-        cert.identity(bad[0], summary)
-        if bad
-        else cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0"),
-    )
+    statement = [("H", Hlin)] + [(f"P_{k}", to_poly(f[k], R)) for k in f]
+    construction = "Tuple(" + ", ".join(f"bracket({k}, H) - P_{k}" for k in f) + ")"
+    c = cert.identity(bad[0] if bad else R.zero, summary)
+    return Check(not bad, cert.bound(c, statement, construction, "e3"))
 
 
 def witness_def6(f: Formula) -> Witness:
@@ -236,9 +234,15 @@ def decide_jacobi(f: Formula) -> Check:
         f"Q[{', '.join(map(str, R.symbols))}]: every component is the zero polynomial."
     )
     if not J:
-        return Check(
-            True, cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
+        triples = [(a, b, c) for a in range(6) for b in range(a + 1, 6) for c in range(b + 1, 6)]
+        statement = [(f"pi_{key.replace(',', '_')}", to_poly(f[key], R)) for key in f]
+        construction = (
+            "Tuple("
+            + ", ".join(f"jacobi({PHASE[a]}, {PHASE[b]}, {PHASE[c]})" for a, b, c in triples)
+            + ")"
         )
+        c = cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
+        return Check(True, cert.bound(c, statement, construction, "table"))
     ((abc, val),) = list(J.items())[:1]
     return Check(
         False, cert.nonzero(val, f"Jacobiator component {tuple(PHASE[i] for i in abc)} is nonzero:")
@@ -294,10 +298,18 @@ def decide_def4(f: Formula) -> Check:
     """With M = I ω, A = I⁻¹: H − (½(I ω, ω) − μ(r, γ)) = 0 in Q(I)[ω, γ, r, μ]."""
     back = {M1: I1 * w1, M2: I2 * w2, M3: I3 * w3, a1: 1 / I1, a2: 1 / I2, a3: 1 / I3}
     energy = (I1 * w1**2 + I2 * w2**2 + I3 * w3**2) / 2 - mu * (r1 * g1 + r2 * g2 + r3 * g3)
-    return _field_check(
+    chk = _field_check(
         [sp.sympify(f["H"]).subs(back) - energy],
         "Def4 with M = Iω, A = I⁻¹ minus the energy ½(Iω, ω) − μ(r, γ) is zero.",
     )
+    names = sorted(
+        {s.name for e in [f["H"], energy, *back, *back.values()] for s in sp.sympify(e).free_symbols}
+        | set(PHASE)
+    )
+    subs = ", ".join(f"{k}, {expr_str(v)}" for k, v in back.items())
+    construction = f"subs(H, {subs}) - ({expr_str(energy)})"
+    c = cert.bound(chk.certificate, [("H", f["H"])], construction, variables=names)
+    return Check(chk.holds, c)
 
 
 # --- Def5: the Casimirs -------------------------------------------------------------------
@@ -320,8 +332,13 @@ def _decide_casimirs(f: Formula, use_kappa: bool) -> Check:
         "all twelve brackets are the zero polynomial."
     )
     if not bad:
+        c = cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
+        construction = (
+            "Tuple(" + ", ".join(f"bracket({k}, {x})" for k in f for x in R.gens[:6]) + ")"
+        )
+        statement = [(k, to_poly(f[k], R)) for k in f]
         return Check(
-            True, cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
+            True, cert.bound(c, statement, construction, "kappa" if use_kappa else "e3")
         )
     k, x, v = bad[0]
     return Check(False, cert.nonzero(v, f"{{{k}, {x}}} is not zero:"))
@@ -347,9 +364,10 @@ def decide_integrals_any_H(f: Formula) -> Check:
         "{F, H} with symbolic partials H_M1..H_g3 is the zero polynomial for F1 and F2: every H."
     )
     if not bad:
-        return Check(
-            True, cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
-        )
+        c = cert.Certificate("identity", summary, tuple(map(str, R.symbols)), target="0")
+        statement = [("H", Hlin)] + [(k, to_poly(f[k], R)) for k in f]
+        construction = "Tuple(" + ", ".join(f"bracket({k}, H)" for k in f) + ")"
+        return Check(True, cert.bound(c, statement, construction, "e3"))
     return Check(False, cert.nonzero(bad[0][1], f"{{{bad[0][0]}, H}} is not zero:"))
 
 

@@ -290,14 +290,12 @@ def decide_ansatz(f: Formula) -> Check:
     P = a.P
     diff = sp.expand(P - sp.sympify(f["P"]))
     p = to_poly(diff, ring_of(("s", "h", "c", "k2")))
-    return Check(
-        p == 0,
-        cert.identity(
-            p,
-            base + f"Unique solution P = {sp.sstr(sp.factor(P))}, proven by the "
-            "exact decision of g2p4f2; shown: it minus the Formula's P is 0.",
-        ),
+    c = cert.identity(
+        p,
+        base + f"Unique solution P = {sp.sstr(sp.factor(P))}, proven by the "
+        "exact decision of g2p4f2; shown: it minus the Formula's P is 0.",
     )
+    return Check(p == 0, cert.bound(c, [("P", f["P"]), ("P_ansatz", P)], "P_ansatz - P"))
 
 
 def decide_R_diagonal(f: Formula) -> Check:
@@ -314,7 +312,10 @@ def decide_R_diagonal(f: Formula) -> Check:
     diag = sp.expand(sp.sympify(f["R"]).subs({z1: zz, z2: zz}, simultaneous=True))
     p = to_poly(sp.expand(diag - rho), ring_of(("z", "h", "c", "k2")))
     summary = base + f"unique solution ρ(z) = {sp.sstr(rho)}, λ = {lam}.  Shown: R(z, z) − ρ(z)"
-    return Check(p == 0, cert.identity(p, summary + (" = 0." if p == 0 else " is NOT zero:")))
+    c = cert.identity(p, summary + (" = 0." if p == 0 else " is NOT zero:"))
+    statement = [("R", f["R"]), ("rho", rho)]
+    names = ("z", "z1", "z2", "h", "c", "k2")
+    return Check(p == 0, cert.bound(c, statement, "subs(R, z1, z, z2, z) - rho", variables=names))
 
 
 CLAIMS = [

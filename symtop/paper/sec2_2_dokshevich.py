@@ -52,16 +52,18 @@ def decide_involution(f: Formula) -> Check:
     parts = [(n, R((v - K.gens[i]).numer.as_expr())) for i, (n, v) in enumerate(zip(dk.NEW, twice))]
     bad = [(n, p) for n, p in parts if p != 0]
     if not bad:
-        return Check(
-            True,
-            cert.Certificate(
-                "identity",
-                "D∘D − id computed component by component in Q(M1, M2, M3, g1, g2, g3, x): all six "
-                "numerators are the zero polynomial (no use of |γ| = 1).",
-                tuple(map(str, R.symbols)),
-                "0",
-            ),
+        c = cert.Certificate(
+            "identity",
+            "D∘D − id computed component by component in Q(M1, M2, M3, g1, g2, g3, x): all six "
+            "numerators are the zero polynomial (no use of |γ| = 1).",
+            tuple(map(str, R.symbols)),
+            "0",
         )
+        images = ", ".join(f"{o}, {n}" for o, n in zip(PHASE, dk.NEW))
+        construction = (
+            "Tuple(" + ", ".join(f"subs({n}, {images}) - {o}" for o, n in zip(PHASE, dk.NEW)) + ")"
+        )
+        return Check(True, cert.bound(c, [(n, f[n]) for n in dk.NEW], construction))
     return Check(
         False, cert.nonzero(bad[0][1], f"D∘D ≠ id: numerator of component {bad[0][0]} − identity:")
     )
@@ -92,17 +94,23 @@ def decide_line(f: Formula) -> Check:
     rhs = dk.in_new_variables(f["rhs"], image)
     tw = dk.unit_sphere_tower()
     num = tw.ring((lhs - rhs).numer.as_expr())
+    pm = dk.printed_map()
+    statement = (
+        [("H", kovalevskaya("x").H)]
+        + [(n, pm[n]) for n in dk.NEW]
+        + [("k2", "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2")]
+        + [("c", "M1*g1 + M2*g2 + M3*g3"), ("rhs", f["rhs"])]
+    )
+    construction = f"numer(bracket({f['component']}, H) - rhs)"
     if num == 0:
-        return Check(
-            True,
-            cert.identity(
-                num,
-                f"d{f['component']}/dt − rhs: numerator is the zero polynomial "
-                "in Q[M, γ, x] (no relation used).",
-            ),
+        c = cert.identity(
+            num,
+            f"d{f['component']}/dt − rhs: numerator is the zero polynomial "
+            "in Q[M, γ, x] (no relation used).",
         )
+        return Check(True, cert.bound(c, statement, construction, "e3"))
     ok, ce = tw.certificate(num, f"d{f['component']}/dt − rhs: numerator modulo |γ|² = 1;")
-    return Check(ok, ce)
+    return Check(ok, cert.bound(ce, statement, construction, "e3"))
 
 
 def _witness_line(f: Formula) -> Witness:

@@ -208,7 +208,10 @@ def decide_f9(f: Formula) -> Check:
         R.gens[0] * R.gens[1] + X * R.gens[4]
     ) ** 2
     p = K1**2 + K2**2 - F3
-    return Check(p == 0, cert.identity(p, f"k1² + k2² − F3 at x = {f['x']} in Q[M, γ, x]."))
+    c = cert.identity(p, f"k1² + k2² − F3 at x = {f['x']} in Q[M, γ, x].")
+    statement = [("x_", f["x"]), ("k1", f["k1"]), ("k2", f["k2"])]
+    F3_text = "((M1**2 - M2**2)/2 + x_*g1)**2 + (M1*M2 + x_*g2)**2"
+    return Check(p == 0, cert.bound(c, statement, f"k1**2 + k2**2 - ({F3_text})"))
 
 
 def decide_f10(f: Formula) -> Check:
@@ -219,14 +222,14 @@ def decide_f10(f: Formula) -> Check:
     atoms[k2s] = evaluate(f["k2"], atoms, K)
     diff = atoms[phid] - evaluate(f["phid"], atoms, K)
     p = Rr(diff.numer.as_expr())
-    return Check(
-        p == 0,
-        cert.identity(
-            p,
-            "Numerator of φ̇(flow) − (printed φ̇) in Q[M, γ, h, x, ρ], "
-            "φ̇(flow) = (Ṁ1 M3 − M1 Ṁ3)/(M1² + M3²), x symbolic.",
-        ),
+    c = cert.identity(
+        p,
+        "Numerator of φ̇(flow) − (printed φ̇) in Q[M, γ, h, x, ρ], "
+        "φ̇(flow) = (Ṁ1 M3 − M1 Ṁ3)/(M1² + M3²), x symbolic.",
     )
+    statement = [("H", kovalevskaya("x").H), ("k2", f["k2"]), ("phid", f["phid"])]
+    flow = "(bracket(M1, H)*M3 - M1*bracket(M3, H))/(M1**2 + M3**2)"
+    return Check(p == 0, cert.bound(c, statement, f"{flow} - phid", "e3", PHASE + ("x",)))
 
 
 def decide_f11(f: Formula) -> Check:
@@ -245,12 +248,16 @@ def decide_first_integral(f: Formula) -> Check:
     diff = d(I_) - evaluate(f["multiplier"], atoms, Kf) * ode
     Rf = PolyRing(Kf.symbols, QQ, "lex")
     p = Rf(diff.numer.as_expr())
-    return Check(
-        p == 0,
-        cert.identity(
-            p, "Numerator of d/dt(integral) − multiplier·(g2p4f11) in Q[φ̇, φ̈, cos φ, sin φ, h]."
-        ),
+    c = cert.identity(
+        p, "Numerator of d/dt(integral) − multiplier·(g2p4f11) in Q[φ̇, φ̈, cos φ, sin φ, h]."
     )
+    statement = [
+        ("dot_phid", "phidd"),
+        ("dot_cosphi", "-sinphi*phid"),
+        ("dot_sinphi", "cosphi*phid"),
+    ] + [(n, f[n]) for n in ("integral", "multiplier", "ode_lhs", "ode_rhs")]
+    construction = "dt(integral) - multiplier*(ode_lhs - ode_rhs)"
+    return Check(p == 0, cert.bound(c, statement, construction))
 
 
 def _positive_form(p: PolyElement, square: PolyElement, nonneg: set[int]) -> bool:
@@ -472,7 +479,9 @@ def decide_u(f: Formula) -> Check:
         "−sin θ·θ̇ − d(1/ch u)/dt with θ̇ = √(2k) cos φ cos θ, "
         "cos θ = 1/ch u, sin θ = th u, u̇ as printed;",
     )
-    return Check(ok, ce)
+    statement = [("udot", f["udot"]), ("dot_sh", "ch*udot"), ("dot_ch", "sh*udot")]
+    construction = "numer(-(sh/ch)*(w*cosphi/ch) - dt(1/ch))"
+    return Check(ok, cert.bound(ce, statement, construction) if ok else ce)
 
 
 def decide_f13(f: Formula) -> Check:
@@ -487,12 +496,13 @@ def decide_f13(f: Formula) -> Check:
     diff = evaluate(f["lhs"] - f["rhs"], atoms, K) - (1 + Z**2) ** 2 / 2 * e12
     R = PolyRing(K.symbols, QQ, "lex")
     p = R(diff.numer.as_expr())
-    return Check(
-        p == 0,
-        cert.identity(
-            p, "Numerator of (lhs − rhs) − (1 + ζ²)²/2·(g2p4f12 residual) in Q[ζ, ζ̇, x, k]."
-        ),
+    c = cert.identity(
+        p, "Numerator of (lhs − rhs) − (1 + ζ²)²/2·(g2p4f12 residual) in Q[ζ, ζ̇, x, k]."
     )
+    cph = "((1 - zeta**2)/(1 + zeta**2))"
+    e12 = f"(2*zetad/(1 + zeta**2))**2 - 2*(x - k*{cph})*{cph}"
+    construction = f"(lhs - rhs) - (1 + zeta**2)**2/2*({e12})"
+    return Check(p == 0, cert.bound(c, [("lhs", f["lhs"]), ("rhs", f["rhs"])], construction))
 
 
 # --------------------------------------------------------------------------- the table (cn, dn, sech)

@@ -45,7 +45,11 @@ def decide_squares(f: Formula) -> Check:
     summary = "F (with the defined S_i substituted) − F3 in Q[" + ", ".join(names) + "]"
     if free:
         summary += f"; {', '.join(free)} used but not defined"
-    return Check(p == 0, cert.identity(p, summary + "."))
+        return Check(p == 0, cert.identity(p, summary + "."))
+    statement = [(n, f[n]) for n in f if n.startswith("S")] + [("F", f["F"])]
+    F3_text = "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2"
+    c = cert.bound(cert.identity(p, summary + "."), statement, f"F - ({F3_text})")
+    return Check(p == 0, c)
 
 
 def decide_polar(f: Formula) -> Check:

@@ -108,9 +108,36 @@ def decide_variables(fm: Formula) -> Check:
     )
     ok = p == 0 and sp.expand(D - 16 * (M1**2 + M2**2 + M3**2)) == 0
     if ok:
-        return Check(
-            True, cert.identity(p, summary + " All vanish: G = u + v = |M| (W = 4|M| ≥ 0), L = M3.")
+        # the unreduced relations lie in the ideal (W² − D): one membership with tags t1..t4
+        T0 = sp.expand(
+            sp.Symbol("t1") * (sp.sympify(fm["sumsq"]).subs(sub) - (M1**2 + M2**2))
+            + sp.Symbol("t2") * (sp.sympify(fm["M3"]).subs(sub) - M3)
+            + sp.Symbol("t3") * (sp.sympify(fm["G"]).subs(sub) ** 2 - (M1**2 + M2**2 + M3**2))
+            + sp.Symbol("t4") * (sp.sympify(fm["L"]).subs(sub) - M3)
         )
+        gW = to_poly(Wd**2 - D, Rg)
+        (q,), r = to_poly(T0, Rg).div([gW])
+        if r != 0:
+            raise ArithmeticError("the reduction modulo W² − D is not exact")
+        c = cert.membership(
+            to_poly(T0, Rg),
+            [gW],
+            [q],
+            summary + " All vanish: G = u + v = |M| (W = 4|M| ≥ 0), L = M3.",
+        )
+        statement = [
+            ("u", U),
+            ("v", V),
+            ("sumsq", fm["sumsq"]),
+            ("P_M3", fm["M3"]),
+            ("G", fm["G"]),
+            ("L", fm["L"]),
+        ]
+        construction = (
+            "t1*(sumsq - (M1**2 + M2**2)) + t2*(P_M3 - M3) "
+            "+ t3*(G**2 - (M1**2 + M2**2 + M3**2)) + t4*(L - M3)"
+        )
+        return Check(True, cert.bound(c, statement, construction))
     return Check(
         False,
         cert.nonzero(p, summary + " Not all vanish:")
@@ -212,9 +239,11 @@ def decide_time_factor(fm: Formula) -> Check:
         f"Ansatz c2 = T in g2p5f2 (second equation: … = T dt): gcd of all coefficient polynomials of "
         f"the reduced numerators = {sp.sstr(g.as_expr())}; compared with T² − c2², c2 = {c2}."
     )
+    statement = [("c2", fm["c2"]), ("g", g.monic().as_expr())]
+    summary += " (The gcd g is stated as computed; the check reads c2 from the statement.)"
     return Check(
         ok,
-        cert.identity(p, summary)
+        cert.bound(cert.identity(p, summary), statement, "g - (T**2 - c2**2)")
         if ok
         else cert.nonzero(p, summary)
         if p != 0

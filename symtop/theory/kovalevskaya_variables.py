@@ -500,13 +500,13 @@ def kovalevskaya_zproof(form: Formula, vz: VietaZ | None = None) -> ZProof:
         cj = Pp.coeff_monomial(s**j)
         if cj != 0:
             E -= _fq(tau2) * to_flint(cj, ctx) * Sg**j * dl ** (N - j)
-            ptxt.append(f"({_fstr(to_flint(cj, ctx))})*S^{j}*({_fstr(dl)})^{N - j}")
+            ptxt.append(f"({_fstr(to_flint(cj, ctx))})*S**{j}*({_fstr(dl)})**{N - j}")
     quad = pc["quad"]
     qs, r = _reduce(E, [quad, pc["Phi"]])
     dz = {k: _fstr(v) for k, v in rel.items()}
     text = (
-        f"(({_fstr(a1)})^2*({dz['dz1_sq']}) + 2*({_fstr(a1)})*({_fstr(a2)})*({dz['dz1_dz2']}) + "
-        f"({_fstr(a2)})^2*({dz['dz2_sq']}))*({_fstr(dl)})^{N - 6} - ({tau2})*("
+        f"(({_fstr(a1)})**2*({dz['dz1_sq']}) + 2*({_fstr(a1)})*({_fstr(a2)})*({dz['dz1_dz2']}) + "
+        f"({_fstr(a2)})**2*({dz['dz2_sq']}))*({_fstr(dl)})**{N - 6} - ({tau2})*("
         + " + ".join(ptxt or ["0"])
         + ")"
     )
