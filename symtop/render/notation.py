@@ -80,6 +80,8 @@ SYMBOLS: dict[str, str] = {
     "arc_ends": r"\text{ends of the stable arc}",
     "gap_pos": r"\text{gap } (t > 0)",
     "gap_neg": r"\text{gap } (t < 0)",
+    "range_pos": r"\text{range } (t > 0)",
+    "range_neg": r"\text{range } (t < 0)",
     "integral": r"\text{first integral}",
     "multiplier": r"\text{multiplier}",
     "ode_lhs": r"\text{left side of (g2p4f11)}",
@@ -183,6 +185,9 @@ def _rule(name: str) -> str:
         if b and name[1:] not in GREEK:
             head, _, idx = b.partition("_")
             return rf"\dot{{{head}}}" + (f"_{idx}" if idx else "")
+    m = re.match(r"^([A-Z]\d+)_([a-z])$", name)  # B1_h → h(B₁): a quantity at a named point
+    if m:
+        return f"{m.group(2)}({_base(m.group(1))})"
     m = re.match(r"^([A-Za-z])_([A-Za-z]+|\d+)$", name)  # p_phi → p_φ (canonical momenta)
     if m and (m.group(2) in GREEK or len(m.group(2)) == 1 or m.group(2).isdigit()):
         return f"{m.group(1)}_{{{GREEK.get(m.group(2), m.group(2))}}}"

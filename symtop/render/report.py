@@ -212,7 +212,12 @@ def plain(s: str) -> str:
         return s
     s = re.sub(r"Formula\(([^()]*)\)", lambda m: "(" + m.group(1).replace("=", " = ") + ")", s)
     s = re.sub(r"(?:Tuple|Eq|Symbol)\(", "(", s)
-    s = re.sub(r"\*\*\(?(-?\d+)\)?", lambda m: m.group(1).translate(_SUPDIGITS), s)
+    s = re.sub(
+        r"\*\*\((-?\d+)\)|\*\*(\d+)(?![\d/.])",
+        lambda m: (m.group(1) or m.group(2)).translate(_SUPDIGITS),
+        s,
+    )
+    s = s.replace("EmptySet", "∅")
     s = s.replace("**", "^")
     s = re.sub(r"(?<=\S)\*(?=\S)", "·", s)
     s = re.sub(r"\bg([123])\b", lambda m: "γ" + m.group(1).translate(_SUBDIGITS), s)
@@ -270,7 +275,7 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
         "expected": r.expected,
         "ok": r.ok,
         "misprint_kind": getattr(r, "misprint_kind", None),
-        "misprint_detail": getattr(r, "misprint_detail", ""),
+        "misprint_detail": plain(getattr(r, "misprint_detail", "") or ""),
         "convention_note": getattr(r, "convention_note", ""),
         "certificate": describe_certificate(cert, recheck, times),
         "corrected_certificate": describe_certificate(ccert, recheck, times),
@@ -320,9 +325,17 @@ def build(
     coverage: Coverage | None = None,
     recheck: bool = True,
     times: bool = True,
+    classify: bool = True,
 ) -> dict:
-    """The report as one JSON-ready value (see the module docstring)."""
+    """The report as one JSON-ready value (see the module docstring).
+
+    ``classify``: give each misprint its kind (:func:`symtop.theory.taxonomy.with_kind`)."""
     by_id = {r.id: r for r in results}
+    if classify:
+        from symtop.theory.taxonomy import with_kind
+
+        cmap = {c.id: c for c in claims}
+        by_id = {i: (with_kind(cmap[i], r) if i in cmap else r) for i, r in by_id.items()}
     entries = [claim_entry(c, by_id[c.id], recheck, times) for c in claims if c.id in by_id]
     # claims from files (symtop.sources): titled after their sources, no paper headings
     sources = list(dict.fromkeys(c.source for c in claims if c.source))
@@ -766,11 +779,11 @@ def _tex_coverage(cov: dict) -> list[str]:
         if e["kind"] in ("figure", "section"):
             continue
         what = (
-            ", ".join(r"\texttt{" + L.text(c) + "}" for c in e["claims"])
+            ", ".join(r"\texttt{" + _breakable_name(c) + "}" for c in e["claims"])
             if e["claims"]
             else L.text(e["reason"])
             + (
-                " (via " + ", ".join(r"\texttt{" + L.text(v) + "}" for v in e["via"]) + ")"
+                " (via " + ", ".join(r"\texttt{" + _breakable_name(v) + "}" for v in e["via"]) + ")"
                 if e["via"]
                 else ""
             )
@@ -779,7 +792,7 @@ def _tex_coverage(cov: dict) -> list[str]:
         )
         desc = f" {L.text(e['description'])}" if e["kind"] in ("display", "text") else ""
         out.append(
-            f"\\texttt{{{L.text(e['key'])}}}{desc} & {e['kind']} & {L.text(e['section'])} & {what} \\\\"
+            f"\\texttt{{{_breakable_name(e['key'])}}}{desc} & {e['kind']} & {L.text(e['section'])} & {what} \\\\"
         )
     out += [r"\end{longtable}", ""]
     figs = [L.text(e["key"]) for e in cov["entries"] if e["kind"] == "figure"]
@@ -791,7 +804,7 @@ def _tex_coverage(cov: dict) -> list[str]:
     if cov["missing"]:
         out += [
             r"\noindent\textbf{Formulas without a claim:} "
-            + ", ".join(r"\texttt{" + L.text(k) + "}" for k in cov["missing"])
+            + ", ".join(r"\texttt{" + _breakable_name(k) + "}" for k in cov["missing"])
             + ".",
             "",
         ]
@@ -799,7 +812,7 @@ def _tex_coverage(cov: dict) -> list[str]:
         out += [
             "Claims whose printed \\LaTeX{} is not found verbatim in the seed (a formula the paper "
             "does not print, or a transcription to review): "
-            + ", ".join(r"\texttt{" + L.text(i) + "}" for i in cov["not_verbatim"])
+            + ", ".join(r"\texttt{" + _breakable_name(i) + "}" for i in cov["not_verbatim"])
             + ".",
             "",
         ]
