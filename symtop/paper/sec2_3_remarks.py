@@ -20,7 +20,8 @@ from sympy.polys.rings import PolyRing
 from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.elliptic import Tower, decide_stacked, evaluate
-from symtop.algebra.rings import PHASE
+from symtop.algebra.rings import PHASE, expr_str
+from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Claim, Formula, Witness
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
@@ -30,7 +31,7 @@ G2, coslam, sinlam, sinth = sp.symbols("G2 coslambda sinlambda sintheta")
 K1, K2, K3 = sp.symbols("K1 K2 K3")
 rho = sp.Symbol("rho")
 
-F3 = ((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2  # Def8
+F3 = kovalevskaya().expr_of("F3")  # Def8, from bodies.tops
 
 
 def decide_squares(f: Formula) -> Check:
@@ -47,7 +48,7 @@ def decide_squares(f: Formula) -> Check:
         summary += f"; {', '.join(free)} used but not defined"
         return Check(p == 0, cert.identity(p, summary + "."))
     statement = [(n, f[n]) for n in f if n.startswith("S")] + [("F", f["F"])]
-    F3_text = "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2"
+    F3_text = expr_str(F3)
     c = cert.bound(cert.identity(p, summary + "."), statement, f"F - ({F3_text})")
     return Check(p == 0, c)
 
@@ -162,6 +163,16 @@ def decide_andoyer(f: Formula) -> Check:
         )
         and den == K.one.numer
     )
+    # G' = |K| is a length: the printed G' must be ≥ 0 for G ≥ 0 (its square alone loses the sign)
+    gp = sp.sympify(f["Gp"])
+    G_ = sp.Symbol("G")
+    gsign = (
+        cert.nonnegative([gp], [G_], "G' ≥ 0 for G ≥ 0 (G' = |K| is a length).")
+        if gp.free_symbols <= {G_}
+        else cert.undecided("G' must be a function of G alone")
+    )
+    if ok and const and gsign.kind != "sign":
+        return Check(False, gsign)
     if ok and const:
         return Check(
             True,
@@ -184,7 +195,7 @@ def _witness_squares(f: Formula) -> Witness:
         list(PHASE) + ["x"] + sorted(s.name for s in F.free_symbols if s.name.startswith("S")),
     )
     return numeric.points_witness(
-        lambda *y: fn(*y, mp.mpf(4) / 3), n=4, what="F − F3 at 4 random states, x = 4/3"
+        lambda *y: fn(*y, mp.mpf(4) / 3), n=8, what="F − F3 at 8 random states, x = 4/3"
     )
 
 
@@ -196,7 +207,7 @@ def _witness_polar(f: Formula) -> Witness:
     F3f = numeric.mp_function(F3, list(PHASE) + ["x"])
     with mp.workdps(numeric.DIGITS):
         xv = mp.mpf(4) / 3
-        for _ in range(4):
+        for _ in range(8):
             y = numeric.random_state(rng)
             m1, m2, _m3, G1, G2_, _G3 = y
             s1, s2 = m1 * G1 + m2 * G2_, m1 * G2_ - m2 * G1
@@ -210,7 +221,7 @@ def _witness_polar(f: Formula) -> Witness:
         mp.nstr(worst, 5),
         mp.nstr(tol, 3),
         bool(worst <= tol),
-        "polar F − F3 at 4 random states (λ by atan2), x = 4/3",
+        "polar F − F3 at 8 random states (λ by atan2), x = 4/3",
     )
 
 
