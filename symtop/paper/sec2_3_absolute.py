@@ -16,6 +16,7 @@ import mpmath as mp
 import sympy as sp
 
 from symtop.bodies import absolute as ab
+from symtop.bodies.tops import kovalevskaya
 from symtop.algebra import certificates as cert
 from symtop.claims import Check, Claim, Formula, Witness
 
@@ -52,7 +53,7 @@ def delone_return(m: str, c: str) -> ab.Return:
 def _energy(m: str, c: str) -> mp.mpf:
     with mp.workdps(DPS):
         y = ab.delone_start(m, c, DPS)
-        return (y[0] ** 2 + y[1] ** 2 + 2 * y[2] ** 2) / 2 - y[3]
+        return kovalevskaya(1).evaluate(y[:6])["H"]
 
 
 def _undecided(what: str):

@@ -16,6 +16,7 @@ import mpmath as mp
 import sympy as sp
 
 from symtop.bodies import absolute as ab
+from symtop.bodies.tops import goryachev_chaplygin
 from symtop.claims import Claim, Formula, Witness
 from symtop.paper.sec2_3_absolute import DPS, _rat, _undecided
 
@@ -110,7 +111,7 @@ def witness_critical_periodic(fm: Formula) -> Witness:
                 break
             worst = max(worst, r.closing_error, r.reduced_error)
             y = ab.gc_critical_start(branch, rho, c, DPS)
-            hh = (y[0] ** 2 + y[1] ** 2 + 4 * y[2] ** 2) / 2 - y[3]
+            hh = goryachev_chaplygin(1).evaluate(y[:6])["H"]
             parts.append(f"{branch}, ρ = {rho}, h = {mp.nstr(hh, 8)}: " + _line(r))
             if worst > TOL:
                 ok = False
