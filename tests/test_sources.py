@@ -26,6 +26,11 @@ EXPECTED = {
     "twofields.casimir": "verified",
     "hess.Mr": "verified",
     "hess.generic": "fails",
+    "clebsch.F": "verified",
+    "clebsch.sign": "fails",
+    "euler.lax": "verified",
+    "euler.lax.sign": "fails",
+    "lagrange.identity": "verified",
 }
 
 
@@ -179,4 +184,4 @@ def test_standalone_recheck_of_the_examples(capsys):
     doc = json.loads(capsys.readouterr().out)
     counts, unbound, failures = recheck.check_file(doc, require_construction=True)
     assert failures == []
-    assert sum(counts.values()) >= 8
+    assert sum(counts.values()) >= len(EXPECTED)
