@@ -7,11 +7,11 @@ import os
 import pytest
 import sympy as sp
 
+from symtop.algebra import certificates as cert
 from symtop.claims import perturbed, run
 from symtop.cli import main
 from symtop.paper import sec2_2_bifurcation as K
 from symtop.paper import sec3_2_gc_bifurcation as G
-from symtop.algebra import certificates as cert
 from symtop.theory import bifurcation as B
 
 CLAIMS = K.CLAIMS + G.CLAIMS
@@ -26,8 +26,11 @@ def test_expected_status(claim):
 
 @pytest.mark.parametrize("claim", CLAIMS, ids=lambda cl: cl.id)
 def test_perturbation_rejected(claim):
-    _, chk = perturbed(claim)
-    assert chk.holds is False
+    f, chk = perturbed(claim)
+    if claim.expected == "witness-only":
+        assert chk.holds is not True and not claim.witness(f).agrees
+    else:
+        assert chk.holds is False
 
 
 def test_routes_agree_kovalevskaya():
@@ -175,7 +178,9 @@ def test_certificates_are_real(claim):
     for which, fm in _formulas(claim):
         chk = claim.decide(fm)
         cer = chk.certificate
-        if chk.holds:
+        if chk.holds is None:
+            assert claim.expected == "witness-only" and cer.kind == "none"
+        elif chk.holds:
             assert cer.kind in _REAL, (which, cer.kind, cer.summary)
             assert cer.recheck(), (which, cer.summary)
             assert all(sc.kind in _REAL for sc in cer.parts)
@@ -237,3 +242,69 @@ def test_point_identity_and_stacked():
     assert bad.kind == "nonzero" and bad.recheck()
     assert cert.vanishing([cert.minus((x + 1) ** 2, x**2 + 2 * x + 1)], "sq").kind == "identity"
     assert cert.vanishing([cert.minus((x + 1) ** 2, x**2 + 1)], "sq").kind == "nonzero"
+
+
+# --- real-point decisions (cylindrical decomposition, Sturm certificates) ---------------------------
+
+
+def test_sturm_count_certificate():
+    from dataclasses import replace as dc_replace
+
+    from symtop.theory.bifurcation import cad
+
+    x = sp.Symbol("x")
+    n, cer = cad.sturm_count(sp.Poly(x**3 - 2 * x, x), sp.Integer(-3), sp.Integer(3))
+    assert n == 3 and cer.kind == "identity" and cer.recheck()
+    n1, _ = cad.sturm_count(sp.Poly(x**3 - 2 * x, x), sp.Integer(0), sp.Integer(3))
+    assert n1 == 1  # (0, 3] holds √2 only
+    bad = dc_replace(cer, target=cer.target.replace("Tuple(", "Tuple(-1, ", 1))
+    assert not bad.recheck()
+    s2 = dc_replace(cer.parts[0], target=cer.parts[0].target.replace("Tuple(", "Tuple(-1, ", 1))
+    assert not dc_replace(cer, parts=(s2,) + tuple(cer.parts[1:])).recheck()
+
+
+def test_iv_physical_signs_matches_exact_test():
+    """The sign formula for 'physical' agrees with iv_physical (exact, per point) on a grid."""
+    from symtop.theory.bifurcation import cad
+
+    for cv in (sp.Rational(1, 2), sp.Rational(13, 10), sp.Rational(3), sp.Rational(-3, 2)):
+        for tv in [sp.Rational(n, 7) for n in range(-30, 31) if n]:
+            sg = lambda e, cv=cv, tv=tv: cad.sign_of(sp.expand(e).subs({c: cv, B.t: tv}))
+            assert B.iv_physical_signs(sg) == B.iv_physical(tv, cv), (cv, tv)
+
+
+def test_t_range_decided_for_every_c():
+    """The printed c > 0 range is exact up to c = (4/3)^{3/4} and wrong beyond it; the critical
+    values of c are (4/3)^{3/4} and √2 (the projection), decided on every cell."""
+    from symtop.paper.sec2_2_bifurcation_ranges import _compare_range
+    from symtop.theory.bifurcation import cad
+
+    t = B.t
+    dec, bad = _compare_range(sp.Or(t < 0, t > c), False)
+    crit = list(dec.critical)
+    X = sp.Symbol("X")
+    assert len(crit) == 2 and sp.minimal_polynomial(crit[0], X) == 27 * X**4 - 64
+    assert cad.sign_of(crit[1] - sp.sqrt(2)) == 0
+    bad_c = {cl.x for cl in bad}
+    assert bad_c and all(cad.less(crit[0], x_) for x_ in bad_c)
+    good = {(cl.x_kind, cl.x) for cl in dec.cells} - {(cl.x_kind, cl.x) for cl in bad}
+    assert ("section", crit[0]) in good  # at the Delone contact the printed range is still exact
+    _, bad_neg = _compare_range(sp.Ne(t, 0), True)
+    assert bad_neg  # the gap (c, 0) for c < 0
+
+
+def test_pendulum_stability():
+    """c = 0, k² = 1 (Kovalevskaya): β² = 4h; GC branch I: β² = 1 − h² (equatorial pendulum)."""
+    hh = sp.Symbol("h")
+    assert B.pendulum_beta2_of_h("kovalevskaya") == 4 * hh
+    assert B.pendulum_beta2_of_h("gc") == 1 - hh**2
+    for name in ("kovalevskaya", "gc"):
+        assert all(x_ == 0 for x_ in B.pendulum_family(name)["X_K"])
+
+
+def test_gc_branch_I_floquet_physical_and_parabolic():
+    from symtop.paper.sec3_2_gc_bifurcation import _pendulum_trace
+
+    s_lo, back, _ = _pendulum_trace(4, sp.Rational(3, 10))
+    s_hi, back2, _ = _pendulum_trace(4, sp.Rational(13, 10))
+    assert abs(s_lo + 2) < 1e-20 and abs(s_hi) < 1e-20 and back < 1e-20 and back2 < 1e-20

@@ -17,36 +17,52 @@ Closing note — disagreements with the paper found here (Kovalevskaya and, in s
    route 2 agree exactly (diagram.routes, misprint).
 2. The Delone contact value is c = (4/3)^{3/4} (27c⁴ = 64), not (3/4)^{3/4} (diagram.delone).
 3. The c = 0 row "h² = k² + x²" of g2p4f* must read h² = k² − x² (diagram.g2p4f*.c0).
-4. For c < 0 the t-range of g2p4f* is (−∞, c) ∪ (0, ∞), not "R minus {0}" (diagram.g2p4f*.t).
+4. The t-ranges of g2p4f*, decided for every c by a cylindrical decomposition of the (c, t)-plane
+   (diagram.g2p4f*.t, misprint): for c < 0 the printed R \ {0} contains the gap (c, 0); for c > 0
+   the printed (−∞, 0) ∪ (c, ∞) is exact for 0 < c ≤ (4/3)^{3/4} but for c > (4/3)^{3/4} contains
+   unrealised t (k² < 0 around the cusp t = −c^{1/3}, and t ∈ (−c, −√2) for c > √2).  The
+   corrected range is the exact realised set (up to end points).  Verdict unchanged (misprint);
+   the correction changed: the first round compared only the gap next to t = 0 and recorded the
+   c > (4/3)^{3/4} defect as an observation (with a wrong end point −(2c)^{1/3}; it is −√2).
 5. Class IV is not exactly "one stable and one unstable branch": β² = −4(1 + ct)(c + t³)/t⁵; the
    t < 0 branch is elliptic on the arc between the cusp t³ = −c and the III–IV tangency t = −1/c
-   (diagram.stab4, recorded as a misprint of the text; the figure may show it).
-6. Not claims (observations): the printed c > 0 range (−∞, 0) ∪ (c, ∞) still contains non-physical
-   t: those with k² < 0 (c > (4/3)^{3/4}) and, for c² > 2, t ∈ (−c, −(2c)^{1/3}) where the
-   Bobylev–Steklov level is empty although k² > 0.
-   Class I's range is h ≥ c² (equality at the vertex), printed as h > c².
-   The interval count 5 also holds for c = 1/2 with the same special-energy criterion.
+   (diagram.stab4, recorded as a misprint of the text; the figure may show it).  For c = 0 the
+   statement holds (diagram.stab4.c0): on k² = 1 (the equatorial pendulum, K = F3) β² = 4h, so
+   IVa (h < 0, with h² = k² − 1) is stable and IVb (h > 0) unstable.
+6. Not claims (observations): class I's range is h ≥ c² (equality at the vertex), printed as
+   h > c².  The interval count 5 also holds for c = 1/2 with the same special-energy criterion.
 """
 
 from __future__ import annotations
 
-from dataclasses import replace as dc_replace
-
 import sympy as sp
 
-from symtop.theory import bifurcation as B
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import ring_of
 from symtop.claims import Check, Claim, Formula, replace
+from symtop.paper.sec2_2_bifurcation_ranges import (
+    decide_class2,
+    decide_classI,
+    decide_f8,
+    decide_II_IV,
+    decide_intervals,
+    decide_t_ranges,
+    route2_polys,
+)
+from symtop.paper.sec2_2_bifurcation_stability import (
+    decide_stability,
+    decide_stability_c0,
+    decide_stability_I,
+    decide_stability_iv,
+)
+from symtop.theory import bifurcation as B
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
 a = B.a_
+IV_RANGE_POS = sp.Or(t <= -c, sp.And(-c < t, t < 0, t**2 <= 2, B.IV_DISC >= 0), t >= c)
+IV_RANGE_NEG = sp.Or(t >= -c, sp.And(0 < t, t < -c, t**2 <= 2, B.IV_DISC >= 0), t <= c)
 CONV = ("x = 1", "|γ| = 1", "c = (M, γ)", "k² = F3", "h = H")
 GENS = ("h", "c", "k2")
-
-
-def _route2_polys():
-    return B.route2_locus(B.kovalevskaya_route2()["components"])
 
 
 # --- routes agree ---------------------------------------------------------------------------------
@@ -56,7 +72,7 @@ def decide_routes(fm: Formula) -> Check:
     """Route 1 on the given P(s) versus route 2 (rank drop): the same irreducible factors."""
     L1 = B.kovalevskaya_route1(fm["P"])
     r1 = L1.polys()
-    r2 = _route2_polys()
+    r2 = route2_polys()
     ag = B.agreement(r1, r2)
     summary = (
         "Route 1 factors "
@@ -86,121 +102,13 @@ def _P_proven():
     return KOVALEVSKAYA_P_PRINTED, kovalevskaya_P(h, c, k2)
 
 
-# --- g2p4f8 and class II ranges -------------------------------------------------------------------
-
-
-def _fam_h(name):
-    comp = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith(name)]
-    return comp
-
-
-def _h_on(comp):
-    from symtop.bodies.tops import kovalevskaya
-
-    H = kovalevskaya(1).H.as_expr()
-    return B.mod_circle(H.subs(comp.parametrisation))
-
-
-def decide_f8(fm: Formula) -> Check:
-    """(h − c²)² = k² is the route-2 II+III factor; on both II+III families of route 2,
-    upper − h = u·g²/d with g linear in γ1 = a and u·d ≥ 0 (as a function of C = c² ≥ 0), so
-    h ≤ upper with equality at the root a0 of g; a0 ∈ [−1, 1] on one family for every c ≠ 0
-    because (1 − a0²)(1 − a0'²) = −(square)·(one-signed)."""
-    iip = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "II+III")
-    bp = sp.Poly(sp.expand(fm["branch"]), h, c, k2)
-    ids = [fm["branch"] - bp.LC() / iip.LC() * iip.as_expr()]
-    comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    C = sp.Symbol("C")
-    signs, roots, lines, ok = [], [], [], True
-    for cp in comps:
-        hh = _h_on(cp)
-        u_, g_, d_, _ = B.square_times(fm["upper"] - hh, (a, c))
-        ids.append(fm["upper"] - hh - u_ * g_**2 / d_)
-        ud = B.even_in(u_ * d_, c, C)
-        gl = sp.Poly(g_, a)
-        if ud is None or ud.free_symbols - {C} or gl.degree() != 1:
-            num = sp.Poly(sp.expand(sp.numer(sp.together(fm["upper"] - hh))), a)
-            disc = (
-                sp.expand(sp.discriminant(num.as_expr(), a)) if num.degree() == 2 else num.as_expr()
-            )
-            return Check(
-                False,
-                cert.nonzero(
-                    ring_of(tuple(sorted(x_.name for x_ in disc.free_symbols)) or ("c",)).from_expr(
-                        disc
-                    ),
-                    f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}) is not a square in γ1 times a "
-                    "one-signed factor: the discriminant in γ1 of its numerator (shown) is not 0, "
-                    "so the printed upper bound is not attained on this family.",
-                ),
-            )
-        signs.append(ud)
-        roots.append(-gl.nth(0) / gl.nth(1))
-        lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}), double root γ1 = {roots[-1]}")
-    if ok and len(roots) == 2:
-        prod = (1 - roots[0] ** 2) * (1 - roots[1] ** 2)
-        u_, g_, d_, _ = B.square_times(-prod, (c,))
-        ids.append(prod + u_ * g_**2 / d_)
-        ud = B.even_in(u_ * d_, c, C)
-        if ud is None or ud.free_symbols - {C}:
-            ok = False
-        else:
-            signs.append(ud)
-        lines.append(f"(1 − a0²)(1 − a0'²) = −({u_})·({g_})²/({d_}) ≤ 0: one a0 ∈ [−1, 1]")
-    else:
-        ok = False
-    idc = cert.vanishing(
-        ids,
-        "Identities: the printed branch is (a multiple of) the route-2 II+III factor; on each II+III "
-        "family upper − h(γ1, c) = u·g²/d; (1 − a0²)(1 − a0'²) = −u·g²/d. "
-        + "; ".join(lines)
-        + ".",
-    )
-    sgc = cert.signed(signs, [C], "The factors u·d (C = c² ≥ 0), so u·g²/d ≥ 0 for c ≠ 0.")
-    ok = ok and cert.proves(idc, sgc)
-    return Check(bool(ok), idc.with_parts(sgc) if idc.kind == "identity" else idc)
-
-
-def decide_class2(fm: Formula) -> Check:
-    """On both II+III families h − lower ≥ 0 for γ1 = a = (1 − w)/(1 + w) ∈ (−1, 1] (w ≥ 0; a = −1
-    by continuity) and c² = C ≥ 0, with equality at a = 1 (w = 0); upper = c² (vertex)."""
-    comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    C, w = sp.Symbol("C"), sp.Symbol("w")
-    ids = [cert.minus(fm["upper"], c**2)]
-    at1 = []
-    signs, ok = [], True
-    for cp in comps:
-        hh = _h_on(cp)
-        D = hh - fm["lower"]
-        at1.append(D)
-        e = B.even_in(sp.together(D.subs(a, (1 - w) / (1 + w))), c, C)
-        if e is None:
-            ok = False
-        else:
-            signs.append(e)
-    sgc = cert.signed(
-        signs,
-        [C, w],
-        "h − lower on the II+III families on S and S'' with γ1 = (1 − w)/(1 + w), c² = C.",
-    )
-    idc = cert.vanishing(ids, "Identity: upper − c² = 0 (the class-II upper end is the vertex).")
-    pc = cert.vanishing_at(
-        at1, {a: 1}, "h − lower vanishes at γ1 = 1 on S and S'' (the minimum is attained).", (a, c)
-    )
-    for x_ in (idc, pc):
-        if x_.kind != "identity":
-            return Check(False, x_)
-    ok = ok and cert.proves(idc, pc, sgc)
-    return Check(bool(ok), sgc.with_parts(pc, idc) if sgc.kind == "sign" else sgc)
-
-
 # --- g2p4f* and its c = 0 forms ---------------------------------------------------------------------
 
 
 def decide_f_star(fm: Formula) -> Check:
     """The curve lies on the route-2 class-IV factor and is the image of the S'' family M2 = 0
     with γ1 = c/t (identities)."""
-    iv = [q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV"]
+    iv = [q for q in route2_polys() if B.name_kovalevskaya(q) == "IV"]
     if not iv:
         return Check(False, cert.undecided("no class IV factor in route 2"))
     res = iv[0].as_expr().subs({h: fm["h"], k2: fm["k2"]}, simultaneous=True)
@@ -225,7 +133,7 @@ def decide_f_star(fm: Formula) -> Check:
 def decide_c0_forms(fm: Formula) -> Check:
     """Every printed c = 0 equation p divides the c = 0 class-IV polynomial IV(h, 0, k²):
     IV(h, 0, k²) − p·q = 0 (division with zero remainder; the printed p are irreducible)."""
-    iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
+    iv = next(q for q in route2_polys() if B.name_kovalevskaya(q) == "IV")
     iv0 = sp.expand(iv.as_expr().subs(c, 0))
     parts, lines = [], []
     for kk in fm:
@@ -245,7 +153,7 @@ def decide_c0_forms(fm: Formula) -> Check:
 def decide_meet(fm: Formula) -> Check:
     """The two c = 0 components k² = 1 and h² = k² − 1 meet exactly at the printed point: both
     vanish there, and (h − h0)², k² − k0 lie in the ideal of the two (radical membership)."""
-    iv = next(q for q in _route2_polys() if B.name_kovalevskaya(q) == "IV")
+    iv = next(q for q in route2_polys() if B.name_kovalevskaya(q) == "IV")
     comps = [q.as_expr() for q in B.irreducible_factors(iv.as_expr().subs(c, 0), (h, k2))]
     pt = {h: fm["h"], k2: fm["k2"]}
     R = ring_of(("h", "k2"))
@@ -300,7 +208,7 @@ def decide_merge(fm: Formula) -> Check:
     h = c², k² = 0 IV = (C − C0)·q(C) with ±q > 0 for C ≥ 0: no other c² > 0."""
     C = sp.Symbol("C")
     pt = {h: fm["h"], C: fm["c2"], k2: fm["k2"]}
-    polys = [B.even_in(q.as_expr(), c, C) for q in _route2_polys()]
+    polys = [B.even_in(q.as_expr(), c, C) for q in route2_polys()]
     R = ring_of(("C",))
     on = cert.vanishing_at(
         polys,
@@ -327,244 +235,77 @@ def decide_merge(fm: Formula) -> Check:
     return Check(bool(ok), on.with_parts(ident, sg))
 
 
-def decide_II_IV(fm: Formula) -> Check:
-    """IV restricted to the parabola h = c² − k (k = k1, k² = k1²) has a unique linear factor
-    k − r(C) (C = c²) with r(C) = λ(C − C0), λ > 0: the simple crossing lies on class II (k > 0)
-    iff c² > C0 = printed value."""
-    iv = B.iv_implicit().as_expr()
-    kk = sp.Symbol("k")
-    C = sp.Symbol("C")
-    on = sp.expand(B.even_in(iv.subs({h: c**2 - kk, k2: kk**2}), c, C))
-    facs = B.irreducible_factors(on, (kk, C))
-    lin = [q for q in facs if sp.Poly(q.as_expr(), kk).degree() == 1]
-    roots = [-sp.Poly(q.as_expr(), kk).nth(0) / sp.Poly(q.as_expr(), kk).nth(1) for q in lin]
-    at = [sp.expand(r_.subs(C, fm["c2"])) for r_ in roots]
-    hit = [i_ for i_, v_ in enumerate(at) if v_ == 0]
-    if len(hit) != 1:
-        return Check(
-            False,
-            cert.vanishing(
-                [r_.subs(C, fm["c2"]) for r_ in roots] or [sp.Integer(1)],
-                f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²): no linear root k = r(C) "
-                f"{[str(r_) for r_ in roots]} vanishes at C = {fm['c2']} (values shown).",
-                names=("C",),
-            ),
-        )
-    lin0, r = lin[hit[0]], roots[hit[0]]
-    lam_ = sp.Poly(sp.expand(r), C).coeff_monomial(C)
-    qs, rem = sp.div(on, lin0.as_expr(), kk, C)
-    ident = cert.vanishing(
-        [
-            on - qs * lin0.as_expr() if rem == 0 else rem,
-            cert.minus(r, sp.Mul(lam_, C - fm["c2"], evaluate=False)),
-        ],
-        f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²); its linear factors give k = "
-        f"{[str(r_) for r_ in roots]}; the crossing k = {r} = ({lam_})·(C − {fm['c2']}), "
-        f"λ = {lam_} > 0, is on class II (k > 0) iff c² > {fm['c2']} (the other linear root is "
-        "the common end point h = c²/2 − 1 of II and IV; the squared factor is the III–IV "
-        "tangency).",
-        names=("k", "C"),
-    )
-    ok = ident.kind == "identity" and lam_ > 0
-    return Check(bool(ok), ident)
+def witness_routes(fm: Formula):
+    """mpmath witness of completeness: random critical points of the *full* Lagrange system
+    d(H + λF3 + μF1 + νF2) = 0, |γ| = 1 (two random affine cuts make them isolated; Newton at
+    40 digits), off the slices S, S''; each must lie on one factor of the route-1 locus of fm["P"]."""
+    import random
 
+    import mpmath as mp
 
-# --- energy intervals ------------------------------------------------------------------------------
-
-
-def _energy_root_part(v, what, cv, X):
-    """(minimal polynomial m of the special energy v, a certificate part): for a rational v the
-    polynomial m (checked at X = v); for the cusp energy v = h(t) at t³ = −c the identity
-    numer(m(h(t))) − (t³ + c)·q(t) = 0, i.e. m(h(t)) = 0 at every root of t³ = −c."""
-    m = sp.minimal_polynomial(v, X)
-    if v.is_Rational:
-        return m, ("point", m)
-    if what.startswith("cusp"):
-        num = sp.expand(sp.numer(sp.together(m.subs(X, B.IV_H.subs(c, cv)))))
-        qt, rt = sp.div(num, t**3 + cv, t)
-        return m, ("id", cert.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)) if rt == 0 else rt)
-    return m, None
-
-
-def decide_intervals(fm: Formula) -> Check:
-    """The number of energy intervals = the number of distinct special energies (each an exact
-    algebraic number: its minimal polynomial and isolating interval are recorded; distinct
-    numbers have disjoint isolating intervals or different minimal polynomials)."""
-    from symtop.theory.bifurcation import special_energies
-
-    cv = sp.nsimplify(fm["c"])
-    X = sp.Symbol("X")
-    n, _pts = B.count_intervals(cv)
-    rows, parts, pts_ok, locs, exact = [], [], [], [], True
-    for v, what in special_energies(cv):
-        m, part = _energy_root_part(v, what, cv, X)
-        ivs = [
-            iv
-            for iv, _mult in sp.Poly(m, X).intervals(eps=sp.Rational(1, 10**6))
-            if iv[0] <= v <= iv[1]
-        ]
-        rows.append(f"{v} [{what}]: root of {m} in [{ivs[0][0]}, {ivs[0][1]}]" if ivs else f"{v}")
-        if ivs and not v.is_Rational:  # an irrational energy: m changes sign on its interval
-            Y = sp.Symbol("Y")
-            locs.append(
-                cert.positive_at(
-                    [-m * m.subs(X, Y)],
-                    {X: ivs[0][0], Y: ivs[0][1]},
-                    f"{m} changes sign on [{ivs[0][0]}, {ivs[0][1]}] (−m(lo)·m(hi) > 0).",
-                )
-            )
-        if part is None:
-            exact = False
-        elif part[0] == "point":
-            pts_ok.append(cert.vanishing_at([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
-        else:
-            parts.append(part[1])
-    summary = (
-        f"c = {cv}: special energies "
-        + "; ".join(rows)
-        + f". Distinct values: {n} → {n} intervals "
-        f"above the minimum energy (printed: {fm['n']}). The certificate shows exactly that each "
-        "special energy is a root of its stated polynomial (and an irrational one lies in its stated "
-        "interval: a sign change); the count itself is sympy's exact "
-        "comparison of these algebraic numbers (isolating intervals of width ≤ 10⁻⁶ shown)."
-    )
-    subs = (
-        pts_ok
-        + ([cert.vanishing(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else [])
-        + locs
-    )
-    ok = n == fm["n"] and exact and bool(subs) and cert.proves(*subs)
-    if n != fm["n"]:
-        return Check(False, cert.undecided(summary + f" FAILS: {n} ≠ {fm['n']}."))
-    return Check(
-        bool(ok), dc_replace(subs[0], summary=summary + " " + subs[0].summary).with_parts(*subs[1:])
-    )
-
-
-# --- stability -------------------------------------------------------------------------------------
-
-
-def decide_stability(fm: Formula) -> Check:
-    """β² = tr(J²)/2 on the route-2 families: β²·k1 = II·2(c²a + 1)² on S and β²·(h − c²) =
-    III·2(a + c²)² on S'' (identities), so with II = −1: β² < 0 where k1 > 0 (class II, h < c²),
-    and with III = +1: β² > 0 where h > c² (class III)."""
-    fam = B.kovalevskaya_families()
-    b1 = fam["II+III (S)"]["beta2"]
-    b2 = fam["II+III (S'')"]["beta2"]
-    k1 = c**2 * a**2 / 2 + a
-    hm = (1 - (a + c**2) ** 2) / (2 * c**2)  # h − c² on S''
-    crit = fam["II+III (S)"]["critical"] and fam["II+III (S'')"]["critical"]  # X_K = 0 there
-    S2 = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
-    h_S = _h_on(next(cp for cp in S2 if cp.slice == "S"))
-    h_S2 = _h_on(next(cp for cp in S2 if cp.slice == "S''"))
-    cer = cert.vanishing(
-        [
-            b1 * k1 - fm["II"] * 2 * (c**2 * a + 1) ** 2,
-            b2 * hm - fm["III"] * 2 * (a + c**2) ** 2,
-            cert.minus(h_S, c**2 - k1),
-            cert.minus(h_S2, c**2 + hm),
-        ],
-        f"β² on S: {b1}, on S'': {b2}; identities β²·k1 − II·2(c²γ1 + 1)², β²·(h − c²) − "
-        "III·2(γ1 + c²)², and h = c² − k1 on S, h − c² = hm on S'' (X_K = 0 on both families: "
-        f"{crit}). II: k1 > 0 → β² < 0 (elliptic); III: h − c² > 0 → β² > 0 (hyperbolic).",
-    )
-    ok = crit and cer.kind == "identity" and fm["II"] == -1 and fm["III"] == 1
-    return Check(bool(ok), cer)
-
-
-def iv_beta2() -> sp.Expr:
-    """β² on class IV from route 2 (S'' family, γ1 = c/t), checked equal on the S family."""
-    fam = B.kovalevskaya_families()
-    return sp.factor(fam["IV (S'')"]["beta2"].subs(a, c / t))
-
-
-def decide_stability_iv(fm: Formula) -> Check:
-    """For c = u³ > 0: β² = −4(1 + ct)(c + t³)/t⁵ and (1 + ct)(c + t³) = (1 + u³t)(t + u)(t² − ut + u²)
-    (identities).  t > c (t = c(1 + w)): −β² = N/D with N > 0, D ≥ 0 (sign).  t = −s < 0:
-    s² + us + u² ≥ 0 (sign), so β² has the sign of (1 − u³s)(u − s): β² < 0 exactly for s between
-    u = c^{1/3} and 1/u³ = 1/c.  The printed statement 'one branch stable, one unstable' = the
-    arc is empty; it fails at the exact point c = 8, t = −1 (β² = −196 < 0 on the t < 0 branch)."""
-    fam = B.kovalevskaya_families()
-    b2 = iv_beta2()
-    crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]
-    b_s = fam["IV (S)"]["beta2"]  # on S: c = (a² + t²a − 1)/t; must give the same β²
-    uu, w, s_, C = sp.symbols("u w s C")
-    prodf = (1 + c * t) * (c + t**3)
-    ids = [
-        b_s - b2.subs(c, (a**2 + t**2 * a - 1) / t),
-        fam["IV (S'')"]["beta2"].subs(a, c / t) + 4 * prodf / t**5,
-        prodf.subs(c, uu**3) - (1 + uu**3 * t) * (t + uu) * (t**2 - uu * t + uu**2),
-    ]
-    ends = []
-    arc = list(fm["arc_ends"]) if fm["arc_ends"] != sp.S.EmptySet else []
-    for e in arc:
-        ev = sp.powdenest(sp.sympify(e).subs(c, uu**3), force=True)
-        ends.append(ev)
-        ids.append(prodf.subs(c, uu**3).subs(t, ev))
-    idc = cert.vanishing(
-        ids,
-        "Identities: β² on S equals β² on S'' (c = (γ1² + t²γ1 − 1)/t); β² + 4(1 + ct)(c + t³)/t⁵; "
-        "(1 + ct)(c + t³) at c = u³ factors as (1 + u³t)(t + u)(t² − ut + u²); (1 + ct)(c + t³) "
-        f"vanishes at each printed arc end {[str(e) for e in arc]} (c = u³).",
-    )
-    neg = -b2.subs(c, C).subs(t, C * (1 + w))
-    n_, d_ = sp.fraction(sp.cancel(sp.together(neg)))
-    sg = cert.signed(
-        [n_, d_, s_**2 + uu * s_ + uu**2],
-        [C, w, s_, uu],
-        f"t > c (c = C, t = C(1 + w)): −β² = N/D with N = {sp.factor(n_)} > 0 and D = {sp.factor(d_)} "
-        "≥ 0 (D ≠ 0 for C > 0); t = −s: s² + us + u² ≥ 0 (= 0 only at s = u = 0).",
-    )
-    sg_strict = cert.signed([n_], [C, w], "N > 0.", strict=True)
-    n_ends = len(set(ends))
-    ok = bool(
-        crit
-        and idc.kind == "identity"
-        and cert.proves(sg, sg_strict)
-        and n_ends == 2
-        and not any(e.has(c) for e in ends)
-    )
-    if ok:
-        return Check(True, idc.with_parts(sg, sg_strict))
-    if idc.kind != "identity":
-        return Check(False, idc)
-    # the arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0
-    cex = {c: 8, t: -1}
-    return Check(
-        False,
-        cert.signed(
-            [-b2.subs(cex)],
-            [],
-            f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
-            f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
-            strict=True,
-        ).with_parts(idc),
-    )
-
-
-def decide_stability_I(fm: Formula) -> Check:
-    """Class I (k1 = k2 = 0): K = F3, tr(J²) reduces on γ1 = −(M1² − M2²)/2, γ2 = −M1M2 to −8{k1,k2}²."""
     from symtop.bodies.tops import kovalevskaya
+    from symtop.claims import Witness
 
+    mp.mp.dps = 40
     top = kovalevskaya(1)
-    F3 = top.integrals["F3"].as_expr()
-    T = B.trace_J2(F3)
-    sub = {B.g1: -(B.M1**2 - B.M2**2) / 2, B.g2: -B.M1 * B.M2}
-    k1 = (B.M1**2 - B.M2**2) / 2 + B.g1
-    kk = B.M1 * B.M2 + B.g2
-    from symtop.algebra.rings import phase_ring, to_poly
-    from symtop.bodies.brackets import LiePoisson
+    X = B.X6
+    H, F3 = top.H.as_expr(), top.integrals["F3"].as_expr()
+    lam_, mu_, nu_ = sp.symbols("lam mu nu")
+    F1 = X[0] * X[3] + X[1] * X[4] + X[2] * X[5]
+    F2 = X[3] ** 2 + X[4] ** 2 + X[5] ** 2
+    K = H + lam_ * F3 + mu_ * F1 + nu_ * F2
+    vars_ = list(X) + [lam_, mu_, nu_]
+    eqs = [sp.diff(K, x_) for x_ in X] + [F2 - 1]
+    polys = [
+        sp.lambdify((h, c, k2), q.as_expr(), "mpmath")
+        for q in B.kovalevskaya_route1(fm["P"]).polys()
+    ]
+    HF = sp.lambdify(X, [H, F1, F3], "mpmath")
+    rng = random.Random(5)
+    worst, n, off = mp.mpf(0), 0, 0
+    f0 = sp.lambdify(vars_, eqs, "mpmath")
+    J0 = sp.lambdify(vars_, sp.Matrix(eqs).jacobian(vars_), "mpmath")
+    for _ in range(12):
+        w = [[mp.mpf(rng.uniform(-1, 1)) for _ in range(10)] for _ in range(2)]
 
-    R = phase_ring()
-    br = LiePoisson(R, 0).bracket(to_poly(k1, R), to_poly(kk, R)).as_expr()
-    from symtop.algebra.rings import PHASE
+        def fun(*q, w=w):
+            return list(f0(*q)) + [sum(wi * qi for wi, qi in zip(ww[:9], q)) + ww[9] for ww in w]
 
-    cer = cert.vanishing(
-        [(T - fm["coef"] * br**2).subs(sub)],
-        "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2) is 0.",
-        names=PHASE,
+        def jac(*q, w=w):
+            return mp.matrix(J0(*q).tolist() + [ww[:9] for ww in w])
+
+        x0 = [mp.mpf(rng.uniform(-1.5, 1.5)) for _ in range(9)]
+        try:  # Newton at low precision, then refined at 40 digits (mpmath only witnesses)
+            with mp.workdps(15):
+                sol = mp.findroot(fun, x0, J=jac, tol=mp.mpf(10) ** -12, maxsteps=40)
+            sol = mp.findroot(
+                fun, [mp.mpf(sol[i]) for i in range(9)], J=jac, tol=mp.mpf(10) ** -30, maxsteps=10
+            )
+        except (ZeroDivisionError, ValueError):
+            continue
+        pt = [sol[i] for i in range(6)]
+        if any(abs(mp.im(v_)) > mp.mpf(10) ** -25 for v_ in pt):
+            continue
+        pt = [mp.re(v_) for v_ in pt]
+        hv, cv, kv = HF(*pt)
+        scale = 1 + abs(hv) ** 4 + abs(cv) ** 4 + abs(kv) ** 3
+        r = min(abs(p(hv, cv, kv)) for p in polys) / scale
+        worst = max(worst, r)
+        n += 1
+        off += not (
+            (abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12)
+            or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12)
+        )
+    tol = mp.mpf(10) ** -20
+    return Witness(
+        "random critical points of the full Lagrange system (Newton, 40 digits)",
+        40,
+        mp.nstr(worst, 5),
+        mp.nstr(tol, 3),
+        bool(n >= 3 and worst < tol),
+        f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
+        "to the nearest route-1 factor (scaled) is max_residual",
     )
-    return Check(cer.kind == "identity", cer)
 
 
 def _claims():
@@ -793,112 +534,6 @@ def _claims():
 
 CLAIMS = _claims()
 
-
-# --- class I range and the t-gap of g2p4f* (added) --------------------------------------------------
-
-
-def decide_classI(fm: Formula) -> Check:
-    """On k1 = k2 = 0 (solved: γ1 = −(M1² − M2²)/2, γ2 = −M1M2) and |γ| = 1:
-    h − c² = (M1γ3 + M3(M1² + M2²)/2)² − H·(|γ|² − 1) (Lagrange's identity): h ≥ c²."""
-    from symtop.algebra.rings import PHASE
-    from symtop.bodies.tops import kovalevskaya
-
-    top = kovalevskaya(1)
-    M1, M2, M3, g1, g2, g3 = B.X6
-    sub = {g1: -(M1**2 - M2**2) / 2, g2: -M1 * M2}
-    H = top.H.as_expr().subs(sub)
-    F1 = (M1 * g1 + M2 * g2 + M3 * g3).subs(sub)
-    F2 = (g1**2 + g2**2 + g3**2).subs(sub)
-    sq = (M1 * g3 + M3 * (M1**2 + M2**2) / 2) ** 2
-    cer = cert.vanishing(
-        [H - fm["lower"].subs(c, F1) - sq + H * (F2 - 1)],
-        "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) = 0 on the Delone set (k1 = k2 = 0 "
-        "solved for γ1, γ2): on |γ| = 1, h − lower(c) is a square.",
-        names=PHASE,
-    )
-    return Check(cer.kind == "identity", cer)
-
-
-def _gap_certs(sign: int):
-    """Sign certificates that the interval between 0 and c (c of the given sign) is not realised
-    (t = c/(1 + w): |t| < |c| so S'' is empty, and q(±1) < 0 so q(a) = a² + t²a − (1 + ct) has no
-    root in [−1, 1] on S), and that beyond c (t = c(1 + w)) every t is realised on S''
-    (γ1 = c/t ∈ [−1, 1]), so the gap ends exactly at c."""
-    C, w = sp.Symbol("C"), sp.Symbol("w")
-    cv = sign * C
-    tv = cv / (1 + w)
-    q = lambda t_, x_: x_**2 + t_**2 * x_ - (1 + cv * t_)
-    side = "(0, c)" if sign > 0 else "(c, 0)"
-    inside = cert.signed(
-        [-q(tv, 1), -q(tv, -1), 1 - tv**2 / cv**2],
-        [C, w],
-        f"c = {sign}·C, t = c/(1 + w) ∈ {side}: −q(1), −q(−1) and 1 − t²/c² are ≥ 0 (q(±1) ≤ 0 is "
-        "the strict-convexity test: q < 0 on (−1, 1), and |t| < |c|).",
-    )
-    split, strict = cert.positive_open(
-        [-q(tv, 1), -q(tv, -1)], [C, w], f"q(±1) < 0 strictly for C, w > 0 (t ∈ {side} open)."
-    )
-    tout = cv * (1 + w)
-    outside = cert.signed(
-        [1 - cv / tout, 1 + cv / tout],
-        [w],
-        "t = c(1 + w) beyond c: 1 ∓ γ1 ≥ 0 for γ1 = c/t (the S'' family is real there).",
-    )
-    return inside, split, strict, outside
-
-
-def decide_t_ranges(fm: Formula) -> Check:
-    """The t-gap next to 0 (for c > 0 and for c < 0) is non-physical (sign certificates); the
-    printed gaps are compared with these intervals exactly."""
-    c_pos, i_pos, s_pos, o_pos = _gap_certs(1)
-    c_neg, i_neg, s_neg, o_neg = _gap_certs(-1)
-    C = sp.Symbol("C", positive=True)
-    true = {"gap_pos": sp.Interval.open(0, C), "gap_neg": sp.Interval.open(-C, 0)}
-    cv = {"gap_pos": C, "gap_neg": -C}
-    same = {}
-    for key, gap in true.items():
-        g_ = fm[key]
-        given = g_.subs(c, cv[key]) if g_ != sp.S.EmptySet else sp.S.EmptySet
-        same[key] = given == gap
-    proven_ = cert.proves(c_pos, i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg)
-    summary = (
-        f" Physical = a real state of the route-2 class-IV families (S'': |t| ≥ |c|; S: a root of "
-        f"a² + t²a − (1 + ct) in [−1, 1]). Printed gaps {fm['gap_pos']} (c > 0), {fm['gap_neg']} "
-        f"(c < 0); non-physical: (0, c) resp. (c, 0); equal: {same}."
-    )
-    if proven_ and all(same.values()):
-        return Check(
-            True, c_pos.with_parts(i_pos, s_pos, o_pos, c_neg, i_neg, s_neg, o_neg, note=summary)
-        )
-    if proven_ and not same["gap_neg"] and fm["gap_neg"] == sp.S.EmptySet:
-        return Check(
-            False,
-            c_neg.with_parts(
-                i_neg,
-                s_neg,
-                o_neg,
-                note=summary + " FAILS: the printed c < 0 range contains the non-physical (c, 0).",
-            ),
-        )
-    if proven_:
-        return Check(
-            False,
-            c_pos.with_parts(
-                i_pos,
-                s_pos,
-                o_pos,
-                c_neg,
-                i_neg,
-                s_neg,
-                o_neg,
-                note=summary
-                + " FAILS: a printed gap is not the exact non-physical interval (0, c) resp. "
-                "(c, 0) (non-physical inside, realised on S'' beyond c).",
-            ),
-        )
-    return Check(False, cert.undecided("the gap certificates did not re-check." + summary))
-
-
 CLAIMS += [
     Claim(
         id="diagram.classI",
@@ -921,95 +556,46 @@ CLAIMS += [
         title="Class IV: the t-ranges",
         printed_latex=r"t\in (-\infty,\,0) \cup (c,\,+\infty), \t{for} c>0,\quad "
         r"t\in (-\infty,\,+\infty) \setminus \{0 \}, \t{for} c < 0",
-        printed=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.S.EmptySet),
-        corrected=Formula(gap_pos=sp.Interval.open(0, c), gap_neg=sp.Interval.open(c, 0)),
+        printed=Formula(range_pos=sp.Or(t < 0, t > c), range_neg=sp.Ne(t, 0)),
+        corrected=Formula(range_pos=IV_RANGE_POS, range_neg=IV_RANGE_NEG),
         decide=decide_t_ranges,
-        perturb=lambda fm: fm.replace(gap_pos=sp.Interval.open(0, 2 * c)),
-        conventions=CONV,
-        hypotheses=(
-            "physical: realised on the route-2 class-IV families",
-            "only the gap next to t = 0 is decided here",
+        perturb=lambda fm: fm.replace(
+            range_pos=fm["range_pos"].xreplace({B.IV_DISC >= 0: sp.true})
         ),
-        statement="For c > 0 the parameter interval (0, c) is not realised; for c < 0 (the mirror image "
-        "t → −t, c → −c) the interval (c, 0) is not realised, so 'R \\ {0}' is wrong.",
+        conventions=CONV,
+        hypotheses=("physical: realised on the route-2 class-IV families (slices S, S'')",),
+        statement="For every c ≠ 0 the realised parameters are, up to end points, t ≤ −|c|, t ≥ |c| "
+        "and the t strictly between 0 and −c with t² ≤ 2 and k² = 1 + ct + t⁴/4 ≥ 0.  The printed "
+        "c > 0 range is exact for 0 < c ≤ (4/3)^{3/4} and contains unrealised t for c > (4/3)^{3/4} "
+        "(k² < 0 near the cusp, and t ∈ (−c, −√2) for c > √2); the printed c < 0 range contains "
+        "the gap (c, 0).",
         expected="misprint",
-        correction_note=r"t\in(-\infty,+\infty)\setminus\{0\} \to t\in(-\infty,c)\cup(0,+\infty) for c<0",
-        method="sign certificates after t = c/(1 + w) (inside the gap) and t = c(1 + w) (beyond c)",
+        correction_note=r"for $c>0$: $t\le -c$, or $-c<t<0$ with $t^2\le 2$ and $1+ct+t^4/4\ge 0$, "
+        r"or $t\ge c$; for $c<0$ the mirror image $t\to -t$ (the gap is $(c,0)$)",
+        method="cylindrical algebraic decomposition of the (c, t)-plane, Sturm certificates of the "
+        "projection, exact signs at every sample point",
     ),
 ]
 
-
-def witness_routes(fm: Formula):
-    """mpmath witness of completeness: random critical points of the *full* Lagrange system
-    d(H + λF3 + μF1 + νF2) = 0, |γ| = 1 (two random affine cuts make them isolated; Newton at
-    40 digits), off the slices S, S''; each must lie on one factor of the route-1 locus of fm["P"]."""
-    import random
-
-    import mpmath as mp
-
-    from symtop.claims import Witness
-    from symtop.bodies.tops import kovalevskaya
-
-    mp.mp.dps = 40
-    top = kovalevskaya(1)
-    X = B.X6
-    H, F3 = top.H.as_expr(), top.integrals["F3"].as_expr()
-    lam_, mu_, nu_ = sp.symbols("lam mu nu")
-    F1 = X[0] * X[3] + X[1] * X[4] + X[2] * X[5]
-    F2 = X[3] ** 2 + X[4] ** 2 + X[5] ** 2
-    K = H + lam_ * F3 + mu_ * F1 + nu_ * F2
-    vars_ = list(X) + [lam_, mu_, nu_]
-    eqs = [sp.diff(K, x_) for x_ in X] + [F2 - 1]
-    polys = [
-        sp.lambdify((h, c, k2), q.as_expr(), "mpmath")
-        for q in B.kovalevskaya_route1(fm["P"]).polys()
-    ]
-    HF = sp.lambdify(X, [H, F1, F3], "mpmath")
-    rng = random.Random(5)
-    worst, n, off = mp.mpf(0), 0, 0
-    f0 = sp.lambdify(vars_, eqs, "mpmath")
-    J0 = sp.lambdify(vars_, sp.Matrix(eqs).jacobian(vars_), "mpmath")
-    for _ in range(12):
-        w = [[mp.mpf(rng.uniform(-1, 1)) for _ in range(10)] for _ in range(2)]
-
-        def fun(*q, w=w):
-            return list(f0(*q)) + [sum(wi * qi for wi, qi in zip(ww[:9], q)) + ww[9] for ww in w]
-
-        def jac(*q, w=w):
-            return mp.matrix(J0(*q).tolist() + [ww[:9] for ww in w])
-
-        x0 = [mp.mpf(rng.uniform(-1.5, 1.5)) for _ in range(9)]
-        try:  # Newton at low precision, then refined at 40 digits (mpmath only witnesses)
-            with mp.workdps(15):
-                sol = mp.findroot(fun, x0, J=jac, tol=mp.mpf(10) ** -12, maxsteps=40)
-            sol = mp.findroot(
-                fun, [mp.mpf(sol[i]) for i in range(9)], J=jac, tol=mp.mpf(10) ** -30, maxsteps=10
-            )
-        except (ZeroDivisionError, ValueError):
-            continue
-        pt = [sol[i] for i in range(6)]
-        if any(abs(mp.im(v_)) > mp.mpf(10) ** -25 for v_ in pt):
-            continue
-        pt = [mp.re(v_) for v_ in pt]
-        hv, cv, kv = HF(*pt)
-        scale = 1 + abs(hv) ** 4 + abs(cv) ** 4 + abs(kv) ** 3
-        r = min(abs(p(hv, cv, kv)) for p in polys) / scale
-        worst = max(worst, r)
-        n += 1
-        off += not (
-            (abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12)
-            or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12)
-        )
-    tol = mp.mpf(10) ** -20
-    return Witness(
-        "random critical points of the full Lagrange system (Newton, 40 digits)",
-        40,
-        mp.nstr(worst, 5),
-        mp.nstr(tol, 3),
-        bool(n >= 3 and worst < tol),
-        f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
-        "to the nearest route-1 factor (scaled) is max_residual",
-    )
-
+CLAIMS += [
+    Claim(
+        id="diagram.stab4.c0",
+        label="g2p4f*",
+        section="2.2",
+        title="c = 0: one class-IV branch stable, the other unstable",
+        printed_latex=r"\text{(IV) one of which corresponds to stable periodic motions, and another "
+        r"--- to unstable motions and to separatrices. For $c=0$: IVa: $k^2=x^2$, $h<0$, "
+        r"$h^2=k^2-x^2$; IVb: $k^2=x^2$, $h>0$}",
+        printed=Formula(IVa=-1, IVb=1),
+        decide=decide_stability_c0,
+        perturb=lambda fm: fm.replace(IVb=-1),
+        conventions=CONV + ("c = 0", "β² = tr(J²)/2, J = DX_K; −1 = elliptic (stable)"),
+        hypotheses=("the h² = k² − 1 piece of IVa with the corrected sign of g2p4f*.c0",),
+        statement="On k² = 1 (the equatorial pendulum, K = F3) β² = 4h: elliptic for −1 < h < 0 "
+        "(IVa), hyperbolic for h > 0 (IVb); on h² = k² − 1 β² = −4/t² < 0 (IVa): IVa is the "
+        "stable branch, IVb the unstable one, meeting at k² = 1, h = 0.",
+        method="linearisation, exact: identities on the family and sign certificates",
+    ),
+]
 
 CLAIMS = [replace(cl, witness=witness_routes) if cl.id == "diagram.routes" else cl for cl in CLAIMS]

@@ -10,8 +10,8 @@ import sympy as sp
 
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import ring_of
-from symtop.theory import bifurcation as B
 from symtop.claims import Check, Claim, Formula
+from symtop.theory import bifurcation as B
 
 h, f, t, u, v = B.h, B.f, B.t, B.u, B.v
 rho = sp.Symbol("rho")
@@ -221,3 +221,116 @@ def _claims():
 
 
 CLAIMS = _claims()
+
+
+# --- branch I: the equatorial pendulum (Floquet multipliers witnessed) -----------------------------
+
+
+def _pendulum_trace(a3, h_, dps: int = 30):
+    """tr of the out-of-plane monodromy of the equatorial pendulum of the body with A = diag(1, 1,
+    a3), r = (1, 0, 0) (GC: a3 = 4) at energy h (a physical state: γ = (1, 0, 0), M = (0, 0, ρ),
+    ρ² = 2(h + 1)/a3, |γ| = 1 exactly).  Along M1 = M2 = γ3 = 0 the variations (δM1, δM2, δγ3)
+    decouple: ẋ = (a3 − 1)M3·y, ẏ = −(a3 − 1)M3·x − z, ż = γ1·y − γ2·x (from Def1); the block has
+    the multiplier 1 (the Casimir (M, γ)) and λ, 1/λ, so λ + 1/λ = tr − 1.  The period is the
+    quadrature T = ∮ dθ/(a3|M3|), M3² = 2(h + cos θ)/a3."""
+    import mpmath as mp
+
+    from symtop.bodies.numeric import trajectory
+
+    with mp.workdps(dps + 10):
+        a3, h_ = mp.mpf(a3), mp.mpf(h_)
+        speed = lambda th: a3 * mp.sqrt(2 * (h_ + mp.cos(th)) / a3)
+        if h_ < 1:
+            top = mp.acos(-h_)
+            T = mp.re(4 * mp.quad(lambda th: 1 / speed(th), [0, top]))
+        else:
+            T = mp.re(2 * mp.quad(lambda th: 1 / speed(th), [0, mp.pi]))
+        k = a3 - 1
+
+        def rhs(_t, y):
+            m3, ga, gb = y[0], y[1], y[2]
+            out = [gb, a3 * m3 * gb, -a3 * m3 * ga]
+            for j in range(3):
+                x, yy, z = y[3 + 3 * j], y[4 + 3 * j], y[5 + 3 * j]
+                out += [k * m3 * yy, -k * m3 * x - z, ga * yy - gb * x]
+            return out
+
+        rho = mp.sqrt(2 * (h_ + 1) / a3)
+        y0 = [rho, mp.mpf(1), mp.mpf(0), 1, 0, 0, 0, 1, 0, 0, 0, 1]
+        yT = trajectory(rhs, y0, [T], dps=dps)[0]
+        back = max(abs(yT[0] - rho), abs(yT[1] - 1), abs(yT[2]))
+        tr = yT[3] + yT[7] + yT[11]
+        return tr - 1, back, T
+
+
+def witness_branch_I(fm: Formula):
+    """Floquet multipliers of the critical periodic solutions on branch I (f = 0) at the printed
+    energies and six more along the branch (30 digits, physical states): λ + 1/λ ∈ [−2, 2] (to
+    10⁻¹⁵) means the multipliers lie on the unit circle: no exponential instability and no
+    asymptotic (separatrix) motions, as the phase portraits show at B_1, B_2."""
+    from symtop.claims import Witness
+
+    hs = [fm["B1_h"], fm["B2_h"]] + [sp.Rational(v) for v in ("-4/5", "-1/2", "7/10", "9/10")]
+    hs += [sp.Rational(v) for v in ("2", "3")]
+    import mpmath as mp
+
+    worst, rows = mp.mpf(0), []
+    for hv in hs:
+        if hv <= -1:  # no state of the pendulum family at this energy: not physical
+            return Witness(
+                "Floquet multipliers on branch I", 30, "inf", "1e-15", False, f"h = {hv} ≤ −1"
+            )
+        s_, back, T = _pendulum_trace(4, hv)
+        worst = max(worst, abs(s_) - 2, back)
+        rows.append(f"h = {hv}: λ + 1/λ = {mp.nstr(s_, 12)} (T = {mp.nstr(T, 8)})")
+    tol = mp.mpf(10) ** -15
+    return Witness(
+        "Floquet multipliers of the equatorial pendulum on branch I (Taylor, 30 digits)",
+        30,
+        mp.nstr(worst, 5),
+        mp.nstr(tol, 3),
+        bool(worst < tol),
+        f"{len(hs)} energies, states γ = (1, 0, 0), M = (0, 0, ρ) on |γ| = 1; " + "; ".join(rows),
+    )
+
+
+def decide_branch_I(fm: Formula) -> Check:
+    """No exact decision of the Floquet type (the linearisation along the orbit is parabolic):
+    the exact fact recorded is the singularity type of the momentum map, β² = tr(DX_F²)/2 =
+    1 − h² on the pendulum family (K = F, dF = 0 there): hyperbolic for |h| < 1, elliptic for
+    h > 1 — its separatrix set on f = 0 is the Goryachev torus, filled with periodic solutions."""
+    B2 = B.pendulum_beta2_of_h("gc")
+    fam = B.pendulum_family("gc")
+    return Check(
+        None,
+        cert.undecided(
+            f"Branch I (f = 0): the critical periodic solutions are the equatorial pendulum "
+            f"M = (0, 0, m), γ = (a, b, 0) (h = {fam['h']}); X_F = 0 there; β² = tr(J²)/2 = "
+            f"{fam['beta2']} = {B2} on |γ| = 1: at h = {fm['B1_h']} β² = {B2.subs(h, fm['B1_h'])}, "
+            f"at h = {fm['B2_h']} β² = {B2.subs(h, fm['B2_h'])}. The Floquet type is witnessed "
+            "numerically (multipliers)."
+        ),
+    )
+
+
+CLAIMS += [
+    Claim(
+        id="diagram.gc.stabilityI",
+        label="gb1",
+        section="3.2",
+        title="GC branch I: no unstable solutions with separatrices at B_1 (h = 0.3), B_2 (h = 1.3)",
+        printed_latex=r"\text{Point $B_1$ on the bifurcation diagram, for which $f=0$, corresponds "
+        r"\dots; by contrast with the previous portrait the unstable solutions (and the separatrices "
+        r"to them) $D_2$ and $F_2$ are added}",
+        printed=Formula(B1_h=sp.Rational(3, 10), B2_h=sp.Rational(13, 10)),
+        decide=decide_branch_I,
+        perturb=lambda fm: fm.replace(B1_h=sp.Rational(-13, 10)),
+        witness=witness_branch_I,
+        conventions=CONV,
+        statement="The periodic solutions on branch I have Floquet multipliers on the unit circle "
+        "(λ = −1 double for −1 < h < 1, λ = ±i for h > 1); the momentum-map singularity has "
+        "β² = 1 − h² (hyperbolic type for |h| < 1, its separatrices periodic).",
+        expected="witness-only",
+        method="Floquet multipliers (Taylor integration of the variational equations, 30 digits)",
+    ),
+]

@@ -119,9 +119,72 @@ def count_intervals(cval) -> tuple[int, list]:
     return len(vals), [(str(v), w) for v, w in vals]
 
 
+# --- real-point statements about the class-IV parameter t (decided for every c) ----------------
+
+IV_DISC = t**4 + 4 * c * t + 4  # = 4k²(t): the discriminant of q(a) = a² + t²a − (1 + ct)
+IV_POLYS = (t, t - c, t + c, t**2 - 2, IV_DISC)
+
+
+def iv_physical_signs(sg) -> bool:
+    """Is the class-IV parameter t realised by a real state of the route-2 families, from the exact
+    signs ``sg(p)`` of the polynomials :data:`IV_POLYS` at (c, t)?
+
+    S'' (M2 = M3 = γ3 = 0, M1 = t): γ1 = c/t, real iff t² ≥ c².  S (γ3 = −M1M3, M1 = t, γ2 = 0):
+    γ1 is a root of q(a) = a² + t²a − (1 + ct) in [−1, 1]; for a monic quadratic this holds iff
+    q(−1)q(1) ≤ 0, or q(±1) > 0 with the vertex −t²/2 in [−1, 1] (t² ≤ 2) and discriminant
+    t⁴ + 4ct + 4 ≥ 0.  Here q(1) = t(t − c), q(−1) = −t(t + c).
+    """
+    st, sm, sp_, s2, sd = (sg(p) for p in IV_POLYS)
+    if st == 0:
+        return False
+    if sm * sp_ >= 0:  # t² − c² = (t − c)(t + c) ≥ 0
+        return True
+    q1, qm = st * sm, -st * sp_
+    if q1 * qm <= 0:
+        return True
+    return q1 > 0 and qm > 0 and s2 <= 0 and sd >= 0
+
+
+def holds_at(b, sg) -> bool:
+    """Truth of a SymPy boolean combination of (in)equalities between polynomials, from the exact
+    sign ``sg(lhs − rhs)`` of each; no floating point."""
+    if b is sp.true or b is True:
+        return True
+    if b is sp.false or b is False:
+        return False
+    if isinstance(b, sp.And):
+        return all(holds_at(a, sg) for a in b.args)
+    if isinstance(b, sp.Or):
+        return any(holds_at(a, sg) for a in b.args)
+    if isinstance(b, sp.Not):
+        return not holds_at(b.args[0], sg)
+    ops = {
+        sp.StrictLessThan: lambda z: z < 0,
+        sp.LessThan: lambda z: z <= 0,
+        sp.StrictGreaterThan: lambda z: z > 0,
+        sp.GreaterThan: lambda z: z >= 0,
+        sp.Eq: lambda z: z == 0,
+        sp.Ne: lambda z: z != 0,
+    }
+    for cls, op in ops.items():
+        if isinstance(b, cls):
+            return op(sg(sp.expand(b.lhs - b.rhs)))
+    raise TypeError(f"not a polynomial condition: {b}")
+
+
+def condition_polys(b) -> list[sp.Expr]:
+    """The polynomials lhs − rhs of every (in)equality in a boolean condition."""
+    return [sp.expand(r.lhs - r.rhs) for r in b.atoms(sp.core.relational.Relational)]
+
+
 __all__ = [
+    "IV_DISC",
+    "IV_POLYS",
+    "condition_polys",
     "count_intervals",
+    "holds_at",
     "iv_implicit",
     "iv_physical",
+    "iv_physical_signs",
     "special_energies",
 ]

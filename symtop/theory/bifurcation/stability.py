@@ -199,9 +199,57 @@ def _gc_lambda(H, F, pt, A) -> sp.Expr:
     return sp.factor(lam_v)
 
 
+# --- the equatorial pendulum: Kovalevskaya c = 0, k² = 1 and Goryachev–Chaplygin branch I -------
+
+m_ = sp.Symbol("m")  # M3 on the pendulum family
+PENDULUM = {M1: 0, M2: 0, M3: m_, g1: a_, g2: b_, g3: 0}
+"""Rotations and oscillations in the equatorial plane (about Oz): M = (0, 0, m), γ = (a, b, 0)."""
+
+
+@cache
+def pendulum_family(top_name: str) -> dict:
+    """The equatorial pendulum as a critical family (Kovalevskaya at c = 0 on k² = 1, F3 = |γ|²
+    there; Goryachev–Chaplygin on f = 0).  Its rank-one integral K has X_K = 0 on the whole family:
+    K = F3 (dF3 = dF2 there) resp. K = F (dF = 0 there).  Returns the point, K, the components of
+    X_K on the family (each must vanish identically), H on the family, β² = tr(J²)/2 (unreduced, a
+    polynomial in m, a, b) and the same with b² = 1 − a²."""
+    if top_name == "kovalevskaya":
+        top = kovalevskaya(1)
+        K = top.integrals["F3"].as_expr()
+    else:
+        top = goryachev_chaplygin(1)
+        K = top.integrals["F"].as_expr()
+    H = top.H.as_expr()
+    XK = [sp.expand(X.subs(PENDULUM)) for X in vector_field(K)]
+    beta2 = sp.expand(trace_J2(K).subs(PENDULUM) / 2)
+    return {
+        "point": PENDULUM,
+        "K": K,
+        "X_K": XK,
+        "h": sp.expand(H.subs(PENDULUM)),
+        "beta2": beta2,
+        "beta2_circle": sp.factor(mod_circle(beta2)),
+    }
+
+
+def pendulum_beta2_of_h(top_name: str) -> sp.Expr:
+    """β² on the pendulum family as a function of the energy h (|γ| = 1): 4h (Kovalevskaya),
+    1 − h² (Goryachev–Chaplygin); checked by the identity β² − B(H) ≡ 0 modulo b² = 1 − a²."""
+    fam = pendulum_family(top_name)
+    hh = sp.Symbol("h")
+    B_ = 4 * hh if top_name == "kovalevskaya" else 1 - hh**2
+    if sp.expand(mod_circle(fam["beta2"] - B_.subs(hh, fam["h"]))) != 0:
+        raise ArithmeticError("β² on the pendulum family is not the stated function of h")
+    return B_
+
+
 __all__ = [
+    "PENDULUM",
     "chaplygin_families",
     "kovalevskaya_families",
+    "m_",
+    "pendulum_beta2_of_h",
+    "pendulum_family",
     "trace_J2",
     "vector_field",
 ]

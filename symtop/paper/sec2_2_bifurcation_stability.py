@@ -1,0 +1,191 @@
+"""Section 2.2, Kovalevskaya diagram: the deciders of the stability statements (claims in
+:mod:`symtop.paper.sec2_2_bifurcation`).  β² = tr(J²)/2 at a rank-one critical point, J = DX_K.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from symtop.algebra import certificates as cert
+from symtop.claims import Check, Formula
+from symtop.theory import bifurcation as B
+
+h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
+a = B.a_
+
+from symtop.paper.sec2_2_bifurcation_ranges import h_on
+
+# --- stability -------------------------------------------------------------------------------------
+
+
+def decide_stability(fm: Formula) -> Check:
+    """β² = tr(J²)/2 on the route-2 families: β²·k1 = II·2(c²a + 1)² on S and β²·(h − c²) =
+    III·2(a + c²)² on S'' (identities), so with II = −1: β² < 0 where k1 > 0 (class II, h < c²),
+    and with III = +1: β² > 0 where h > c² (class III)."""
+    fam = B.kovalevskaya_families()
+    b1 = fam["II+III (S)"]["beta2"]
+    b2 = fam["II+III (S'')"]["beta2"]
+    k1 = c**2 * a**2 / 2 + a
+    hm = (1 - (a + c**2) ** 2) / (2 * c**2)  # h − c² on S''
+    crit = fam["II+III (S)"]["critical"] and fam["II+III (S'')"]["critical"]  # X_K = 0 there
+    S2 = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
+    h_S = h_on(next(cp for cp in S2 if cp.slice == "S"))
+    h_S2 = h_on(next(cp for cp in S2 if cp.slice == "S''"))
+    cer = cert.vanishing(
+        [
+            b1 * k1 - fm["II"] * 2 * (c**2 * a + 1) ** 2,
+            b2 * hm - fm["III"] * 2 * (a + c**2) ** 2,
+            cert.minus(h_S, c**2 - k1),
+            cert.minus(h_S2, c**2 + hm),
+        ],
+        f"β² on S: {b1}, on S'': {b2}; identities β²·k1 − II·2(c²γ1 + 1)², β²·(h − c²) − "
+        "III·2(γ1 + c²)², and h = c² − k1 on S, h − c² = hm on S'' (X_K = 0 on both families: "
+        f"{crit}). II: k1 > 0 → β² < 0 (elliptic); III: h − c² > 0 → β² > 0 (hyperbolic).",
+    )
+    ok = crit and cer.kind == "identity" and fm["II"] == -1 and fm["III"] == 1
+    return Check(bool(ok), cer)
+
+
+def iv_beta2() -> sp.Expr:
+    """β² on class IV from route 2 (S'' family, γ1 = c/t), checked equal on the S family."""
+    fam = B.kovalevskaya_families()
+    return sp.factor(fam["IV (S'')"]["beta2"].subs(a, c / t))
+
+
+def decide_stability_iv(fm: Formula) -> Check:
+    """For c = u³ > 0: β² = −4(1 + ct)(c + t³)/t⁵ and (1 + ct)(c + t³) = (1 + u³t)(t + u)(t² − ut + u²)
+    (identities).  t > c (t = c(1 + w)): −β² = N/D with N > 0, D ≥ 0 (sign).  t = −s < 0:
+    s² + us + u² ≥ 0 (sign), so β² has the sign of (1 − u³s)(u − s): β² < 0 exactly for s between
+    u = c^{1/3} and 1/u³ = 1/c.  The printed statement 'one branch stable, one unstable' = the
+    arc is empty; it fails at the exact point c = 8, t = −1 (β² = −196 < 0 on the t < 0 branch)."""
+    fam = B.kovalevskaya_families()
+    b2 = iv_beta2()
+    crit = fam["IV (S'')"]["critical"] and fam["IV (S)"]["critical"]
+    b_s = fam["IV (S)"]["beta2"]  # on S: c = (a² + t²a − 1)/t; must give the same β²
+    uu, w, s_, C = sp.symbols("u w s C")
+    prodf = (1 + c * t) * (c + t**3)
+    ids = [
+        b_s - b2.subs(c, (a**2 + t**2 * a - 1) / t),
+        fam["IV (S'')"]["beta2"].subs(a, c / t) + 4 * prodf / t**5,
+        prodf.subs(c, uu**3) - (1 + uu**3 * t) * (t + uu) * (t**2 - uu * t + uu**2),
+    ]
+    ends = []
+    arc = list(fm["arc_ends"]) if fm["arc_ends"] != sp.S.EmptySet else []
+    for e in arc:
+        ev = sp.powdenest(sp.sympify(e).subs(c, uu**3), force=True)
+        ends.append(ev)
+        ids.append(prodf.subs(c, uu**3).subs(t, ev))
+    idc = cert.vanishing(
+        ids,
+        "Identities: β² on S equals β² on S'' (c = (γ1² + t²γ1 − 1)/t); β² + 4(1 + ct)(c + t³)/t⁵; "
+        "(1 + ct)(c + t³) at c = u³ factors as (1 + u³t)(t + u)(t² − ut + u²); (1 + ct)(c + t³) "
+        f"vanishes at each printed arc end {[str(e) for e in arc]} (c = u³).",
+    )
+    neg = -b2.subs(c, C).subs(t, C * (1 + w))
+    n_, d_ = sp.fraction(sp.cancel(sp.together(neg)))
+    sg = cert.signed(
+        [n_, d_, s_**2 + uu * s_ + uu**2],
+        [C, w, s_, uu],
+        f"t > c (c = C, t = C(1 + w)): −β² = N/D with N = {sp.factor(n_)} > 0 and D = {sp.factor(d_)} "
+        "≥ 0 (D ≠ 0 for C > 0); t = −s: s² + us + u² ≥ 0 (= 0 only at s = u = 0).",
+    )
+    sg_strict = cert.signed([n_], [C, w], "N > 0.", strict=True)
+    n_ends = len(set(ends))
+    ok = bool(
+        crit
+        and idc.kind == "identity"
+        and cert.proves(sg, sg_strict)
+        and n_ends == 2
+        and not any(e.has(c) for e in ends)
+    )
+    if ok:
+        return Check(True, idc.with_parts(sg, sg_strict))
+    if idc.kind != "identity":
+        return Check(False, idc)
+    # the arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0
+    cex = {c: 8, t: -1}
+    return Check(
+        False,
+        cert.signed(
+            [-b2.subs(cex)],
+            [],
+            f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
+            f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
+            strict=True,
+        ).with_parts(idc),
+    )
+
+
+def decide_stability_I(fm: Formula) -> Check:
+    """Class I (k1 = k2 = 0): K = F3, tr(J²) reduces on γ1 = −(M1² − M2²)/2, γ2 = −M1M2 to −8{k1,k2}²."""
+    from symtop.bodies.tops import kovalevskaya
+
+    top = kovalevskaya(1)
+    F3 = top.integrals["F3"].as_expr()
+    T = B.trace_J2(F3)
+    sub = {B.g1: -(B.M1**2 - B.M2**2) / 2, B.g2: -B.M1 * B.M2}
+    k1 = (B.M1**2 - B.M2**2) / 2 + B.g1
+    kk = B.M1 * B.M2 + B.g2
+    from symtop.algebra.rings import phase_ring, to_poly
+    from symtop.bodies.brackets import LiePoisson
+
+    R = phase_ring()
+    br = LiePoisson(R, 0).bracket(to_poly(k1, R), to_poly(kk, R)).as_expr()
+    from symtop.algebra.rings import PHASE
+
+    cer = cert.vanishing(
+        [(T - fm["coef"] * br**2).subs(sub)],
+        "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2) is 0.",
+        names=PHASE,
+    )
+    return Check(cer.kind == "identity", cer)
+
+
+def decide_stability_c0(fm: Formula) -> Check:
+    """c = 0: branch IVa (k² = 1 with h < 0, and h² = k² − 1) and branch IVb (k² = 1, h > 0).
+    On k² = 1 the critical solutions are the equatorial pendulum M = (0, 0, m), γ = (a, b, 0)
+    (c = 0, F3 = |γ|² = 1, h = m² − a ≥ −1); there dF3 = dF2, so X_F3 = 0, and β² = tr(J²)/2 =
+    4(a² + b²)(m² − a) = 4h on |γ| = 1 (identities).  On h² = k² − 1 (the S'' family at c = 0)
+    β²·t² = −4.  Printed signs IVa, IVb: −1 = elliptic (stable), +1 = hyperbolic; the decision
+    is the sign of sign·β² on each piece (h = −w resp. h = w, w > 0)."""
+    fam = B.pendulum_family("kovalevskaya")
+    from symtop.bodies.tops import kovalevskaya
+
+    top = kovalevskaya(1)
+    F3, F2 = top.integrals["F3"].as_expr(), B.g1**2 + B.g2**2 + B.g3**2
+    pt = fam["point"]
+    m, w = B.m_, sp.Symbol("w")
+    grads = [cert.minus(sp.diff(F3, x_).subs(pt), sp.diff(F2, x_).subs(pt)) for x_ in B.X6]
+    bs = iv_beta2().subs(c, 0)
+    idc = cert.vanishing(
+        grads
+        + [
+            cert.minus(fam["beta2"], 4 * (a**2 + B.b_**2) * (m**2 - a)),
+            cert.minus(fam["h"], m**2 - a),
+            cert.minus(bs * t**2, -4),
+        ],
+        "Identities on the pendulum family M = (0, 0, m), γ = (a, b, 0): ∂(F3 − F2) = 0 (so X_F3 "
+        "= 0 there), tr(J²)/2 − 4(a² + b²)(m² − a) = 0, H − (m² − a) = 0; on h² = k² − 1 (S'', "
+        "c = 0): β²·t² + 4 = 0.",
+    )
+    ida, sga = cert.positive_open(
+        [fm["IVa"] * 4 * (-w)], [w], "IVa on k² = 1, h = −w < 0: IVa·β² = IVa·4h > 0."
+    )
+    idb, sgb = cert.positive_open(
+        [fm["IVb"] * 4 * w], [w], "IVb on k² = 1, h = w > 0: IVb·β² = IVb·4h > 0."
+    )
+    sgs = cert.signed(
+        [-4 * fm["IVa"]], [w], "IVa on h² = k² − 1: IVa·β²·t² = −4·IVa > 0.", strict=True
+    )
+    subs = [ida, sga, idb, sgb, sgs]
+    ok = idc.kind == "identity" and cert.proves(idc, *subs) and all(x_ == 0 for x_ in fam["X_K"])
+    if ok:
+        return Check(True, idc.with_parts(*subs))
+    wrong = [
+        cert.positive_open([-e], [w], f"FAILS: the opposite sign {-e} > 0 (w > 0).")
+        for e in (fm["IVa"] * 4 * (-w), fm["IVb"] * 4 * w)
+        if sp.Poly(-e, w).LC() > 0
+    ]
+    if wrong and idc.kind == "identity":
+        return Check(False, wrong[0][1].with_parts(wrong[0][0], idc))
+    return Check(False, idc if idc.kind != "identity" else cert.undecided("signs not decided"))
