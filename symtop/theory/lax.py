@@ -31,6 +31,7 @@ from sympy.polys.rings import PolyElement
 from symtop.algebra.certificates import Certificate
 from symtop.algebra.rings import expr_str, field_of, ring_of
 from symtop.bodies.brackets import LiePoisson
+from symtop.bodies.tops import kovalevskaya
 
 __all__ = [
     "LaxPair",
@@ -344,7 +345,7 @@ def kovalevskaya_pair_so32(chi_sign: int = 1) -> LaxPair:
     A = sp.BlockMatrix(
         [[hat((M1, M2, 2 * M3)), lam * chi], [lam * chi.T, sp.zeros(2, 2)]]
     ).as_explicit()
-    H = (M1**2 + M2**2 + 2 * M3**2) / 2 - x * g1
+    H = kovalevskaya().expr_of("H")  # Def8, bodies.tops
     return LaxPair(
         "Kovalevskaya top (5×5, so(3,2))",
         L,

@@ -25,6 +25,7 @@ import sympy as sp
 
 from symtop.algebra.certificates import Certificate
 from symtop.algebra.rings import expr_str
+from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Claim, Formula
 from symtop.theory import lax as LX
 
@@ -125,7 +126,7 @@ def _perturb_curve(f: Formula) -> Formula:
 LAG = LX.lagrange_pair()
 KOV5 = LX.kovalevskaya_pair_so32()
 KOV4 = LX.kovalevskaya_pair_sp4()
-F3 = ((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2
+F3 = kovalevskaya().expr_of("F3")  # Def8, bodies.tops
 
 LAG_F = Formula(L=sp.ImmutableMatrix(LAG.L), A=sp.ImmutableMatrix(LAG.A), H=LAG.H)
 KOV5_F = Formula(L=sp.ImmutableMatrix(KOV5.L), A=sp.ImmutableMatrix(KOV5.A), H=KOV5.H)
