@@ -14,7 +14,10 @@ Grammar (``^`` is a synonym of ``**``; spaces, tabs and newlines are blanks)::
     key      := name | "Symbol('" text "')"   (read_formula: any short printable ASCII text,
                                                as symtop names items, Symbol('M1,M2'))
     label    := a quoted ASCII string, a name tag in a Tuple (read_formula only)
-    value    := expr | set
+    value    := expr | set | cond                     (set and cond: read_formula only)
+    cond     := expr ("<" | "<=" | ">" | ">=") expr | "Eq(" expr "," expr ")" | "Ne(" … ")"
+              | cond "&" cond | cond "|" cond | "~" cond | "And(" … ")" | "Or(" … ")"
+              | "Not(" cond ")" | True | False                (a range or a condition)
     set      := "{" expr {"," expr} "}" | "FiniteSet(" … ")" | "EmptySet"
               | "Interval" ["." ("open" | "Lopen" | "Ropen")] "(" bound "," bound ")"
               | "Union(" set {"," set} ")"                    (bound: expr, oo or -oo)
@@ -22,7 +25,9 @@ Grammar (``^`` is a synonym of ``**``; spaces, tabs and newlines are blanks)::
               | expr ("+" | "-" | "*" | "/") expr | ("+" | "-") expr | expr "**" exponent
               | function "(" expr {"," expr} ")" | "Rational(" rational ["," rational] ")"
     exponent := an expr without names (a number, possibly irrational), |value| ≤ max_exponent
-    function := sqrt sin cos tan sinh cosh tanh exp, and in read_formula sn cn dn
+    function := sqrt sin cos tan sinh cosh tanh exp; in read_formula also sn cn dn (elliptic)
+                and, unevaluated, a certificate's construction: bracket jacobi dt diff numer
+                denom subs
     constant := I pi E
     name     := an ASCII identifier [A-Za-z][A-Za-z0-9_]* that is not a function or constant
                 (γ1 γ2 γ3 μ κ and gamma1… are accepted as aliases of g1 g2 g3 mu kappa)
@@ -119,8 +124,12 @@ FUNCTIONS: Mapping[str, Callable] = {
 ARITY = {name: (1, 1) for name in FUNCTIONS}
 CONSTANTS: Mapping[str, sp.Expr] = {"I": sp.I, "pi": sp.pi, "E": sp.E}
 _MAGNITUDE = {"I": 1.0, "pi": math.pi, "E": math.e}
-STRUCTURE = ("Tuple", "Eq", "FiniteSet", "Interval", "Union", "Rational", "Symbol")
+STRUCTURE = (
+    "Tuple", "Eq", "Ne", "And", "Or", "Not", "FiniteSet", "Interval", "Union", "Rational", "Symbol",
+)  # fmt: skip
 RESERVED = ("oo", "zoo", "nan", "EmptySet")
+CONSTRUCTIONS = ("bracket", "jacobi", "dt", "diff", "numer", "denom", "subs")
+"""The operations of a certificate's construction, read (not evaluated) by read_formula."""
 ALIASES = {
     "gamma1": "g1",
     "gamma2": "g2",
@@ -131,6 +140,7 @@ ALIASES = {
     "μ": "mu",
     "κ": "kappa",
 }
+_COMPARE = {ast.Lt: sp.Lt, ast.LtE: sp.Le, ast.Gt: sp.Gt, ast.GtE: sp.Ge}
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*\Z")
 _RING_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _LOOKALIKE = {"−": "-", "–": "-", "·": "*", "×": "*", "⋅": "*", "²": "**2", "³": "**3", "÷": "/"}
@@ -307,14 +317,14 @@ def _tree(text: str, max_length: int) -> tuple[ast.AST, str, str, list[int]]:
 class _Walker:
     """Evaluate the tree into SymPy, refusing what is not in the grammar or is too large."""
 
-    def __init__(self, text, norm, where, allowed, funcs, limits: Limits, keys: bool = False):
+    def __init__(self, text, norm, where, allowed, funcs, limits: Limits, read: bool = False):
         self.text, self.norm, self.where = text, norm, where
         self.allowed = allowed
         self.funcs = funcs
         self.limits = limits
         self.cache: dict[str, sp.Symbol] = {}
         self.atoms = 0
-        self.keys = keys  # read_formula: item keys may be any short printable ASCII
+        self.read = read  # read_formula: the read-back grammar (labels, keys, sets, conditions)
 
     # -- errors with position
     def fail(self, node: ast.AST, msg: str):
@@ -353,7 +363,7 @@ class _Walker:
     def key(self, node):
         """The name of an item: a name, or ``Symbol('…')`` — in read_formula any short
         printable ASCII text (symtop names items ``Symbol('M1,M2')``)."""
-        if self.keys and self._is_call(node, "Symbol") and len(node.args) == 1:
+        if self.read and self._is_call(node, "Symbol") and len(node.args) == 1:
             arg = node.args[0]
             if isinstance(arg, ast.Constant) and isinstance(arg.value, str) and not node.keywords:
                 s = arg.value
@@ -369,13 +379,15 @@ class _Walker:
 
     def label(self, node):
         s = node.value
-        if not self.keys:
+        if not self.read:
             self.fail(node, "a string is not a formula")
         if len(s) > 200 or not all(c.isprintable() and c.isascii() for c in s):
             self.fail(node, "a label must be short printable ASCII")
         return sp.core.symbol.Str(s)
 
     def value(self, node):
+        if not self.read:
+            return self.finish(node, self.expr(node)[0])
         if isinstance(node, ast.Set) or self._is_call(node, "FiniteSet"):
             elts = node.elts if isinstance(node, ast.Set) else node.args
             return sp.FiniteSet(*[self.finish(e, self.expr(e)[0]) for e in elts])
@@ -390,7 +402,48 @@ class _Walker:
             if not all(isinstance(s, sp.Set) for s in sets):
                 self.fail(node, "Union takes sets")
             return sp.Union(*sets, evaluate=False)
+        if self._is_condition(node):
+            return self.condition(node)
         return self.finish(node, self.expr(node)[0])
+
+    def _is_condition(self, node) -> bool:
+        return (
+            isinstance(node, ast.Compare)
+            or (isinstance(node, ast.BinOp) and isinstance(node.op, (ast.BitAnd, ast.BitOr)))
+            or (isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Invert))
+            or any(self._is_call(node, f) for f in ("And", "Or", "Not", "Ne"))
+            or (isinstance(node, ast.Constant) and isinstance(node.value, bool))
+        )
+
+    def condition(self, node):
+        """A condition (a range): comparisons of expressions joined by ``&``, ``|``, ``~``,
+        ``And``, ``Or``, ``Not``; ``Ne(a, b)``, ``Eq(a, b)``, ``True``, ``False``."""
+        if isinstance(node, ast.Constant) and isinstance(node.value, bool):
+            return sp.true if node.value else sp.false
+        if isinstance(node, ast.Compare):
+            if len(node.ops) != 1 or type(node.ops[0]) not in _COMPARE:
+                self.fail(node, "only one comparison <, <=, >, >= at a time (join with &)")
+            a = self.finish(node.left, self.expr(node.left)[0])
+            b = self.finish(node.comparators[0], self.expr(node.comparators[0])[0])
+            return _COMPARE[type(node.ops[0])](a, b, evaluate=False)
+        if isinstance(node, ast.BinOp):
+            join = sp.And if isinstance(node.op, ast.BitAnd) else sp.Or
+            return join(self.condition(node.left), self.condition(node.right), evaluate=False)
+        if isinstance(node, ast.UnaryOp):
+            return sp.Not(self.condition(node.operand))
+        if self._is_call(node, "Eq") or self._is_call(node, "Ne"):
+            a, b = (self.finish(x, self.expr(x)[0]) for x in self._eq_args(node))
+            return (sp.Eq if node.func.id == "Eq" else sp.Ne)(a, b, evaluate=False)
+        if self._is_call(node, "Not"):
+            if len(node.args) != 1 or node.keywords:
+                self.fail(node, "Not takes one condition")
+            return sp.Not(self.condition(node.args[0]))
+        if self._is_call(node, "And") or self._is_call(node, "Or"):
+            if not node.args or node.keywords:
+                self.fail(node, f"{node.func.id} takes conditions")
+            parts = [self.condition(a) for a in node.args]
+            return (sp.And if node.func.id == "And" else sp.Or)(*parts, evaluate=False)
+        self.fail(node, "not a condition (a comparison, Eq, Ne, And, Or, Not)")
 
     def finish(self, node, val):
         if isinstance(val, sp.Basic) and val.has(sp.nan, sp.zoo, sp.oo, -sp.oo):
@@ -733,8 +786,10 @@ class _Walker:
             return self.symbol(node, ALIASES.get(node.args[0].value, node.args[0].value))
         if name == "Rational":
             return self.rational(node)
-        if name in ("Tuple", "Eq", "FiniteSet", "Interval", "Union"):
+        if name in STRUCTURE:
             self.fail(node, f"{name} is allowed only at the top level of a formula")
+        if self.read and name in CONSTRUCTIONS:
+            return self.construction(node, name)
         if name not in self.funcs:
             self.fail(
                 node,
@@ -745,6 +800,16 @@ class _Walker:
             self.fail(node, f"{name} takes {lo if lo == hi else f'{lo} to {hi}'} argument(s)")
         args = [self.expr(a) for a in node.args]
         return self.call(node, name, args)
+
+    def construction(self, node, name):
+        """``bracket(f, g)``, ``subs(f, x, v)``, …: how a certificate states its computation
+        (:mod:`symtop.algebra.recompute`), read as an unevaluated function application."""
+        if not 1 <= len(node.args) <= 64:
+            self.fail(node, f"{name} takes 1 to 64 arguments")
+        args = [self.finish(a, self.expr(a)[0]) for a in node.args]
+        self.atoms += 1
+        size = Size(num=Poly(1, 1), names=frozenset({f"#{self.atoms}"}))
+        return sp.Function(name)(*args), size
 
     def rational(self, node):
         if not 1 <= len(node.args) <= 2:
@@ -899,7 +964,7 @@ def parse_formula(
     functions: Mapping[str, Callable] | None = None,
     max_length: int | None = None,
     limits: Limits = LIMITS,
-    keys: bool = False,
+    read: bool = False,
 ) -> sp.Basic:
     """Parse a typed formula (the grammar of the module docstring) into SymPy, never as code.
 
@@ -912,7 +977,7 @@ def parse_formula(
     if functions:
         funcs.update(functions)
     tree, text, norm, where = _tree(text, max_length or limits.max_length)
-    return _run(_Walker(text, norm, where, allowed, funcs, limits, keys), tree)
+    return _run(_Walker(text, norm, where, allowed, funcs, limits, read), tree)
 
 
 def read_formula(text: str, symbols: Iterable[str] | None = None) -> sp.Basic:
@@ -929,7 +994,7 @@ def read_formula(text: str, symbols: Iterable[str] | None = None) -> sp.Basic:
     ell = _elliptic()
     for k in ell:
         ARITY.setdefault(k, (2, 2))
-    return parse_formula(text, symbols, functions=ell, keys=True)
+    return parse_formula(text, symbols, functions=ell, read=True)
 
 
 def parse_in_ring(text: str, ring, max_length: int | None = None, limits: Limits = RING_LIMITS):
