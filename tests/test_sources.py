@@ -185,3 +185,23 @@ def test_standalone_recheck_of_the_examples(capsys):
     counts, unbound, failures = recheck.check_file(doc, require_construction=True)
     assert failures == []
     assert sum(counts.values()) >= len(EXPECTED)
+
+
+def test_levels_of_named_quantities_and_real_conditions(tmp_path):
+    """``H = h`` names the claim's Hamiltonian; ``real`` conditions restrict the witness."""
+    text = GOOD.replace('parameters = ["x"]', 'parameters = ["x", "h"]') + (
+        '    on = ["H = h"]\n    real = ["x > 0", "h < 1"]\n'
+    )
+    (c,) = load_source(write(tmp_path, text)).claims
+    assert c.hypotheses == ("H = h", "x > 0", "h < 1")
+    r = run(c)
+    assert r.status == "verified" and r.witness.agrees
+    from symtop.theory.statements import physical_points
+
+    s = load_source(write(tmp_path, text)).space
+    assert "on1" in c.printed  # the hypotheses live in the Formula the decider reads
+    from symtop.hypotheses import Hypotheses
+
+    hy = Hypotheses.parse(on=["x = 2*h"], real=["x > 0", "h < 1"], names=s.names)
+    for pt in physical_points(s, hy, n=3):
+        assert pt["x"] > 0 and pt["h"] < 1
