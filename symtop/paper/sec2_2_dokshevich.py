@@ -29,7 +29,7 @@ from symtop.algebra.elliptic import (
     hyperbolic_tower,
     decide_stacked,
 )
-from symtop.algebra.rings import PHASE
+from symtop.algebra.rings import PHASE, expr_str
 from symtop.claims import Check, Claim, Formula, Witness
 from symtop.bodies.tops import kovalevskaya
 from symtop.paper.sec2_2_special_solutions import level, level_check
@@ -78,7 +78,7 @@ def _witness_involution(f: Formula) -> Witness:
         twice = [F(*once, xv) for F in fn]
         return max(abs(a - b) for a, b in zip(twice, y))
 
-    return numeric.points_witness(res, n=4, what="|D(D(y)) − y| at 4 random states, x = 3/2")
+    return numeric.points_witness(res, n=8, what="|D(D(y)) − y| at 8 random states, x = 3/2")
 
 
 # --------------------------------------------------------------------------- g2p4f17
@@ -98,7 +98,7 @@ def decide_line(f: Formula) -> Check:
     statement = (
         [("H", kovalevskaya("x").H)]
         + [(n, pm[n]) for n in dk.NEW]
-        + [("k2", "((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2")]
+        + [("k2", expr_str(kovalevskaya().expr_of("F3")))]
         + [("c", "M1*g1 + M2*g2 + M3*g3"), ("rhs", f["rhs"])]
     )
     construction = f"numer(bracket({f['component']}, H) - rhs)"
@@ -117,7 +117,7 @@ def _witness_line(f: Formula) -> Witness:
     """|d/dt D(y) − rhs| at random states with |γ| = 1, x = 1, d/dt by mpmath.diff along Def1."""
     comp = [numeric.mp_function(dk.printed_map()[n], list(PHASE) + ["x"]) for n in dk.NEW]
     i = dk.NEW.index(f["component"])
-    F3 = ((M1**2 - M2**2) / 2 + x * g1) ** 2 + (M1 * M2 + x * g2) ** 2
+    F3 = kovalevskaya().expr_of("F3")
     rhs = numeric.mp_function(f["rhs"], list(dk.NEW) + ["k2", "c", "x"])
     F3f = numeric.mp_function(F3, list(PHASE) + ["x"])
     ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
@@ -136,9 +136,9 @@ def _witness_line(f: Formula) -> Witness:
 
     return numeric.points_witness(
         res,
-        n=3,
+        n=8,
         unit_gamma=True,
-        what=f"d{f['component']}/dt (mpmath.diff along Def1) − rhs, 3 random states",
+        what=f"d{f['component']}/dt (mpmath.diff along Def1) − rhs, 8 random states",
     )
 
 
@@ -359,9 +359,10 @@ def _witness_level(f: Formula) -> Witness:
             b = mp.mpf(rng.randint(200, 600)) / 1000
 
             def eqs(m3, G1, G2, G3, a=a, b=b):
+                body = kovalevskaya(1).evaluate([a, b, m3, G1, G2, G3])
                 return [
-                    (a**2 + b**2 + 2 * m3**2) / 2 - G1 - hv,
-                    ((a**2 - b**2) / 2 + G1) ** 2 + (a * b + G2) ** 2 - 1,
+                    body["H"] - hv,
+                    body["F3"] - 1,
                     a * G1 + b * G2 + m3 * G3,
                     G1**2 + G2**2 + G3**2 - 1,
                 ]
@@ -409,13 +410,12 @@ def decide_bs_c0(f: Formula) -> Check:
     from symtop.paper.sec2_2_special_solutions import tracked_groebner
 
     R = PolyRing(PHASE + ("h",), QQ, grevlex)
-    m1, m2, m3, G1, G2, G3, H_ = R.gens
+    m1, m2, _m3, G1, G2, G3, H_ = R.gens
     top = kovalevskaya(1)
     V = [R(v.as_expr()) for v in top.vector_field()]
     sym = {sp.Symbol(n): R.gens[i] for i, n in enumerate(PHASE + ("h",))}
     rel = [m1 - evaluate(f["M1"], sym, R), m2, G3 - evaluate(f["g3"], sym, R)]
-    H = (m1**2 + m2**2 + 2 * m3**2) / 2 - G1
-    F3 = ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2
+    H, F3 = top.poly("H", R), top.poly("F3", R)
     gens = rel + [H - H_, G1**2 + G2**2 + G3**2 - 1]
     _, red = tracked_groebner(gens)
     parts = [
