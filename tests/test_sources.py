@@ -184,7 +184,7 @@ def test_standalone_recheck_of_the_examples(capsys):
     doc = json.loads(capsys.readouterr().out)
     counts, unbound, failures = recheck.check_file(doc, require_construction=True)
     assert failures == []
-    assert sum(counts.values()) >= len(EXPECTED)
+    assert sum(counts.values()) >= len(EXPECTED) and sum(unbound.values()) == 0
 
 
 def test_levels_of_named_quantities_and_real_conditions(tmp_path):
