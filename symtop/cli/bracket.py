@@ -18,6 +18,7 @@ from symtop.cli.io import UsageError
 
 __all__ = ["cmd_bracket", "register"]
 
+MAX_BRACKET_WORK = 10**6  # terms of F times terms of G
 _IDENT = re.compile(r"(?<![\w.])[^\W\d]\w*")
 
 
@@ -113,6 +114,13 @@ def cmd_bracket(args) -> int:
             polys.append(to_poly(S.parse(text), R))
         except (FormulaError, ValueError) as exc:
             raise UsageError(_explain(text, S, str(exc))) from None
+    # bounded work: the bracket multiplies every term of ∂F by every term of ∂G
+    work = len(polys[0]) * len(polys[1])
+    if work > MAX_BRACKET_WORK:
+        raise UsageError(
+            f"too large: F has {len(polys[0])} terms and G {len(polys[1])}; their bracket "
+            f"would take about {work:,} term products, more than the limit {MAX_BRACKET_WORK:,}"
+        )
     b = S.bracket(*polys)
     print(b.as_expr())
     return 0
