@@ -20,7 +20,7 @@ import sys
 from collections import Counter
 from collections.abc import Iterator
 
-from symtop.algebra.recompute import RecheckError, check
+from symtop.algebra.recompute import UNREADABLE, RecheckError, check
 
 __all__ = ["certificates", "check_file", "main"]
 
@@ -78,9 +78,7 @@ def main(argv=None) -> int:
     for k in ("identity", "ideal", "sign", "nonzero", "none"):
         print(f"{k:10} {kinds.get(k, 0):12d} {unbound.get(k, 0):8d}")
     print(f"{'total':10} {sum(kinds.values()):12d} {sum(unbound.values()):8d}")
-    bad_input = [
-        f for f in failures if "cannot read" in f or "not allowed" in f or "unknown name" in f
-    ]
+    bad_input = [f for f in failures if UNREADABLE in f]
     for f in failures:
         print("FAIL", f)
     if bad_input:

@@ -8,6 +8,8 @@ Used by the separation-of-variables proofs (:mod:`symtop.theory.kovalevskaya_var
 
 from __future__ import annotations
 
+import re
+
 import flint
 import sympy as sp
 from sympy.polys.domains import QQ
@@ -97,7 +99,11 @@ def flint_to_ring_inv(p, ctx):
 def _fstr(p) -> str:
     """flint's own printing, fast for long polynomials, with '**' for its '^' (so that every
     reader of the JSON, Python's grammar included, reads powers as powers)."""
-    return str(p).replace("^", "**")
+    text = str(p).replace("^", "**")
+    for n in p.context().names():  # a name SymPy also uses (S, E, I, gamma, …) as Symbol('n')
+        if n in vars(sp) and re.search(rf"\b{n}\b", text):
+            text = re.sub(rf"\b{n}\b", f"Symbol('{n}')", text)
+    return text
 
 
 def _membership_flint(

@@ -45,8 +45,7 @@ def decide_squares(f: Formula) -> Check:
     p = R(sp.expand(F - F3))
     summary = "F (with the defined S_i substituted) − F3 in Q[" + ", ".join(names) + "]"
     if free:
-        summary += f"; {', '.join(free)} used but not defined"
-        return Check(p == 0, cert.identity(p, summary + "."))
+        summary += f"; {', '.join(free)} used but not defined (free variables)"
     statement = [(n, f[n]) for n in f if n.startswith("S")] + [("F", f["F"])]
     F3_text = expr_str(F3)
     c = cert.bound(cert.identity(p, summary + "."), statement, f"F - ({F3_text})")
