@@ -159,6 +159,20 @@ def default_perturb(f: Formula) -> Formula:
 
 
 @dataclass(frozen=True)
+class Convention:
+    """A convention the paper states where a formula stands (e.g. §2.1: "To simplify the
+    evaluations further we will assume x = 1"), with the claim's decision under it.
+
+    :func:`run` decides a printed formula that fails in general under each stated convention
+    before calling it a misprint: if one proves it, the claim is ``verified`` under that
+    convention (named in ``Result.convention_note``, with the general failure noted)."""
+
+    name: str  # "x = 1"
+    where: str  # where and how the paper states it (a quotation)
+    decide: Callable[[Formula], Check]
+
+
+@dataclass(frozen=True)
 class Claim:
     """A statement to decide: the formula as printed, its transcription, and how to decide it.
 
@@ -213,6 +227,7 @@ class Claim:
     perturb: Callable[[Formula], Formula] = default_perturb
     tags: tuple[str, ...] = ()
     source: str = ""  # the title of the claim file a claim comes from ("" for the paper's)
+    stated: tuple[Convention, ...] = ()  # conventions the paper states where the formula stands
 
     def __post_init__(self):
         if self.expected not in STATUSES:
@@ -283,6 +298,7 @@ class Result:
     correction_note: str = ""
     misprint_kind: str | None = None  # symtop.theory.taxonomy: typo/lost-factor/normalization/…
     misprint_detail: str = ""  # what changed, or the map of a normalization
+    convention_note: str = ""  # verified only under a convention the paper states (which, where)
 
     @property
     def ok(self) -> bool:
@@ -331,6 +347,8 @@ class Result:
             seconds=round(self.seconds, 4),
             correction_note=self.correction_note,
         )
+        if self.convention_note:
+            d["convention_note"] = self.convention_note
         if self.misprint_kind is not None:
             d["misprint_kind"] = self.misprint_kind
             d["misprint_detail"] = self.misprint_detail
@@ -364,7 +382,19 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
     try:
         check = claim.decide(claim.printed)
         ccheck = None
-        if check.holds is False and claim.corrected is not None:
+        conv_note = ""
+        if check.holds is False:  # first under the conventions the paper states at that place
+            for conv in claim.stated:
+                cc = conv.decide(claim.printed)
+                if proven(cc):
+                    conv_note = (
+                        f"holds under the convention {conv.name} ({conv.where}); it fails for "
+                        f"the general case ({check.certificate.kind} certificate: "
+                        f"{check.certificate.summary})"
+                    )
+                    check = cc
+                    break
+        if (check.holds is False or conv_note) and claim.corrected is not None:
             ccheck = claim.decide(claim.corrected)
         wit = None
         # an undecided claim has no status without its witness: run it even when witnesses are off
@@ -384,6 +414,7 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
             wit,
             time.perf_counter() - t0,
             correction_note=claim.correction_note,
+            convention_note=conv_note,
         )
     except Exception as exc:  # an error is a result, reported, never hidden
         err = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"
@@ -412,6 +443,7 @@ def perturbed(claim: Claim) -> tuple[Formula, Check]:
 
 __all__ = [
     "Claim",
+    "Convention",
     "Check",
     "Formula",
     "Result",

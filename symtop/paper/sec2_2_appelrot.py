@@ -28,7 +28,7 @@ from symtop.theory.appelrot import (
     perturb_rhs,
     trajectory_witness,
 )
-from symtop.claims import Check, Claim, Formula
+from symtop.claims import Check, Claim, Convention, Formula
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 x, h, c, k, k2, z, m, a = sp.symbols("x h c k k2 z m a")
@@ -128,6 +128,32 @@ def decide_g2p4f4(f: Formula) -> Check:
     )
 
 
+def decide_g2p4f4_x1(f: Formula) -> Check:
+    """g2p4f4 under §2.1's convention x = 1: the same memberships with x = 1 everywhere (the
+    formula, the Delone relations g2p4f3, the levels and the Hamiltonian)."""
+    one = {x: 1}
+    return decide_on_set(
+        [sp.sympify(r).subs(one) for r in _rels(f)],
+        [r.subs(one) for r in DELONE],
+        Body((1, 1, 2), 1),
+        [sp.sympify(lv).subs(one) for lv in DELONE_LEVELS],
+        prefer=("z", "h", "c"),
+        summary=(
+            "Under the convention x = 1 of §2.1: each relation of g2p4f4 (square roots squared) "
+            "lies in the ideal of the Delone relations g2p4f3 and the levels γ² = 1, (M, γ) = c, "
+            "H = h, z = (M1² + M2²)/2, all at x = 1."
+        ),
+    )
+
+
+X1_CONVENTION = Convention(
+    "x = 1",
+    "§2.1, after g2p4f1: 'To simplify the evaluations further we will assume x=1'; the display "
+    "g2p4f4 writes x in its other relations",
+    decide_g2p4f4_x1,
+)
+
+
 def witness_g2p4f4(f: Formula):
     y0 = delone_point()
     return trajectory_witness(
@@ -170,6 +196,7 @@ def g4claim(
         conventions=("x symbolic", "z = (M1² + M2²)/2", "roots squared", *extra_conv),
         hypotheses=("g2p4f3", "|γ| = 1", "(M, γ) = c", "H = h"),
         method="ideal membership (substitution + Gröbner basis with cofactors)",
+        stated=(X1_CONVENTION,),
     )
 
 
@@ -493,7 +520,8 @@ CLAIMS = [
         corrected=Formula(z=Eq(z, x * sp.sqrt(g1**2 + g2**2))),
         note=r"(\gam_1^2+\gam_2^2)^{1/2} \to x(\gam_1^2+\gam_2^2)^{1/2} (a lost factor x: the printed "
         r"form holds only at x = 1, the normalization of §2.1, while g2p4f4 keeps x elsewhere)",
-        expected="misprint",
+        # verified under the convention x = 1 that §2.1 states (the general-x form is `corrected`)
+        expected="verified",
         perturb=perturb_rhs("z", M1 / 3),
     ),
     g4claim(
