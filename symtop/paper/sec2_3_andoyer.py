@@ -20,12 +20,15 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass, field
+from functools import cache
 
 import mpmath as mp
 import numpy as np
 import sympy as sp
 
+from symtop.algebra import certificates as cert
 from symtop.bodies import canonical as cn
+from symtop.bodies import numeric
 from symtop.claims import Check, Claim, Formula, Witness
 
 DPS = 40
@@ -205,6 +208,7 @@ class PeriodicPoint:
     trace: float | None = None
     det: float | None = None
     section_kind: str | None = None
+    polish: object = None  # dps -> (state, values): the family point at high precision
 
     @property
     def agrees(self) -> bool | None:
@@ -218,112 +222,152 @@ def _scan_roots(f, lo: float, hi: float, n: int = 800) -> list[float]:
     vs = [f(x) for x in xs]
     out = []
     for a, b, fa, fb in zip(xs, xs[1:], vs, vs[1:]):
-        if math.isfinite(fa) and math.isfinite(fb) and fa * fb < 0:
+        if fa == 0:
+            out.append(a)  # a root on the grid itself
+        elif math.isfinite(fa) and math.isfinite(fb) and fa * fb < 0:
             out.append(cn.bracket_root(f, a, b, fa, fb))
+    if vs and vs[-1] == 0:
+        out.append(xs[-1])
     return out
 
 
-def _pm_sqrt(v: float) -> list[float]:
-    if v < 0:
-        return []
-    r = math.sqrt(v)
-    return [r, -r] if r > 1e-12 else [0.0]
+def _families(top_name: str, h, c, lib) -> list[tuple[str, object, tuple[float, float]]]:
+    """The critical families as (name, point(p) -> (state, β²-values) or None, p-range), with
+    numbers of ``lib`` (math for scanning, mpmath for polishing); (M, γ) = c is built in."""
+    sq = lib.sqrt
+
+    def circ(a, sb):
+        v = 1 - a * a
+        return None if v < 0 else sb * sq(v)
+
+    fams = []
+    if top_name == "goryachev-chaplygin":
+        for name, A in (
+            ("II", lambda r: (1 + r * r) / (3 * r * r - 1)),
+            ("III", lambda r: (1 - r * r) / (1 + 3 * r * r)),
+        ):
+            for sb in (1, -1):
+
+                def pt(r, A=A, sb=sb):
+                    a = A(r)
+                    b = circ(a, sb)
+                    return (
+                        None
+                        if b is None
+                        else ([-r * b, 0 * r, r * a, a, 0 * r, b], {"rho": r, "a": a, "b": b})
+                    )
+
+                fams += [(name, pt, (-6.0, -1e-3)), (name, pt, (1e-3, 6.0))]
+        return fams
+    for sb in (1, -1):
+        # II+III (S): M = cγ, γ = (a, 0, b)
+        def p1(a, sb=sb):
+            b = circ(a, sb)
+            return (
+                None
+                if b is None
+                else ([c * a, 0 * a, c * b, a, 0 * a, b], {"c": c, "a": a, "b": b})
+            )
+
+        fams.append(("II+III (S)", p1, (-1.0, 1.0)))
+        if abs(c) > 1e-14:
+            # II+III (S''): M1 = ca − b²/c, M2 = cb + ab/c, M3 = 0, γ = (a, b, 0)
+            def p2(a, sb=sb):
+                b = circ(a, sb)
+                if b is None:
+                    return None
+                st = [c * a - b * b / c, c * b + a * b / c, 0 * a, a, b, 0 * a]
+                return st, {"c": c, "a": a, "b": b}
+
+            fams.append(("II+III (S'')", p2, (-1.0, 1.0)))
+
+        # IV (S''): M = (t, 0, 0), γ = (a, b, 0), a = c/t
+        def p3(t, sb=sb):
+            a = c / t
+            b = circ(a, sb)
+            return None if b is None else ([t, 0 * t, 0 * t, a, b, 0 * t], {"t": t, "a": a, "b": b})
+
+        fams += [("IV (S'')", p3, (-6.0, -1e-3)), ("IV (S'')", p3, (1e-3, 6.0))]
+        for sa_ in (1, -1):
+            # IV (S): M = (t, 0, −b/t), γ = (a, 0, b), a² + t²a − (1 + ct) = 0
+            def p4(t, sb=sb, sa_=sa_):
+                d = t**4 + 4 * (1 + c * t)
+                if d < 0:
+                    return None
+                a = (-(t * t) + sa_ * sq(d)) / 2
+                b = circ(a, sb)
+                return (
+                    None
+                    if b is None
+                    else ([t, 0 * t, -b / t, a, 0 * t, b], {"t": t, "a": a, "b": b})
+                )
+
+            fams += [("IV (S)", p4, (-6.0, -1e-3)), ("IV (S)", p4, (1e-3, 6.0))]
+
+        # I (Delone, k² = 0): M1 = m, M2 = 0, γ1 = −m²/2, γ3 = ±√(1 − m⁴/4), M3 = (c + m³/2)/γ3
+        def p5(m, sb=sb):
+            v = 1 - m**4 / 4
+            if v <= 1e-18:
+                return None
+            g3v = sb * sq(v)
+            return [m, 0 * m, (c + m**3 / 2) / g3v, -(m**2) / 2, 0 * m, g3v], {"m": m}
+
+        fams.append(("I (Delone)", p5, (-(2**0.5) + 1e-9, 2**0.5 - 1e-9)))
+    return fams
+
+
+def _energy_of(top_name: str):
+    k = 2 if top_name == "kovalevskaya" else 4
+    return lambda y: (y[0] ** 2 + y[1] ** 2 + k * y[2] ** 2) / 2 - y[3]
+
+
+def family_points(top_name: str, h: float, c: float, n: int = 1200) -> list[tuple[str, list, dict]]:
+    """Points of the critical families with H = h, (M, γ) = c (double precision): (family,
+    state, values); ``values["_polish"](dps)`` recomputes the point at ``dps`` digits."""
+    H = _energy_of(top_name)
+    out = []
+    for idx, (name, pt, (lo, hi)) in enumerate(_families(top_name, h, c, math)):
+
+        def eq(p, pt=pt):
+            r = pt(p)
+            return float("nan") if r is None else H(r[0]) - h
+
+        for p0 in _scan_roots(eq, lo, hi, n):
+            st, vals = pt(p0)
+            vals = dict(vals)
+            vals["_polish"] = _polisher(top_name, h, c, idx, p0)
+            out.append((name, [float(v) for v in st], vals))
+    return out
+
+
+def _polisher(top_name, h, c, idx, p0):
+    def polish(dps: int = 34):
+        with mp.workdps(dps + 6):
+            hq, cq = _mp_exact(h), _mp_exact(c)
+            _name, pt, _ = _families(top_name, hq, cq, mp)[idx]
+            H = _energy_of(top_name)
+            p = mp.findroot(lambda q: H(pt(q)[0]) - hq, mp.mpf(p0))
+            st, vals = pt(p)
+            return [+v for v in st], {k: +v for k, v in vals.items()}
+
+    return polish
+
+
+def _mp_exact(v) -> mp.mpf:
+    """A float portrait parameter read as the short decimal it was typed as (0.3 → 3/10)."""
+    q = sp.Rational(repr(float(v)))
+    return mp.mpf(int(q.p)) / int(q.q)
 
 
 def kovalevskaya_family_points(h: float, c: float) -> list[tuple[str, list, dict]]:
-    """Points of the Kovalevskaya critical families (x = 1) with H = h, (M, γ) = c:
-    (family, state, parameter values for β²)."""
-    out = []
-    # II+III (S): M = cγ, γ = (a, 0, b):  (c²/2) a² + a + h − c² = 0
-    if abs(c) < 1e-14:
-        roots_a = [-h]
-    else:
-        disc = 1 - 4 * (c * c / 2) * (h - c * c)
-        roots_a = [(-1 + s * math.sqrt(disc)) / c**2 for s in (1, -1)] if disc >= 0 else []
-    for a in roots_a:
-        if abs(a) <= 1:
-            for b in _pm_sqrt(1 - a * a):
-                out.append(("II+III (S)", [c * a, 0.0, c * b, a, 0.0, b], {"c": c, "a": a, "b": b}))
-    # II+III (S''): M1 = ca − b²/c, M2 = cb + ab/c, M3 = 0, γ = (a, b, 0)  (c ≠ 0)
-    if abs(c) > 1e-14:
-        for sb in (1, -1):
-
-            def H2(th, sb=sb):
-                a, b = math.cos(th), sb * abs(math.sin(th))
-                m1, m2 = c * a - b * b / c, c * b + a * b / c
-                return (m1 * m1 + m2 * m2) / 2 - a - h
-
-            for th in _scan_roots(H2, 1e-9, math.pi - 1e-9):
-                a, b = math.cos(th), sb * abs(math.sin(th))
-                st = [c * a - b * b / c, c * b + a * b / c, 0.0, a, b, 0.0]
-                out.append(("II+III (S'')", st, {"c": c, "a": a, "b": b}))
-    # IV (S''): M = (t, 0, 0), γ = (a, b, 0), a = c/t:  t³ − 2ht − 2c = 0
-    for t in np.roots([1.0, 0.0, -2 * h, -2 * c]):
-        if abs(t.imag) < 1e-12 and abs(t.real) > 1e-12:
-            t = float(t.real)
-            a = c / t
-            if abs(a) <= 1:
-                for b in _pm_sqrt(1 - a * a):
-                    out.append(("IV (S'')", [t, 0.0, 0.0, a, b, 0.0], {"t": t, "a": a, "b": b}))
-    # IV (S): M = (t, 0, −b/t), γ = (a, 0, b):  a² + t²a − (1 + ct) = 0, H = t²/2 + b²/t² − a
-    for sa in (1, -1):
-
-        def a_of(t, sa=sa):
-            d = t**4 + 4 * (1 + c * t)
-            return (-(t * t) + sa * math.sqrt(d)) / 2 if d >= 0 else float("nan")
-
-        def H4(t, sa=sa):
-            a = a_of(t)
-            if not (abs(a) <= 1):
-                return float("nan")
-            return t * t / 2 + (1 - a * a) / (t * t) - a - h
-
-        for lo, hi in ((-6.0, -1e-3), (1e-3, 6.0)):
-            for t in _scan_roots(H4, lo, hi, 1200):
-                a = a_of(t)
-                for b in _pm_sqrt(1 - a * a):
-                    st = [t, 0.0, -b / t, a, 0.0, b]
-                    out.append(("IV (S)", st, {"t": t, "a": a, "b": b}))
-    # I (Delone, k² = 0): M1 = m, M2 = 0, γ1 = −m²/2, γ2 = 0, γ3 = ±√(1 − m⁴/4), M3 = (c + m³/2)/γ3
-    for s3 in (1, -1):
-
-        def HD(m, s3=s3):
-            g3v = s3 * math.sqrt(max(1 - m**4 / 4, 0.0))
-            if abs(g3v) < 1e-9:
-                return float("nan")
-            m3 = (c + m**3 / 2) / g3v
-            return m * m + m3 * m3 - h
-
-        lim = 2**0.5 - 1e-9
-        for m in _scan_roots(HD, -lim, lim, 1200):
-            g3v = s3 * math.sqrt(1 - m**4 / 4)
-            st = [m, 0.0, (c + m**3 / 2) / g3v, -(m**2) / 2, 0.0, g3v]
-            out.append(("I (Delone)", st, {}))
-    return out
+    """Points of the Kovalevskaya critical families (x = 1) with H = h, (M, γ) = c."""
+    return family_points("kovalevskaya", h, c)
 
 
 def gc_family_points(h: float) -> list[tuple[str, list, dict]]:
     """Points of the Goryachev–Chaplygin critical families II, III (x = 1, c = 0) with H = h:
     M = ρ(−b, 0, a), γ = (a, 0, b), a = (1 + ρ²)/(3ρ² − 1) (II) or (1 − ρ²)/(1 + 3ρ²) (III)."""
-    out = []
-    fam = {
-        "II": lambda r: (1 + r * r) / (3 * r * r - 1),
-        "III": lambda r: (1 - r * r) / (1 + 3 * r * r),
-    }
-    for name, A in fam.items():
-
-        def HG(r, A=A):
-            a = A(r)
-            if not abs(a) <= 1:
-                return float("nan")
-            return (r * r * (1 - a * a) + 4 * r * r * a * a) / 2 - a - h
-
-        for lo, hi in ((-6.0, -1e-3), (1e-3, 6.0)):
-            for r in _scan_roots(HG, lo, hi, 1200):
-                a = A(r)
-                for b in _pm_sqrt(1 - a * a):
-                    out.append((name, [-r * b, 0.0, r * a, a, 0.0, b], {"rho": r, "a": a, "b": b}))
-    return out
+    return family_points("goryachev-chaplygin", h, 0.0)
 
 
 def _beta2(top_name: str, family: str, vals: dict) -> float | None:
@@ -334,7 +378,7 @@ def _beta2(top_name: str, family: str, vals: dict) -> float | None:
     if d is None or d.get("beta2") is None:
         return None
     e = d["beta2"]
-    subs = {s: vals[s.name] for s in e.free_symbols if s.name in vals}
+    subs = {s: float(vals[s.name]) for s in e.free_symbols if s.name in vals}
     try:
         return float(e.subs(subs))
     except (TypeError, ZeroDivisionError):
@@ -370,6 +414,7 @@ def periodic_points(
         pp = PeriodicPoint(
             family, y, b2, None if b2 is None else ("elliptic" if b2 < 0 else "hyperbolic")
         )
+        pp.polish = vals.get("_polish")
         try:
             first = integ.section(y, 1, 200.0)
         except RuntimeError:
@@ -445,3 +490,252 @@ def _return_jacobian(integ, y0, lift, k: int, eps: float = 1e-6):
         dl = math.remainder(img[0][0] - img[1][0], 2 * math.pi) / (2 * eps)
         cols.append((dl, (img[0][1] - img[1][1]) / (2 * eps)))
     return ((cols[0][0], cols[1][0]), (cols[0][1], cols[1][1]))
+
+
+# --- the 30-digit witness: periodicity and the monodromy of each periodic solution -------------
+
+WDPS = 30
+
+
+@cache
+def _q_integrator(top_name: str):
+    """heyoka's Taylor integrator in quadruple precision (real128, tol ≈ 1.9e-34), or None."""
+    from symtop.bodies import flows, tops
+
+    if not flows.heyoka_available():
+        return None
+    import heyoka as hy
+
+    hy.set_logger_level_error()
+    top = tops.kovalevskaya(x=1) if top_name == "kovalevskaya" else tops.goryachev_chaplygin(x=1)
+    S = flows.system(top)
+    xs = hy.make_vars(*flows.PHASE_NAMES)
+    eqs = [(x, flows._hy_poly(m, xs)) for x, m in zip(xs, S.vector_field)]
+    return hy.taylor_adaptive(eqs, [hy.real128(0)] * 6, fp_type=hy.real128, compact_mode=True)
+
+
+def _A(top_name: str) -> tuple:
+    return (1, 1, 2) if top_name == "kovalevskaya" else (1, 1, 4)
+
+
+def q_flow(top_name: str, y0, T) -> list:
+    """The state at time T from y0 (mpf), 34 digits: heyoka real128 when installed, else the
+    mpmath Taylor series of symtop.bodies.numeric (Def1 coded independently)."""
+    ta = _q_integrator(top_name)
+    if ta is None:
+        rhs = numeric.euler_poisson_rhs(_A(top_name), (1, 0, 0))
+        return numeric.trajectory(rhs, y0, [T], dps=WDPS + 2)[0]
+    import heyoka as hy
+
+    ta.time = hy.real128(0)
+    ta.state[:] = [hy.real128(mp.nstr(v, 40)) for v in y0]
+    ta.propagate_until(hy.real128(mp.nstr(T, 40)))
+    return [mp.mpf(str(v)) for v in ta.state]
+
+
+@dataclass
+class OrbitWitness:
+    family: str
+    period: mp.mpf
+    residual: mp.mpf  # |y(T) − y(0)|
+    trace: mp.mpf  # tr(monodromy) − 4 = λ + 1/λ
+    kind: str  # from the monodromy
+    exact_kind: str | None
+    section_kind: str | None
+
+
+def orbit_witness(top_name: str, pp: PeriodicPoint, period_guess: float) -> OrbitWitness:
+    """Polish the family point to 34 digits, the period by Newton on the hyperplane through it
+    orthogonal to the flow, and the monodromy by central differences (δ = 1e-12)."""
+    with mp.workdps(WDPS + 6):
+        y0, _vals = pp.polish(WDPS + 4)
+        rhs = numeric.euler_poisson_rhs(_A(top_name), (1, 0, 0))
+        f0 = rhs(0, y0)
+        T = mp.mpf(repr(period_guess))
+        for _ in range(20):
+            yT = q_flow(top_name, y0, T)
+            fT = rhs(0, yT)
+            e = mp.fsum((u - v) * w for u, v, w in zip(yT, y0, f0))
+            dT = e / mp.fsum(u * w for u, w in zip(fT, f0))
+            T -= dT
+            if abs(dT) < mp.mpf(10) ** (-WDPS):
+                break
+        yT = q_flow(top_name, y0, T)
+        res = mp.sqrt(mp.fsum((u - v) ** 2 for u, v in zip(yT, y0)))
+        d = mp.mpf(10) ** -12
+        tr = mp.mpf(0)
+        for j in range(6):
+            yp, ym = list(y0), list(y0)
+            yp[j] += d
+            ym[j] -= d
+            tr += (q_flow(top_name, yp, T)[j] - q_flow(top_name, ym, T)[j]) / (2 * d)
+        lam = tr - 4
+        kind = "elliptic" if abs(lam) < 2 else "hyperbolic"
+        return OrbitWitness(pp.family, +T, +res, +lam, kind, pp.exact_kind, pp.section_kind)
+
+
+def _period_guess(top_name: str, y0: list) -> float | None:
+    """The first return time of y0 to itself (double precision, dense grid, hyperplane)."""
+    from symtop.bodies import flows, tops
+
+    top = tops.kovalevskaya(x=1) if top_name == "kovalevskaya" else tops.goryachev_chaplygin(x=1)
+    S = flows.system(top)
+    ts = np.arange(0.0, 80.0, 0.01)
+    Y = flows.integrator(S).trajectory(y0, ts)
+    f0 = np.array(S.rhs(0, y0))
+    e = (Y - np.asarray(y0)) @ f0
+    dist = np.linalg.norm(Y - np.asarray(y0), axis=1)
+    for i in range(30, len(ts) - 1):
+        if e[i] < 0 <= e[i + 1] and dist[i + 1] < 0.3:
+            return float(ts[i] + 0.01 * (-e[i]) / (e[i + 1] - e[i]))
+    return None
+
+
+def witness_portraits(top_name: str, g0: float):
+    """Each Appelrot periodic solution met on the section at every energy of the formula: a
+    fixed point of the k-th return map (double precision, closing ≤ 1e-7), periodic at 30
+    digits (|y(T) − y(0)| ≤ 1e-25), and elliptic/hyperbolic alike from the monodromy (30
+    digits), from the section's return map and from the exact β² read with the formula's
+    convention ``elliptic_sign`` (−1: elliptic iff β² < 0, as proven)."""
+
+    def witness(fm: Formula) -> Witness:
+        c = float(fm["c"])
+        sign = int(fm["elliptic_sign"])
+        hs = [float(fm[k]) for k in fm if k.startswith("h")]
+        ok, worst, parts = True, mp.mpf(0), []
+        for h in hs:
+            pts = periodic_points(top_name, h, c, g0)
+            seen = set()
+            for p in pts:
+                if p.k is None or p.exact_kind is None or p.polish is None:
+                    continue
+                key = (p.family, round(p.trace or 0.0, 3))
+                if key in seen:  # a symmetric copy of an orbit already witnessed
+                    continue
+                seen.add(key)
+                T = _period_guess(top_name, p.start)
+                if T is None:
+                    ok = False
+                    parts.append(f"h = {h:g} {p.family}: no return found")
+                    continue
+                w = orbit_witness(top_name, p, T)
+                claimed = p.exact_kind if sign == -1 else _flip(p.exact_kind)
+                good = (
+                    w.residual <= mp.mpf(10) ** -25
+                    and p.closing is not None
+                    and p.closing < 1e-7
+                    and w.kind == claimed
+                    # on the rim of the physical region the section's Jacobian cannot be
+                    # formed (the lift leaves the level); the monodromy still decides there
+                    and p.section_kind in (claimed, None)
+                )
+                ok = ok and good
+                worst = max(worst, w.residual)
+                parts.append(
+                    f"h = {h:g} {p.family}: k = {p.k}, T = {mp.nstr(w.period, 12)}, "
+                    f"|y(T) − y(0)| = {mp.nstr(w.residual, 3)}, λ + 1/λ = {mp.nstr(w.trace, 8)} "
+                    f"({w.kind}; section {p.section_kind or 'Jacobian unavailable (rim)'}"
+                    + (f", tr = {p.trace:.5g}" if p.trace is not None else "")
+                    + f"; β² = {p.beta2:.5g})"
+                )
+        if not parts:
+            ok = False
+        return Witness(
+            "periodic solutions on the section: return map (double), period and monodromy "
+            "(heyoka real128 / mpmath Taylor)",
+            WDPS,
+            mp.nstr(worst, 5),
+            "1e-25 (periodicity); stability kinds equal",
+            bool(ok),
+            "; ".join(parts),
+        )
+
+    return witness
+
+
+def _flip(kind: str | None) -> str | None:
+    return {"elliptic": "hyperbolic", "hyperbolic": "elliptic"}.get(kind or "", None)
+
+
+def _undecided_portrait(fm: Formula) -> Check:
+    return Check(
+        None,
+        cert.undecided(
+            f"Fixed points of a Poincaré section and their type ({fm!r}) are properties of the "
+            "flow over a period; the critical families and β² are exact "
+            "(symtop.theory.bifurcation.stability), that they are fixed points of the section is "
+            "shown only numerically."
+        ),
+    )
+
+
+def _perturb_sign(fm: Formula) -> Formula:
+    """The statement with the stability convention reversed (elliptic iff β² > 0): false."""
+    return fm.replace(elliptic_sign=-int(fm["elliptic_sign"]))
+
+
+_K2 = (
+    r"\fig{ }[Phase portraits (sections by plane $g=\pi/2$) for"
+    "\n"
+    r"Kovalevskaya case at the zero value of area integral $c=0$ (three"
+    "\n"
+    r"qualitatively different types are shown)."
+)
+_GB = (
+    r"Letters $A_2,\,B_2,\,C_2,\,D_2,\,F_2$ denote the periodic solutions situated on"
+    "\n"
+    r"the branches of the bifurcation diagram (Fig.~\ref{gb1}). By contrast with"
+    "\n"
+    r"the previous portrait the unstable solutions (and the separatrices to"
+    "\n"
+    r"them) $D_2$ and $F_2$ are added."
+)
+
+CLAIMS += [
+    Claim(
+        id="sec2.3.portraits.k2.fixed",
+        label="k2",
+        section="2.3",
+        title="Portraits k2 (c = 0, g = π/2): the Appelrot periodic solutions are fixed points, "
+        "elliptic/hyperbolic as β²",
+        printed_latex=_K2,
+        printed=Formula(
+            h1=sp.Rational(-1, 2), h2=sp.Rational(1, 2), h3=sp.Rational(3, 2), c=0, elliptic_sign=-1
+        ),
+        decide=_undecided_portrait,
+        statement="At each energy of the three k2 intervals (h = −1/2, 1/2, 3/2; the paper prints "
+        "no values) every periodic solution of the classes II–IV crossing g = π/2 is a fixed point "
+        "of the k-th return map, and it is elliptic on the section exactly when β² < 0.",
+        conventions=(
+            "x = 1",
+            "|γ| = 1",
+            "c = (M, γ)",
+            "section g = π/2, g increasing",
+            "β² from symtop.theory.bifurcation.stability (elliptic iff β² < 0)",
+        ),
+        method="witness: double-precision return map (heyoka/DOP853) + 30-digit period and "
+        "monodromy",
+        expected="witness-only",
+        witness=witness_portraits("kovalevskaya", math.pi / 2),
+        perturb=_perturb_sign,
+        tags=("experiments", "portraits"),
+    ),
+    Claim(
+        id="sec3.2.portraits.gb2-gb3.fixed",
+        label="gb3",
+        section="3.2",
+        title="Portraits gb2, gb3 (h = 0.3, 1.3): branch II hyperbolic, III elliptic fixed points",
+        printed_latex=_GB,
+        printed=Formula(h1=sp.Rational(3, 10), h2=sp.Rational(13, 10), c=0, elliptic_sign=-1),
+        decide=_undecided_portrait,
+        statement="On the Goryachev–Chaplygin portraits at h = 0.3 and 1.3 (section g = π/2) the "
+        "periodic solutions of branches II and III are fixed points of the return map; II is "
+        "hyperbolic (β² = 12), III elliptic (β² = −12).",
+        conventions=("x = 1", "|γ| = 1", "(M, γ) = 0", "section g = π/2, g increasing"),
+        method="witness: double-precision return map + 30-digit period and monodromy",
+        expected="witness-only",
+        witness=witness_portraits("goryachev-chaplygin", math.pi / 2),
+        perturb=_perturb_sign,
+        tags=("experiments", "portraits"),
+    ),
+]
