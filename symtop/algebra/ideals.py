@@ -393,12 +393,6 @@ class Invariance:
     def powers(self) -> tuple[int, ...]:
         return tuple(m.power for m in self.results)
 
-    def check(self, summary: str):
-        """The decision as a :class:`symtop.claims.Check` (holds, stacked certificate)."""
-        from symtop.claims import Check
-
-        return Check(self.holds, self.certificate(summary))
-
     def certificate(self, summary: str) -> Certificate:
         if self.holds:
             return cert.stacked(self.results, self.results[0].generators, summary)

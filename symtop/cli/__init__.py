@@ -30,12 +30,12 @@ import threading
 import traceback
 
 from symtop import registry
-from symtop.cli import bracket, check, claims, diagram, integrals, motion, portrait, report
+from symtop.cli import audit, bracket, check, claims, diagram, integrals, motion, portrait, report
 from symtop.cli import io as _io
 from symtop.cli.io import UsageError
 
 # the sub-commands, imported explicitly: a broken one fails loudly, never vanishes
-COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait, motion)
+COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait, motion, audit)
 
 DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
 DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)

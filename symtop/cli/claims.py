@@ -6,6 +6,7 @@ import json
 
 from symtop import registry
 from symtop.claims import run
+from symtop.render import report
 from symtop.cli.check import add_claims_option, pool
 from symtop.cli.io import write_atomic
 
@@ -90,9 +91,7 @@ def cmd_verify(args) -> int:
         "seconds": round(sum(r.seconds for r in results), 3),
     }
     if args.latex:
-        from symtop.render.latex import document
-
-        write_atomic(args.latex, document(claims, results))
+        write_atomic(args.latex, report.to_latex(report.build(claims, results)))
     if args.json:
         print(json.dumps({"claims": [r.to_dict() for r in results], "summary": summary}, indent=1))
     else:

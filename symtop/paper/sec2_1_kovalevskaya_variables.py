@@ -108,6 +108,9 @@ def decide_quadratic(f: Formula) -> Check:
     names = ("z1", "z2", "h", "c", "k2", "W", "M1", "M2", "iu") + tuple(
         f"t{j}" for j in range(1, 10)
     )
+    # further constants of the formula are symbolic parameters (the statement holds for each value)
+    extra = sorted({str(q) for q in Rz.free_symbols} - set(names) - {"R", "R1", "R2"})
+    names += tuple(extra)
     Rg = ring_of(names)
     Z = {n: Rg.gens[i] for i, n in enumerate(names)}
 

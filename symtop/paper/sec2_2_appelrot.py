@@ -209,9 +209,15 @@ def decide_g2p4f5(f: Formula) -> Check:
     R, field, _H = setting(KOV_X, [])
     from symtop.algebra.rings import to_poly
 
-    d = field[0] - to_poly(f["dM1"].rhs, R)
+    # the whole equation is read: dM1 stands for Ṁ1, which the flow gives (field[0])
+    eq = f["dM1"]
+    rel = sp.expand(eq.lhs - eq.rhs)
+    dm1 = sp.Symbol("dM1")
+    if not rel.is_polynomial(dm1) or sp.degree(rel, dm1) != 1:
+        return Check(False, cert.undecided("the first equation must be linear in Ṁ1 (dM1)"))
+    d = to_poly(rel.subs(dm1, field[0].as_expr()), R)
     if d != 0:
-        return Check(False, cert.nonzero(d, "Ṁ1 − (printed M2M3) along the Kovalevskaya flow:"))
+        return Check(False, cert.nonzero(d, "lhs − rhs of the printed Ṁ1 = M2M3, Ṁ1 from the flow:"))
     return decide_on_set(
         [f["quad"]],
         DELONE,

@@ -908,6 +908,8 @@ F6 = Formula(
     y_minus=(3 + ch**2 - 4 * ch) / (9 - ch**2),
     scale=2 * sp.sqrt(x),
 )
+F6_LOWER = Formula(y_minus=F6["y_minus"], scale=F6["scale"])
+"""g2p4f6 with the lower sign only: the part g2p4f6.full states (the upper sign is no motion)."""
 
 
 def _perturb_row(f: Formula) -> Formula:
@@ -966,7 +968,7 @@ CLAIMS = [
         section="2.2",
         title="Staude asymptote: the lower sign is a solution of the full Euler–Poisson equations",
         printed_latex=r"M_1=\sqrt {2x} \frac {3 +\ch^2u\pm 4\ch u} {9-\ch^2 u}, \q u=2\sqrt {x} t.",
-        printed=F6,
+        printed=F6_LOWER,
         decide=decide_f6_full,
         perturb=lambda f: f.replace(scale=sp.sqrt(x)),
         statement="M1 of g2p4f6 with the lower sign, completed by the Delone relations (M2, M3 and γ in the "

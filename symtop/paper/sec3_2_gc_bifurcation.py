@@ -56,6 +56,8 @@ def decide_branches(fm: Formula) -> Check:
     vanishes identically on the printed parametrisation (h(t), f(t)) (identities in Q[t])."""
     r2 = _route2()
     named = {B.name_chaplygin(q): q for q in r2}
+    if sp.expand(fm["I"]) == 0:  # the zero polynomial names no branch
+        return Check(False, cert.undecided("the printed branch I is the zero polynomial"))
     lcI = sp.Poly(fm["I"], h, f).LC() / named["I"].LC()
     parts = [cert.minus(fm["I"], sp.Mul(lcI, named["I"].as_expr(), evaluate=False))]
     for name, kh, kf in (("II", "II_h", "II_f"), ("III", "III_h", "III_f")):
@@ -115,6 +117,8 @@ def decide_ranges(fm: Formula) -> Check:
 def decide_stability(fm: Formula) -> Check:
     """β² = tr(J²)/2 on the critical families II, III (X_K = 0 there): printed sign·β² > 0
     (sign certificate; +1 = hyperbolic/unstable, −1 = elliptic/stable)."""
+    if fm["II"] not in (1, -1) or fm["III"] not in (1, -1):  # the printed words are a sign each
+        return Check(False, cert.undecided("stability is encoded as +1 (unstable) or −1 (stable)"))
     fam = B.chaplygin_families()
     crit = fam["II"]["critical"] and fam["III"]["critical"]  # X_K = 0 at the family points
     b2, b3 = fam["II"]["beta2_rho"], fam["III"]["beta2_rho"]
@@ -187,6 +191,7 @@ def _claims():
                 III_f=t**3,
             ),
             decide=decide_branches,
+            tags=("zero-set:I",),  # the entry I names a branch by the zero set of a factor
             perturb=lambda fm: fm.replace(II_h=sp.Rational(3, 2) * t**2 + 2),
             conventions=CONV,
             method="identities: the route-2 factors vanish on the printed parametrisations",

@@ -99,16 +99,32 @@ def family2_point():
         return [mp.mpf(0), mp.mpf(0), mp.mpf(1) / 2, mp.cos(th), mp.sin(th), mp.mpf(0)]
 
 
+GORYACHEV_R1 = Eq(M1**2 + M2**2, b * M1 ** sp.Rational(2, 3))
+"""Goryachev's first relation (resh-gor), b > 0 a free constant."""
+
+
 def decide_f0(f: Formula) -> Check:
-    return decide_invariant(
+    """Both halves of the printed statement: the level {F = f} is invariant on (M, γ) = 0 (any x),
+    and Goryachev's particular solutions correspond to it — his relation M1² + M2² = bM1^{2/3}
+    is invariant together with {F = f} (x = 1, b symbolic).  The second half reads the printed
+    value: for f ≠ 0 the relation is not invariant there."""
+    level = decide_invariant(
         _rels(f),
         GC_X,
         (AREA,),
         summary=(
             "symbolic x: d/dt F lies in the ideal of (M, γ) (F is an integral on that level), so "
-            "{F = 0} is invariant there."
+            "{F = f} is invariant there."
         ),
     )
+    if not level.holds:
+        return level
+    eq = f["f"]
+    at_one = Eq(eq.lhs.subs(x, 1), eq.rhs.subs(x, 1))
+    pair = decide_resh_gor(Formula(r1=GORYACHEV_R1, r2=at_one))
+    if not pair.holds:
+        return Check(False, pair.certificate)
+    return Check(True, level.certificate.with_parts(pair.certificate))
 
 
 def goryachev_point():
@@ -208,7 +224,9 @@ CLAIMS = [
             params={"x": 1},
             what="F = 0 along a Goryachev solution (x = 1)",
         ),
-        statement="{F = 0} is invariant on (M, γ) = 0 (any x); the Goryachev tori (resh-gor) lie in it.",
+        statement="{F = 0} is invariant on (M, γ) = 0 (any x), and Goryachev's particular solutions "
+        "correspond to it: his relation M1² + M2² = bM1^{2/3} is invariant together with F = 0 (x = 1, "
+        "every b), which fails for F = f ≠ 0.",
         conventions=("x symbolic",),
         hypotheses=("(M, γ) = 0",),
         method="ideal membership",

@@ -1,0 +1,99 @@
+"""``symtop audit [ID …]``: mutate each verified claim's printed formula and see the decider reject it.
+
+Prints a kill-rate table (one row a claim), then every survivor: an *equivalent* survivor with the
+exact computation that shows the mutated statement is the same or still true, an *unexplained*
+one as a failure.  Exit 0 when no survivor is unexplained, 1 otherwise, 2 for bad input.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+from symtop import registry
+from symtop.audit import audit_claim
+from symtop.cli.io import UsageError
+
+
+def register(sub) -> None:
+    """Add ``audit`` to the ``symtop`` sub-commands."""
+    p = sub.add_parser("audit", help="mutation audit: does each decider read the whole statement?")
+    p.add_argument(
+        "ids", nargs="*", metavar="ID", help="claims or labels (all verified by default)"
+    )
+    p.add_argument("--per-mutant", default="20", metavar="S", help="seconds per mutant (default 20)")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(fn=cmd_audit)
+
+
+def _timeout(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise UsageError(f"--per-mutant must be a number of seconds, got {text!r}") from None
+    if not math.isfinite(v) or not 0 < v <= 3600:
+        raise UsageError("--per-mutant must be a finite number of seconds in (0, 3600]")
+    return v
+
+
+def cmd_audit(args) -> int:
+    timeout = _timeout(args.per_mutant)
+    claims = [c for c in registry.select(args.ids) if c.expected == "verified"]
+    if not claims:
+        raise UsageError("no verified claim selected (the audit mutates verified claims)")
+    audits = [audit_claim(c, timeout=timeout) for c in claims]
+    total = sum(a.total for a in audits)
+    killed = sum(a.killed for a in audits)
+    equivalent = sum(a.equivalent for a in audits)
+    survivors = [(a.claim_id, o) for a in audits for o in a.survivors]
+    rate = 1.0 if total == equivalent else killed / (total - equivalent)
+    if args.json:
+        rows = [
+            {
+                "id": a.claim_id,
+                "mutants": a.total,
+                "killed": a.killed,
+                "equivalent": a.equivalent,
+                "unexplained": len(a.survivors),
+                "kill_rate": round(a.kill_rate, 4),
+                "survivors": [
+                    {
+                        "entry": o.mutant.key,
+                        "operator": o.mutant.operator,
+                        "change": o.mutant.detail,
+                        "equivalent": o.equivalent,
+                    }
+                    for o in a.outcomes
+                    if not o.killed
+                ],
+            }
+            for a in audits
+        ]
+        summary = {"mutants": total, "killed": killed, "equivalent": equivalent}
+        summary |= {"unexplained": len(survivors), "kill_rate": round(rate, 4)}
+        print(json.dumps({"claims": rows, "summary": summary}, indent=1, ensure_ascii=False))
+        return 0 if not survivors else 1
+    print(
+        f"{'claim':30s} {'mutants':>7s} {'killed':>6s} {'equiv':>5s} {'unexpl':>6s} {'kill rate':>9s}"
+    )
+    for a in audits:
+        print(
+            f"{a.claim_id:30s} {a.total:7d} {a.killed:6d} {a.equivalent:5d} "
+            f"{len(a.survivors):6d} {100 * a.kill_rate:8.1f}%"
+        )
+    print(
+        f"\n{len(audits)} claims, {total} mutants: {killed} killed, {equivalent} equivalent, "
+        f"{len(survivors)} unexplained — {100 * rate:.1f}% of the non-equivalent mutants killed"
+    )
+    eq_rows = [(a.claim_id, o) for a in audits for o in a.outcomes if not o.killed and o.equivalent]
+    if eq_rows:
+        print("\nEquivalent survivors (each shown by an exact computation):")
+        for cid, o in eq_rows:
+            print(
+                f"  {cid} [{o.mutant.key}] {o.mutant.operator}: {o.mutant.detail[:70]} — {o.equivalent}"
+            )
+    if survivors:
+        print("\nUNEXPLAINED survivors (the decider does not read this part of the statement):")
+        for cid, o in survivors:
+            print(f"  {cid} [{o.mutant.key}] {o.mutant.operator}: {o.mutant.detail[:90]}")
+    return 0 if not survivors else 1
