@@ -26,7 +26,9 @@ The construction language (every name is a declared variable or an input):
   ``Tuple(…)``, ``Symbol('name')``;
 * ``bracket(f, g)``: the Lie–Poisson bracket of the certificate's ``structure``
   (``e3``, ``kappa`` with the parameter ``kappa``, ``so4``, ``so31``, ``e3xr3``, or
-  ``table``: Π_ab taken from the inputs ``pi_a_b``); ``jacobi(f, g, h)``;
+  ``table``: Π_ab taken from the inputs ``pi_a_b``, or ``derivations``: a canonical chart,
+  pairs ``pair__q__p`` and derivations D_u = Σ_v der__u__v ∂/∂v from the inputs);
+  ``jacobi(f, g, h)``;
 * ``dt(f)``: Σ_v ∂f/∂v · dot_v over the inputs ``dot_v`` (a stated vector field);
 * ``diff(f, x)``, ``numer(f)``, ``denom(f)``, ``subs(f, x1, v1, x2, v2, …)`` (simultaneous);
   each of these maps over a Tuple.
@@ -342,9 +344,39 @@ class Reader:
     def _grad(self, f) -> dict:
         return {n: self._d(f, n) for n in self.gen}
 
+    def _derivations(self, f, g):
+        """{f, g} = Σ_(q,p) D_q f·D_p g − D_p f·D_q g, with the pairs ``pair__q__p`` and the
+        derivations D_u f = Σ_v ∂f/∂v·der__u__v stated in the inputs (a canonical chart)."""
+        pairs = [k.split("__")[1:] for k in self.values if k.startswith("pair__")]
+        der: dict = {}
+        for k, v in self.values.items():
+            if k.startswith("der__"):
+                u, w = k.split("__")[1:]
+                if w not in self.gen:
+                    raise RecheckError(f"derivation entry {k!r}: unknown variable")
+                der.setdefault(u, []).append((w, v))
+
+        def D(u, h):
+            out = self.R.zero
+            for w, v in der.get(u, ()):
+                d = self._d(h, w)
+                if d != 0:
+                    out = self._add(out, self._mul(d, v))
+            return out
+
+        out = self.R.zero
+        for q, p in pairs:
+            t = self._sub(self._mul(D(q, f), D(p, g)), self._mul(D(p, f), D(q, g)))
+            out = self._add(out, t)
+        return out
+
     def bracket(self, f, g):
         if not self.structure_name:
             raise RecheckError("bracket used but the certificate names no structure")
+        if self.structure_name == "derivations":
+            if isinstance(f, tuple) or isinstance(g, tuple):
+                raise RecheckError("bracket of a Tuple")
+            return self._derivations(f, g)
         if self._pi is None:
             self._pi = _structure(self.structure_name, self.gen, self.values)
         if isinstance(f, tuple) or isinstance(g, tuple):

@@ -44,10 +44,10 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.polys.rings import PolyElement, PolyRing
 
-from symtop.algebra.certificates import Certificate
+from symtop.algebra.certificates import Certificate, bound
 from symtop.algebra.ideals import Reducer
 from symtop.algebra.rings import ring_of
-from symtop.algebra.rings import phase_ring
+from symtop.algebra.rings import phase_ring, poly_str
 from symtop.bodies.brackets import LiePoisson
 
 # --- the charts as data -------------------------------------------------------------------------
@@ -289,12 +289,22 @@ def darboux(images: Mapping[str, sp.Expr], chart: Chart) -> Darboux:
         ("(M, γ) = c", x[0] * x[3] + x[1] * x[4] + x[2] * x[5] - cval),
         ("|γ|² = 1", x[3] ** 2 + x[4] ** 2 + x[5] ** 2 - 1),
     ]
+    constructions = ["M1*g1 + M2*g2 + M3*g3 - c", "g1**2 + g2**2 + g3**2 - 1"]
+    P6 = phase_ring()
     for a in range(6):
         for b in range(a + 1, 6):
             t = canonical_bracket(x[a], x[b], chart) - _e3(a, b, x)
             targets.append((f"{{{PHASE6[a]}, {PHASE6[b]}}}", t))
+            e3 = poly_str(LiePoisson(P6).bracket(P6.gens[a], P6.gens[b]))
+            constructions.append(f"bracket({PHASE6[a]}, {PHASE6[b]}) - ({e3})")
+    # the statement: the images, the chart's derivations and pairs (re-checked from the JSON)
+    statement = (
+        [(n, poly_str(v)) for n, v in zip(PHASE6, x)]
+        + [(f"der__{u}__{w}", img) for u, table in chart.derivations for w, img in table]
+        + [(f"pair__{q}__{p}", "1") for q, p in chart.pairs]
+    )
     parts, failures = [], []
-    for what, t in targets:
+    for (what, t), construction in zip(targets, constructions):
         m = red.decide(t)
         summary = (
             f"{chart.name}: {what} — the canonical bracket (pairs "
@@ -303,7 +313,9 @@ def darboux(images: Mapping[str, sp.Expr], chart: Chart) -> Darboux:
         )
         if not m.holds:
             failures.append(what)
-        parts.append(m.certificate(summary))
+            parts.append(m.certificate(summary))
+        else:
+            parts.append(bound(m.certificate(summary), statement, construction, "derivations"))
     if failures:
         bad = [p for p in parts if p.kind == "nonzero"]
         # a nonzero normal form refutes only modulo a Gröbner basis: confirm it is one
