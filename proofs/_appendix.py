@@ -22,12 +22,18 @@ except ImportError:  # running from a clone without installation
 from symtop import registry
 from symtop.claims import run
 from symtop.render import latex as L
+from symtop.render import notation as N
 from symtop.render import report
 from symtop.render.coverage import headings, seed_text
 
 
 def _wrap(s: str, indent: str = "    ") -> str:
     return textwrap.fill(s, 100, initial_indent=indent, subsequent_indent=indent)
+
+
+def _block(eqs: list[str], indent: str = "      ") -> str:
+    """Multi-line (pretty-printed) equations, indented."""
+    return "\n".join(indent + ln for e in eqs for ln in e.splitlines())
 
 
 def _in(section: str, prefix: str) -> bool:
@@ -95,15 +101,20 @@ def _main(prefix: str, argv: list[str] | None) -> int:
         print(f"[{i}] {c.id} {lab} — {c.title}")
         if c.statement:
             print(_wrap("Claim: " + c.statement))
-        print("    Printed (seed LaTeX):")
-        print(_wrap(c.printed_latex, "      "))
-        print("    Transcription (SymPy LaTeX):")
-        print(_wrap(L.formula(c.printed).replace("\n", " "), "      "))
+        # Unicode mathematics in the terminal (the paper's names); LaTeX only with --latex
+        if args.latex:
+            print("    Printed (seed LaTeX):")
+            print(_wrap(c.printed_latex, "      "))
+        else:
+            print("    Printed (seed): " + L.latex_unicode(c.printed_latex))
+        print("    Transcription:")
+        print(_block(N.formula_unicode(c.printed, c.id)))
         if c.corrected is not None:
-            print("    Corrected (SymPy LaTeX):")
-            print(_wrap(L.formula(c.corrected).replace("\n", " "), "      "))
+            print("    Corrected:")
+            print(_block(N.formula_unicode(c.corrected, c.id)))
             if c.correction_note:
-                print(_wrap("Change: " + c.correction_note, "      "))
+                note = c.correction_note if args.latex else L.latex_unicode(c.correction_note)
+                print(_wrap("Change: " + note, "      "))
         for k in ("conventions", "hypotheses"):
             if getattr(c, k):
                 print(_wrap(f"{k.capitalize()}: " + "; ".join(getattr(c, k))))

@@ -413,6 +413,9 @@ def test_proof_script_runs():
     )
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     assert "Def1" in p.stdout and "verified" in p.stdout
+    # Unicode mathematics in the terminal: no LaTeX environments, no Python powers
+    assert r"\begin{gather" not in p.stdout and "**" not in p.stdout
+    assert "γ₁" in p.stdout
 
 
 @needs_tex

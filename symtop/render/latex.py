@@ -825,6 +825,99 @@ def note(s: str) -> str:
     return "".join(out)
 
 
+_UNI_MACROS = (
+    (r"\to", "→"),
+    (r"\gam", "γ"),
+    (r"\gamma", "γ"),
+    (r"\vfi", "φ"),
+    (r"\varphi", "φ"),
+    (r"\zeta", "ζ"),
+    (r"\varepsilon", "ε"),
+    (r"\varkappa", "ϰ"),
+    (r"\theta", "θ"),
+    (r"\ta", "θ"),
+    (r"\pm", "±"),
+    (r"\mp", "∓"),
+    (r"\alpha", "α"),
+    (r"\beta", "β"),
+    (r"\lambda", "λ"),
+    (r"\infty", "∞"),
+    (r"\setminus", "∖"),
+    (r"\cup", "∪"),
+    (r"\in", "∈"),
+    (r"\le", "≤"),
+    (r"\ge", "≥"),
+    (r"\ne", "≠"),
+    (r"\cdot", "·"),
+    (r"\dots", "…"),
+    (r"\sqrt", "√"),
+    (r"\diag", "diag"),
+    (r"\th", "th"),
+    (r"\ch", "ch"),
+    (r"\sh", "sh"),
+    (r"\cos", "cos"),
+    (r"\sin", "sin"),
+    (r"\bs", ""),
+    (r"\bf", ""),
+    (r"\quad", " "),
+    (r"\qq", " "),
+    (r"\q", " "),
+)
+_UNI_SUP = dict(zip("0123456789+-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻"))
+_UNI_SUB = dict(zip("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def latex_unicode(tex: str) -> str:
+    """A light LaTeX → Unicode rendering for the terminal (the seed's formulas, notes): Greek,
+    arrows, dots, fractions a/b, roots, indices and powers as sub- and superscripts.
+    Approximate; ``--latex`` shows the source."""
+    s = tex.replace("\\{", "\x01").replace("\\}", "\x02")
+    s = re.sub(r"\\(?:text|mbox|textrm|textit|mathrm|operatorname)\s*\{([^{}]*)\}", r"\1", s)
+    s = s.replace("$", "").replace("~", " ")
+    s = re.sub(r"\\(?:left|right|[Bb]ig{1,2}[lr]?)(?![A-Za-z])\s*", "", s)
+    for _ in range(6):  # innermost first
+        s2 = re.sub(r"\\sqrt\s*\{([^{}]*)\}", r"√(\1)", s)
+        s2 = re.sub(
+            r"\\(?:frac|tfrac|dfrac)\s*\{([^{}]*)\}\s*\{([^{}]*)\}",
+            lambda m: _par(m.group(1)) + "/" + _par(m.group(2)),
+            s2,
+        )
+        if s2 == s:
+            break
+        s = s2
+    s = re.sub(r"\\frac\s*(\w)\s*(\w)", r"\1/\2", s)
+    s = re.sub(r"\\(ddot|dot)(?![A-Za-z])\s*\{?\\?([A-Za-z]+?)\}?(?![a-z])", _acc, s)
+    for mac, uni in sorted(_UNI_MACROS, key=lambda t: -len(t[0])):
+        s = re.sub(re.escape(mac) + r"(?![A-Za-z])", uni, s)
+    s = re.sub(r"\\wt\s*\{([^{}]*)\}", lambda m: m.group(1) + "\u0303", s)
+    s = re.sub(
+        r"\^\{([0-9+-]+)\}|\^([0-9])",
+        lambda m: "".join(_UNI_SUP.get(ch, ch) for ch in (m.group(1) or m.group(2))),
+        s,
+    )
+    s = re.sub(
+        r"_\{([0-9]+)\}|_([0-9])",
+        lambda m: "".join(_UNI_SUB[ch] for ch in (m.group(1) or m.group(2))),
+        s,
+    )
+    s = re.sub(r"\\[,;:! ]", " ", s)
+    s = s.replace("{", "").replace("}", "").replace("\x01", "{").replace("\x02", "}")
+    s = s.replace("\\\\", "; ").replace("&", "")
+    return re.sub(r"\s+", " ", s).strip()
+
+
+def _par(t: str) -> str:
+    t = t.strip()
+    return t if re.fullmatch(r"[\w^\\]+|√\(.*\)", t) and "(" not in t[:1] else f"({t})"
+
+
+def _acc(m: re.Match) -> str:
+    base = {"vfi": "φ", "varphi": "φ", "zeta": "ζ", "gam": "γ", "theta": "θ", "ta": "θ"}.get(
+        m.group(2), m.group(2)
+    )
+    return base + ("\u0308" if m.group(1) == "ddot" else "\u0307")
+
+
 def note_markdown(s: str) -> str:
     """The same note for Markdown: formulas as ``$…$``, code in backticks."""
     out = []

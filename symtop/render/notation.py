@@ -127,6 +127,8 @@ OVERRIDES: dict[str, dict[str, str]] = {
     "g2p4f9": {"k1": "k_1", "k2": "k_2"},
     "g2p4f10": {"k1": "k_1", "k2": "k_2"},
     "sec2.2.III.theta": {"k1": "k_1", "k2": "k_2"},
+    "g2p5f2": {"c1": "c_1", "c2": "c_2"},  # the dt-coefficients, not c²
+    "g2p5f2.time": {"c1": "c_1", "c2": "c_2"},
 }
 
 # keys that are *names of the object* the value defines (shown on the left of "=")
@@ -185,6 +187,8 @@ def _rule(name: str) -> str:
         if b and name[1:] not in GREEK:
             head, _, idx = b.partition("_")
             return rf"\dot{{{head}}}" + (f"_{idx}" if idx else "")
+    if re.fullmatch(r"[a-z]{2,}(?:_[a-z]{2,})+", name):  # elliptic_sign → "elliptic sign"
+        return r"\text{" + name.replace("_", " ") + "}"
     m = re.match(r"^([A-Z]\d+)_([a-z])$", name)  # B1_h → h(B₁): a quantity at a named point
     if m:
         return f"{m.group(2)}({_base(m.group(1))})"
@@ -256,7 +260,7 @@ _UNI_GREEK = {
     r"\max": "max",
     r"\min": "min",
 }
-_SUBS = dict(zip("0123456789+-", "₀₁₂₃₄₅₆₇₈₉₊₋"))
+_SUBS = dict(zip("0123456789+-,", "₀₁₂₃₄₅₆₇₈₉₊₋,"))
 _SUPS = dict(zip("0123456789+-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻"))
 
 
@@ -275,7 +279,7 @@ def latex_to_unicode(tex: str) -> str:
     s = re.sub(r"\\(ddot|dot)\{?([^{}\s\\_^]+?)\}?(?=[_^\s]|$|\\|\))", acc, s)
     s = re.sub(r"\\(ddot|dot)\s*([^{}\s])", acc, s)
     s = re.sub(
-        r"_\{([0-9+-]+)\}|_([0-9+-])",
+        r"_\{([0-9+-]+(?:,[0-9+-]+)*)\}|_([0-9+-])",
         lambda m: "".join(_SUBS[c] for c in (m.group(1) or m.group(2))),
         s,
     )
@@ -365,7 +369,12 @@ class UnicodePrinter(PrettyPrinter):
     def _print_Symbol(self, e, bold_name=False):
         from sympy.printing.pretty.stringpict import prettyForm
 
+        if e.name.startswith("§"):  # a label already in Unicode (a key of a Formula)
+            return prettyForm(e.name[1:])
         return prettyForm(symbol_unicode(e.name, self.claim))
+
+    def _print_Changed(self, e):
+        return self._print(e.args[0])
 
 
 def expr_latex(v, claim: str | None = None) -> str:
@@ -381,6 +390,32 @@ def expr_unicode(v, claim: str | None = None) -> str:
     if isinstance(v, str):
         return v
     return UnicodePrinter(claim).doprint(v)
+
+
+def formula_unicode(f: Formula, claim: str | None = None) -> list[str]:
+    """A Formula as Unicode equations for the terminal (SymPy's pretty printer, the paper's
+    names): one multi-line string per equation."""
+    pr = UnicodePrinter(claim)
+    keys = list(f)
+    out = []
+    if {"lhs", "rhs"} <= set(keys):
+        out.append(pr.doprint(sp.Eq(f["lhs"], f["rhs"], evaluate=False)))
+        keys = [k for k in keys if k not in ("lhs", "rhs")]
+    for k in keys:
+        v = f[k]
+        if isinstance(v, str):
+            out.append(f"{latex_to_unicode(key_latex(k, claim))} = {v}")
+        elif isinstance(v, sp.Equality):
+            out.append(pr.doprint(v))
+        elif isinstance(v, sp.Expr) and _is_residual(k, v):
+            out.append(pr.doprint(sp.Eq(v, 0, evaluate=False)))
+        else:
+            name = sp.Symbol("§" + latex_to_unicode(key_latex(k, claim)))
+            try:
+                out.append(pr.doprint(sp.Eq(name, v, evaluate=False)))
+            except (TypeError, ValueError, AttributeError):
+                out.append(f"{name.name[1:]} = {pr.doprint(v)}")
+    return out
 
 
 # --- a Formula as equations ------------------------------------------------------------------
@@ -594,6 +629,7 @@ def _joint(f: Formula, k: str, changed: list[str]) -> bool:
 
 __all__ = [
     "Changed",
+    "formula_unicode",
     "NotationPrinter",
     "UnicodePrinter",
     "diff",
