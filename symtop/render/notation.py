@@ -629,7 +629,6 @@ def _joint(f: Formula, k: str, changed: list[str]) -> bool:
 
 __all__ = [
     "Changed",
-    "formula_unicode",
     "NotationPrinter",
     "UnicodePrinter",
     "diff",
@@ -637,6 +636,7 @@ __all__ = [
     "expr_latex",
     "expr_unicode",
     "formula_rows",
+    "formula_unicode",
     "has_notation",
     "key_latex",
     "latex_to_unicode",
