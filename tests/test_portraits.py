@@ -151,3 +151,33 @@ def test_motion_cli(tmp_path):
         assert main(["motion", "delone", "-o", str(bad)] + extra) == 2
     assert main(["motion", "delone", "--h", "1", "--phi", "1", "-o", str(bad)]) == 2
     assert not bad.exists()
+
+
+# --- the stochastic layer (perturbed Goryachev–Chaplygin, h = 1.5) -------------------------------
+
+
+def test_layer_is_empty_when_integrable_and_not_when_perturbed():
+    """c = 0: Goryachev–Chaplygin is integrable, no orbit exceeds the FTLE threshold; c = 0.4:
+    a stochastic layer (the measurement can fail); Kovalevskaya at c = 0.4 stays integrable."""
+    grid = (6, 4)
+    _n, phys, chaos = pr.layer_sample("goryachev-chaplygin", 1.5, 0.0, 0, grid)
+    assert phys > 10 and chaos == 0
+    _n, phys, chaos = pr.layer_sample("goryachev-chaplygin", 1.5, 0.4, 0, grid)
+    assert chaos / phys > 0.2
+    _n, phys, chaos = pr.layer_sample("kovalevskaya", 1.5, 0.4, 0, grid)
+    assert phys > 10 and chaos == 0
+
+
+def test_layer_sweep_jobs_do_not_change_results():
+    a = pr.layer_sweep("goryachev-chaplygin", 1.5, [0.0, 0.5], replicates=2, jobs=1, grid=(4, 3))
+    b = pr.layer_sweep("goryachev-chaplygin", 1.5, [0.0, 0.5], replicates=2, jobs=2, grid=(4, 3))
+    assert a == b
+
+
+def test_layer_cli_usage(tmp_path):
+    out = tmp_path / "l.png"
+    base = ["portrait", "goryachev-chaplygin", "--h", "1.5", "-o", str(out)]
+    assert main(base + ["--layer", "0:1"]) == 2
+    assert main(base + ["--layer", "0:1:1"]) == 2
+    assert main(base + ["--layer", "0:1:3", "--jobs", "0"]) == 2
+    assert not out.exists()

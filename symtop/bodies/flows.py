@@ -665,3 +665,66 @@ def apexes(states: np.ndarray) -> np.ndarray:
     g, a = states[:, 3:6], states[:, 6:9]
     b = np.cross(g, a)
     return np.stack([a, b, g], axis=2)  # [n, i, (X, Y, Z)]
+
+
+# --- tangent dynamics: finite-time Lyapunov exponents -----------------------------------------
+
+
+def _diff_mons(mons: Monomials, j: int) -> Monomials:
+    out = []
+    for exps, c in mons:
+        if exps[j]:
+            e = list(exps)
+            e[j] -= 1
+            out.append((tuple(e), c * exps[j]))
+    return tuple(out)
+
+
+def jacobian_monomials(sys: System) -> tuple[tuple[Monomials, ...], ...]:
+    """∂f_i/∂x_j of the vector field, exactly, as monomial tables."""
+    return tuple(tuple(_diff_mons(f, j) for j in range(6)) for f in sys.vector_field)
+
+
+def ftle(sys: System, y0s, T: float, method: str | None = None, seed_vector=None) -> list[float]:
+    """For each start, (1/T) log(|δ(T)|/|δ(0)|) of the tangent flow δ̇ = Df(y) δ (δ(0) a fixed
+    unit vector): positive and ≫ log(T)/T on a chaotic orbit, ~ log(T)/T on a regular one."""
+    d0 = np.asarray(seed_vector if seed_vector is not None else [1, 1, 1, 1, 1, 1], dtype=float)
+    d0 = d0 / np.linalg.norm(d0)
+    J = jacobian_monomials(sys)
+    method = method or default_method()
+    out = []
+    if method == "heyoka":
+        import heyoka as hy
+
+        hy.set_logger_level_error()
+        xs = hy.make_vars(*PHASE_NAMES, "d1", "d2", "d3", "d4", "d5", "d6")
+        eqs = [(x, _hy_poly(m, xs[:6])) for x, m in zip(xs[:6], sys.vector_field)]
+        for i in range(6):
+            terms = [_hy_poly(J[i][j], xs[:6]) * xs[6 + j] for j in range(6) if J[i][j]]
+            eqs.append((xs[6 + i], hy.sum(terms) if len(terms) > 1 else terms[0]))
+        B = simd_batch()
+        ta = hy.taylor_adaptive_batch(eqs, np.zeros((12, B)), tol=1e-13)
+        for k in range(0, len(y0s), B):
+            group = [np.concatenate([np.asarray(y[:6], float), d0]) for y in y0s[k : k + B]]
+            n = len(group)
+            group += [group[-1]] * (B - n)
+            ta.set_time(0.0)
+            ta.state[:] = np.array(group).T
+            ta.propagate_until(float(T))
+            st = np.array(ta.state)
+            for i in range(n):
+                out.append(float(np.log(np.linalg.norm(st[6:, i])) / T))
+        return out
+    from scipy.integrate import solve_ivp
+
+    rhs = sys._rhs
+    jac = _compile_numpy([m for row in J for m in row], "jac")
+
+    def f(t, y):
+        Jm = np.array(jac(y[:6])).reshape(6, 6)
+        return list(rhs(y[:6])) + list(Jm @ y[6:])
+
+    for y in y0s:
+        sol = solve_ivp(f, (0, T), list(y[:6]) + list(d0), method="DOP853", rtol=1e-11, atol=1e-11)
+        out.append(float(np.log(np.linalg.norm(sol.y[6:, -1])) / T))
+    return out

@@ -3,6 +3,7 @@
     symtop portrait kovalevskaya --c 0 --h 0.5 --section g=pi/2 -o k2b.png
     symtop portrait goryachev-chaplygin --h 1.3 --section g=pi/2 -o gb3.svg --json gb3.json
     symtop portrait goryachev-chaplygin --h 1.5 --perturb c=0.1 -o gb4p.pdf
+    symtop portrait goryachev-chaplygin --h 1.5 --layer 0:1.6:17 --jobs 2 -o layer.png
 
 The format follows the extension (.png, .pdf, .svg).  ``--json FILE`` writes every crossing
 (time, state, l, L/G) of every orbit, the drift of every integral and the periodic points with
@@ -78,9 +79,47 @@ def register(sub) -> None:
     p.add_argument("--crossings", type=int, default=400, help="crossings per orbit (default 400)")
     p.add_argument("--method", choices=("heyoka", "dop853"), help="integrator (default: heyoka)")
     p.add_argument("--no-periodic", action="store_true", help="do not mark periodic solutions")
+    p.add_argument(
+        "--layer",
+        metavar="C0:C1:N",
+        help="instead of a portrait: the chaotic fraction (FTLE) vs the area constant c on N "
+        "values from C0 to C1 (the stochastic layer of the perturbed top)",
+    )
+    p.add_argument("--replicates", type=int, default=4, help="--layer: jittered grids per c")
+    p.add_argument(
+        "--jobs", type=int, default=os.cpu_count() or 1, help="--layer: worker processes"
+    )
     p.add_argument("-o", "--output", required=True, help="the figure (.png, .pdf or .svg)")
     p.add_argument("--json", metavar="FILE", help="also write every crossing as JSON")
     p.set_defaults(fn=cmd_portrait)
+
+
+def parse_layer(text: str) -> list[float]:
+    parts = (text or "").split(":")
+    if len(parts) != 3:
+        raise UsageError(f"--layer: expected C0:C1:N, got {text!r}")
+    c0, c1 = parse_number(parts[0], "--layer"), parse_number(parts[1], "--layer")
+    if not re.match(r"^\s*\d+\s*$", parts[2]) or not 2 <= int(parts[2]) <= 200:
+        raise UsageError("--layer: N must be an integer between 2 and 200")
+    n = int(parts[2])
+    return [c0 + (c1 - c0) * i / (n - 1) for i in range(n)]
+
+
+def cmd_layer(args, fmt: str, out: str, js: str | None) -> int:
+    from symtop.render import portraits as pr
+
+    cs = parse_layer(args.layer)
+    h = parse_number(args.h, "--h")
+    if not 1 <= args.replicates <= 50:
+        raise UsageError("--replicates must be between 1 and 50")
+    if not 1 <= args.jobs <= 256:
+        raise UsageError("--jobs must be between 1 and 256")
+    data = pr.layer_sweep(args.top, h, cs, args.replicates, args.jobs)
+    fig = pr.layer_figure_bytes(data, fmt)
+    if js is not None:
+        write_atomic(js, json.dumps(data, indent=1) + "\n")
+    write_bytes_atomic(out, fig)
+    return 0
 
 
 def _format(path: str) -> str:
@@ -128,6 +167,8 @@ def cmd_portrait(args) -> int:
     js = check_output(args.json, "--json") if args.json else None
     if js is not None and os.path.realpath(js) == os.path.realpath(out):
         raise UsageError("--json and -o name the same file")
+    if args.layer is not None:
+        return cmd_layer(args, fmt, out, js)
     spec = build_spec(args)
     from symtop.render import portraits as pr
 

@@ -263,3 +263,118 @@ def to_json(P: Portrait) -> dict:
             for p in P.periodic
         ],
     }
+
+
+# --- the stochastic layer of the perturbed Goryachev–Chaplygin top (Section 3.2, Fig. gb4) -----
+
+LAYER_T = 500.0  # integration time of the finite-time Lyapunov exponent
+
+
+def layer_threshold(T: float = LAYER_T) -> float:
+    """Chaotic when the FTLE exceeds 3 log(T)/T: a regular orbit's tangent vector grows at most
+    polynomially (|δ| ~ T, FTLE ≈ log(T)/T; at c = 0, the integrable case, every orbit stays
+    below it), a chaotic one exponentially."""
+    return 3 * math.log(T) / T
+
+
+def layer_sample(top: str, h: float, c: float, replicate: int, grid=(16, 8), T: float = LAYER_T):
+    """One replicate: a jittered grid of (l, L/G) on g = π/2; returns (grid points, physical
+    points, chaotic points).  Deterministic in (c, replicate)."""
+    S = system_for(top, c)
+    energy = lambda y: S.integral_values(y)[0]
+    nl, nu = grid
+    rng = np.random.default_rng(1000 + replicate)
+    ol, ou = rng.uniform(0, 1, 2)
+    ys = []
+    for i in range(nl):
+        for j in range(nu):
+            lv = 2 * math.pi * (i + ol) / nl
+            u = -1 + 2 * (j + ou) / nu
+            r = cn.lift_to_level(energy, h, c, lv, u, math.pi / 2, n_grid=80)
+            if r:
+                ys.append(r[0])
+    if not ys:
+        return nl * nu, 0, 0
+    lam = flows.ftle(S, ys, T)
+    return nl * nu, len(ys), int(sum(v > layer_threshold(T) for v in lam))
+
+
+def _layer_task(args):
+    return args, layer_sample(*args)
+
+
+def layer_sweep(top: str, h: float, cs, replicates: int = 4, jobs: int = 1, grid=(16, 8)) -> dict:
+    """The chaotic fraction of the section vs c, mean ± standard error over jittered grids;
+    with ``jobs`` > 1 the (c, replicate) tasks run in a process pool (the results do not
+    depend on ``jobs``: every task is deterministic and they are collected in order)."""
+    cs = [round(float(c), 12) for c in cs]
+    tasks = [(top, h, c, r, grid) for c in cs for r in range(replicates)]
+    if jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        with ProcessPoolExecutor(max_workers=jobs) as ex:
+            res = dict(ex.map(_layer_task, tasks))
+    else:
+        res = dict(map(_layer_task, tasks))
+    rows = []
+    for c in cs:
+        fr, area = [], []
+        for r in range(replicates):
+            n, phys, chaos = res[(top, h, c, r, grid)]
+            fr.append(chaos / phys if phys else 0.0)
+            area.append(phys / n)
+        fr_a = np.array(fr)
+        rows.append(
+            {
+                "c": float(c),
+                "chaotic_fraction": float(fr_a.mean()),
+                "stderr": float(fr_a.std(ddof=1) / math.sqrt(len(fr))) if len(fr) > 1 else 0.0,
+                "physical_fraction": float(np.mean(area)),
+                "chaotic_area": float(np.mean([f * a for f, a in zip(fr, area)])),
+            }
+        )
+    return {
+        "top": top,
+        "h": h,
+        "T": LAYER_T,
+        "threshold": layer_threshold(),
+        "grid": list(grid),
+        "replicates": replicates,
+        "rows": rows,
+    }
+
+
+def layer_figure_bytes(data: dict, fmt: str) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = data["rows"]
+    cs = [r["c"] for r in rows]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.errorbar(
+        cs,
+        [r["chaotic_fraction"] for r in rows],
+        yerr=[r["stderr"] for r in rows],
+        fmt="o-",
+        capsize=3,
+        label="chaotic fraction of the accessible section",
+    )
+    ax.plot(
+        cs, [r["physical_fraction"] for r in rows], "s--", label="accessible fraction of (l, L/G)"
+    )
+    ax.plot(cs, [r["chaotic_area"] for r in rows], "^:", label="chaotic fraction of all (l, L/G)")
+    ax.set_xlabel("area constant c")
+    ax.set_ylabel("fraction")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title(
+        f"Goryachev–Chaplygin perturbed by c, h = {data['h']:g}, g = π/2 (FTLE, T = {data['T']:g})",
+        fontsize=9,
+    )
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format=fmt, dpi=150)
+    plt.close(fig)
+    return buf.getvalue()
