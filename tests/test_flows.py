@@ -88,3 +88,23 @@ def test_first_return_of_a_fixed_point_is_small_and_of_a_generic_point_not(kov):
     y0 = _start(kov)
     fr = flows.first_return(kov, y0, G0, method="dop853")
     assert fr.time > 0 and fr.distance > 1e-3
+
+
+def test_verify_jobs_gives_the_results_of_one_job(capsys):
+    """symtop verify --jobs 2 (forked workers) equals --jobs 1, up to the timings."""
+    import json
+
+    from symtop.cli import main
+
+    ids = ["sec2.3.andoyer.darboux", "sec1.euler.darboux", "Def5"]
+    out = []
+    for jobs in ("1", "2"):
+        assert main(["verify", "--json", "--jobs", jobs] + ids) == 0
+        d = json.loads(capsys.readouterr().out)
+        for c in d["claims"]:
+            c.pop("seconds")
+        d["summary"].pop("seconds")
+        out.append(d)
+    assert out[0] == out[1]
+    assert [c["id"] for c in out[1]["claims"]][:2] == ids[:2]
+    assert main(["verify", "--jobs", "0", "Def5"]) == 2

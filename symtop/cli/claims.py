@@ -8,7 +8,7 @@ from symtop import registry
 from symtop.claims import run
 from symtop.render import report
 from symtop.cli.check import add_claims_option, pool
-from symtop.cli.io import write_atomic
+from symtop.cli.io import UsageError, write_atomic
 
 
 def register(sub) -> None:
@@ -34,7 +34,40 @@ def register(sub) -> None:
         action="store_true",
         help="skip the numeric witnesses of exactly decided claims",
     )
+    v.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="decide the claims in N worker processes (same results and order as --jobs 1)",
+    )
     v.set_defaults(fn=cmd_verify)
+
+
+_WORK: list = []  # the claims of the current verify, inherited by forked workers
+
+
+def _run_one(args: tuple[int, bool]):
+    i, with_witness = args
+    return run(_WORK[i], with_witness=with_witness)
+
+
+def _results(claims, with_witness: bool, jobs: int):
+    """Results in the order of ``claims``; with jobs > 1 from a pool of forked processes (each
+    claim is decided independently, so the results are those of jobs = 1)."""
+    if jobs <= 1 or len(claims) < 2:
+        for c in claims:
+            yield run(c, with_witness=with_witness)
+        return
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    _WORK[:] = list(claims)
+    ctx = multiprocessing.get_context("fork")
+    try:
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as ex:
+            yield from ex.map(_run_one, [(i, with_witness) for i in range(len(claims))])
+    finally:
+        _WORK.clear()
 
 
 def cmd_list(args) -> int:
@@ -69,10 +102,13 @@ def cmd_verify(args) -> int:
     claims = registry.select(args.ids, pool(args))
     results = []
     human = not args.json
+    if not 1 <= args.jobs <= 256:
+        raise UsageError("--jobs must be between 1 and 256")
+    stream = _results(claims, not args.no_witness, args.jobs)
     for i, c in enumerate(claims, 1):
         if human:
             print(f"[{i:3d}/{len(claims)}] {c.id:32s} ", end="", flush=True)
-        r = run(c, with_witness=not args.no_witness)
+        r = next(stream)
         results.append(r)
         if human:
             mark = "ok " if r.ok else "!! "
