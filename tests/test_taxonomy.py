@@ -98,3 +98,13 @@ def test_registry_examples(cid):
         assert got.kind == "lost-factor" and "square" in got.detail
     if cid == "diagram.stab4":
         assert got.kind == "substantive" and "no rescaling" in got.detail
+
+
+def test_remark_c_fails_only_after_a_search():
+    """The c ≠ 0 remark after g2p4f12 uses an angle the paper defines only in words: before
+    `fails`, a family of natural definitions is searched, and the certificate says so."""
+    c = registry.get("sec2.2.III.remark_c")
+    r = run(c, with_witness=False)
+    assert r.status == "fails"
+    s = r.check.certificate.summary
+    assert "Searched as well" in s and "angular variables" in s and "none of them" in s

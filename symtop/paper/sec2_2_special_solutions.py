@@ -28,12 +28,12 @@ from sympy.polys.fields import FracField
 from sympy.polys.orderings import grevlex
 from sympy.polys.rings import PolyElement, PolyRing
 
-from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.elliptic import (
     Derivation,
     Tower,
     cn,
+    decide_stacked,
     dn,
     evaluate,
     hyperbolic_derivation,
@@ -41,12 +41,12 @@ from symtop.algebra.elliptic import (
     jacobi_derivation,
     jacobi_tower,
     sn,
-    decide_stacked,
 )
 from symtop.algebra.ideals import Reducer
 from symtop.algebra.rings import PHASE
-from symtop.claims import Check, Claim, Formula, Witness
+from symtop.bodies import numeric
 from symtop.bodies.tops import kovalevskaya
+from symtop.claims import Check, Claim, Formula, Witness
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 x, h, k, c, t, u = sp.symbols("x h k c t u")
@@ -329,12 +329,14 @@ def decide_f12(f: Formula) -> Check:
     return Check(True, replace(chk.certificate, summary=chk.certificate.summary + note))
 
 
-def decide_remark_c(f: Formula) -> Check:
-    """The remark's equation with the φ of g2p4f9, on the class III set with c ≠ 0,
-    {H = h, (M, γ) = c, F3 = (h − c²)², |γ| = 1}, norm test as in g2p4f12, at the exact
-    specialization x = 1, c = 1/2, h = 2 (inside the class III range c² ≤ h ≤ c² + 1/(2c²)); a
-    membership identity would survive specialization, so a nonzero normal form there certifies
-    the failure for symbolic x, c, h)."""
+REMARK_C_SHIFTS = (QQ(-1), QQ(-1, 2), QQ(0), QQ(1, 2), QQ(1))
+"""Coefficients α, β of the family of angular variables searched for the remark after g2p4f12."""
+
+
+def _remark_c_norm(f: Formula, angle: Callable) -> tuple[PolyElement, list[PolyElement]]:
+    """The norm of the numerator of φ̇² − rhs for the angle with sin φ ∝ S, cos φ ∝ C,
+    ``(S, C) = angle(M1, M2, M3, γ1, γ2, γ3, c)``, on the class III set with c ≠ 0 at the exact
+    specialization x = 1, c = 1/2, h = 2 (ρ² = S² + C²), and the set's generators."""
     xv, cv, hv = QQ(1), QQ(1, 2), QQ(2)
     Kc = FracField(PHASE + ("rho",), QQ)
     m1, m2, m3, G1, G2, G3, rho = Kc.gens
@@ -350,11 +352,12 @@ def decide_remark_c(f: Formula) -> Check:
             "g3": G1 * m2 - G2 * m1,
         },
     )
-    pd = (d(m1) * m3 - m1 * d(m3)) / (m1**2 + m3**2)
+    S, C = angle(m1, m2, m3, G1, G2, G3, Kc(cv))
+    pd = (d(S) * C - S * d(C)) / (S**2 + C**2)
     atoms = {
         phid: pd,
-        cosphi: m3 / rho,
-        sinphi: m1 / rho,
+        cosphi: C / rho,
+        sinphi: S / rho,
         h: H_,
         x: Kc(xv),
         c: Kc(cv),
@@ -363,12 +366,14 @@ def decide_remark_c(f: Formula) -> Check:
     e = evaluate(f["phid2"] - f["rhs"], atoms, Kc)
     Rc = PolyRing(Kc.symbols, QQ, grevlex)
     N = Rc(e.numer.as_expr())
-    M1r, M3r = Rc.gens[0], Rc.gens[2]
-    nf, _ = Tower.of(Rc, {"rho": M1r**2 + M3r**2}).reduce(N)
+    gR = Rc.gens
+    Sr, Cr = angle(*gR[:6], Rc(cv))
+    nf, _ = Tower.of(Rc, {"rho": Sr**2 + Cr**2}).reduce(N)
     R9 = PolyRing(PHASE, QQ, grevlex)
     A = R9({mm[:-1]: co for mm, co in nf.terms() if mm[-1] == 0})
     B = R9({mm[:-1]: co for mm, co in nf.terms() if mm[-1] == 1})
-    r2 = R9.gens[0] ** 2 + R9.gens[2] ** 2
+    S9, C9 = angle(*R9.gens, R9(cv))
+    r2 = S9**2 + C9**2
     A, B, _ = _cancel_r2(A, B, r2)
     norm = A**2 - r2 * B**2
     n1, n2, n3, q1, q2, q3 = R9.gens
@@ -381,6 +386,40 @@ def decide_remark_c(f: Formula) -> Check:
         n1 * q1 + n2 * q2 + n3 * q3 - cv,
         q1**2 + q2**2 + q3**2 - 1,
     ]
+    return norm, gens
+
+
+def remark_c_family() -> list[tuple[str, Callable]]:
+    """The angular variables searched: sin φ ∝ M1 + α c γi, cos φ ∝ M3 + β c γj — the φ of
+    g2p4f9 (M1 = ρ sin φ, M3 = ρ cos φ) shifted by the c-multiples of γ that (M, γ) = c brings
+    in: same axes (i, j) = (1, 3) with α, β ∈ REMARK_C_SHIFTS, crossed (3, 1) with α, β = ±1.
+    (α = β = 0 is g2p4f9's φ itself, decided first.)"""
+    out = []
+    plan = [((1, 3), REMARK_C_SHIFTS), ((3, 1), (QQ(-1), QQ(1)))]
+    for (i, j), vals in plan:
+        for al in vals:
+            for be in vals:
+                if al == 0 and be == 0:
+                    continue
+                name = f"tan φ = (M1 + ({al})c γ{i})/(M3 + ({be})c γ{j})"
+
+                def angle(n1, n2, n3, q1, q2, q3, cc, al=al, be=be, i=i, j=j):
+                    g = {1: q1, 3: q3}
+                    return n1 + al * cc * g[i], n3 + be * cc * g[j]
+
+                out.append((name, angle))
+    return out
+
+
+def decide_remark_c(f: Formula) -> Check:
+    """The remark's equation "for a similar (but a little different) angular variable" that the
+    paper does not define.  First the φ of g2p4f9, then the family :func:`remark_c_family`; each
+    on the class III set with c ≠ 0, {H = h, (M, γ) = c, F3 = (h − c²)², |γ| = 1}, by the norm
+    test of g2p4f12 at the exact specialization x = 1, c = 1/2, h = 2 (inside the class III range
+    c² ≤ h ≤ c² + 1/(2c²)).  A membership identity would survive the specialization, so a nonzero
+    normal form there certifies the failure for that angle."""
+    fam = remark_c_family()
+    norm, gens = _remark_c_norm(f, lambda n1, n2, n3, q1, q2, q3, cc: (n1, n3))
     rp = _flint_normal_form(norm, gens)
     summary = (
         "With φ of g2p4f9 (tan φ = M1/M3), x = 1, c = 1/2, h = 2: the norm of the numerator of "
@@ -391,7 +430,29 @@ def decide_remark_c(f: Formula) -> Check:
         return Check(
             None, cert.undecided(summary + " is 0: the equation may hold (no cofactors computed).")
         )
-    return Check(False, cert.nonzero(rp, summary + " is nonzero: the equation fails on that set."))
+    hits = [name for name, ang in fam if _flint_normal_form(*_remark_c_norm(f, ang)) == 0]
+    searched = (
+        f" Searched as well, since the paper defines the angle only in words: {len(fam)} angular "
+        "variables tan φ = (M1 + α c γ1)/(M3 + β c γ3), α, β ∈ {−1, −1/2, 0, 1/2, 1}, and "
+        "tan φ = (M1 + α c γ3)/(M3 + β c γ1), α, β = ±1 (g2p4f9's φ shifted by c-multiples of "
+        "γ), each by the same norm test"
+    )
+    if hits:
+        return Check(
+            None,
+            cert.undecided(
+                summary + " is nonzero;" + searched + f": the norm vanishes for {hits[0]} "
+                f"({len(hits)} in all), so the equation may hold for it (no cofactors computed)."
+            ),
+        )
+    return Check(
+        False,
+        cert.nonzero(
+            rp,
+            summary + " is nonzero;" + searched + ": for none of them is the norm in the ideal. "
+            "The equation fails on that set for every angle searched.",
+        ),
+    )
 
 
 def _flint_normal_form(p: PolyElement, gens: list[PolyElement]) -> PolyElement:
@@ -1067,7 +1128,9 @@ CLAIMS = [
         statement="The paper says this holds for 'a similar (but a little different) angular variable' "
         "that it does not define.  With the φ of g2p4f9 it fails on the c ≠ 0 class III set "
         "(k = h − c²): the norm has a nonzero normal form.  No definition of the other variable "
-        "is given, so no correction is claimed.",
+        "is given; a family of natural ones (g2p4f9's φ shifted by c-multiples of γ, "
+        "remark_c_family) is searched by the same exact test and none satisfies the equation, "
+        "so no correction is claimed.",
         conventions=("φ of g2p4f9 (the only one defined)", "class III, c ≠ 0: k = h − c²"),
         method="norm test modulo a Gröbner basis (sympy)",
         expected="fails",
