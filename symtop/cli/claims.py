@@ -109,6 +109,10 @@ def cmd_verify(args) -> int:
         if human:
             print(f"[{i:3d}/{len(claims)}] {c.id:32s} ", end="", flush=True)
         r = next(stream)
+        if args.json:  # every misprint carries its computed kind (symtop.theory.taxonomy)
+            from symtop.theory.taxonomy import with_kind
+
+            r = with_kind(c, r)
         results.append(r)
         if human:
             mark = "ok " if r.ok else "!! "
