@@ -9,8 +9,10 @@ Part 2: one orbit to t = 20 by every integrator at the same tolerance — heyoka
         of symtop.bodies.numeric, Def1 coded independently) — cold and warm, the error at t = 20
         against mpmath at 30 digits, and the energy drift.
 Part 3: section crossings per second: heyoka single orbit, heyoka SIMD batch, DOP853.
+Part 4 (with --verify): ``symtop verify --json`` with --jobs 1 and --jobs 2 (new processes),
+        wall clock and whether the statuses are the same.
 
-Run:  pip install -e '.[experiments]' && python benchmarks/bench_experiments.py
+Run:  pip install -e '.[experiments]' && python benchmarks/bench_experiments.py [--verify]
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ def _starts():
     from symtop.bodies import flows, tops
 
     S = flows.system(tops.kovalevskaya(x=1))
-    H = lambda y: S.integral_values(y)[0]  # noqa: E731
+    H = lambda y: S.integral_values(y)[0]
     return S, [cn.lift_to_level(H, 0.5, 0.0, 1.0, u, G0)[0] for u in U]
 
 
@@ -166,6 +168,27 @@ def part3() -> None:
         print(f"{name:28s} {k:10d} {dt:8.2f} {k / dt:11.0f} {dm:10.1e}")
 
 
+def part4() -> None:
+    import json
+
+    print("\nPart 4: symtop verify (all claims, witnesses on), new processes")
+    print(f"{'run':16s} {'wall s':>8s} {'claims':>7s} {'as expected':>12s}")
+    statuses = []
+    for jobs in ("1", "2"):
+        t0 = time.perf_counter()
+        out = subprocess.run(
+            [sys.executable, "-m", "symtop.cli", "verify", "--json", "--jobs", jobs],
+            capture_output=True,
+            text=True,
+        )
+        dt = time.perf_counter() - t0
+        d = json.loads(out.stdout)
+        statuses.append([(c["id"], c["status"]) for c in d["claims"]])
+        s = d["summary"]
+        print(f"{'--jobs ' + jobs:16s} {dt:8.1f} {s['total']:7d} {s['as_expected']:12d}")
+    print(f"  same statuses: {'yes' if statuses[0] == statuses[1] else 'NO'}")
+
+
 if __name__ == "__main__":
     from symtop.bodies import flows
 
@@ -175,3 +198,5 @@ if __name__ == "__main__":
     part1()
     part2()
     part3()
+    if "--verify" in sys.argv:
+        part4()
