@@ -178,6 +178,7 @@ def part4() -> None:
         t0 = time.perf_counter()
         out = subprocess.run(
             [sys.executable, "-m", "symtop.cli", "verify", "--json", "--jobs", jobs],
+            check=False,
             capture_output=True,
             text=True,
         )
