@@ -14,7 +14,8 @@ after ``--``:  symtop bracket -- "-M1*g2" M3.
 Exit codes: 0 when every claim has its expected status, 1 otherwise; 2 for bad input, a file
 that cannot be written, a refused formula or a time or memory limit hit (the message says what
 was being computed); 3 for an internal error (a bug: set SYMTOP_TRACEBACK=1 to see where);
-130 / 143 when interrupted (SIGINT / SIGTERM); 141 when the output pipe was closed.
+130 / 143 when interrupted (SIGINT / SIGTERM); 141 when the output pipe was closed; 137 when
+a process stuck in C code past the timeout (plus 10 s) is killed by its watcher process.
 Nothing is written when a command fails, and no temporary file is left behind.
 """
 
@@ -27,6 +28,7 @@ import re
 import signal
 import sys
 import threading
+import time
 import traceback
 
 from symtop import registry
@@ -39,7 +41,7 @@ COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait, motion
 
 DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
 DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)
-GRACE = 10.0  # seconds after the timeout before the watchdog ends a process stuck in C code
+GRACE = 10.0  # seconds after the timeout before the watcher kills a process stuck in C code
 
 
 # options that name a file to write, in any sub-command: checked before any work is done
@@ -153,7 +155,7 @@ def _vm_size() -> int:
 
 
 class _Guard:
-    """The limits of one command: RLIMIT_AS, an interval timer, a watchdog thread, SIGTERM.
+    """The limits of one command: RLIMIT_AS, an interval timer, a watcher process, SIGTERM.
 
     Everything is restored on exit (``main`` may be called in-process, by tests)."""
 
@@ -186,10 +188,9 @@ class _Guard:
                 signal.setitimer(signal.ITIMER_REAL, self.timeout)
                 self.saved.append(lambda: signal.signal(signal.SIGALRM, old_alarm))
                 self.saved.append(lambda: signal.setitimer(signal.ITIMER_REAL, 0))
-            dog = threading.Timer(self.timeout + GRACE, _watchdog, (self.timeout,))
-            dog.daemon = True
-            dog.start()
-            self.saved.append(dog.cancel)
+            watcher = _spawn_watcher(self.timeout)
+            if watcher is not None:
+                self.saved.append(lambda: _reap(watcher))
         return self
 
     def __exit__(self, *exc):
@@ -205,17 +206,49 @@ def _on_alarm(signum, frame):
     raise LimitHit()
 
 
-def _watchdog(timeout: float) -> None:
-    """The last resort when the main thread is stuck in C code past the timeout."""
-    _io.remove_staged()
+def _spawn_watcher(timeout: float) -> int | None:
+    """Fork a watcher process, the last resort when the main thread is stuck in C code (which
+    holds the GIL, so no thread and no Python signal handler can run): ``GRACE`` seconds after
+    the timeout it says so, kills this process (SIGKILL; the shell sees 137) and removes its
+    temporaries (``.symtop-<pid>-*`` in the output directories)."""
+    parent = os.getpid()
+    dirs = _io.output_dirs()
+    what = _io.doing()
     try:
+        pid = os.fork()
+    except OSError:
+        return None
+    if pid:
+        return pid
+    try:  # the watcher: only os-level calls, never returns into the caller's code
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        deadline = time.monotonic() + timeout + GRACE
+        while time.monotonic() < deadline:
+            time.sleep(min(0.25, max(deadline - time.monotonic(), 0)))
+            if os.getppid() != parent:
+                os._exit(0)
         os.write(
             2,
-            f"symtop: error: time limit ({timeout:g} s) hit while computing {_io.doing()}; "
-            "stopped\n".encode(),
+            f"symtop: error: time limit ({timeout:g} s) hit while computing {what}; the process "
+            "was stuck and is killed\n".encode(),
         )
-    finally:
-        os._exit(2)
+        os.kill(parent, signal.SIGKILL)
+        prefix = _io.temp_prefix(parent)
+        for d in dirs:
+            for name in os.listdir(d):
+                if name.startswith(prefix):
+                    os.unlink(os.path.join(d, name))
+    finally:  # the watcher never returns into the caller's code, whatever happened
+        os._exit(0)
+
+
+def _reap(pid: int) -> None:
+    try:
+        os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+    except (OSError, ChildProcessError):
+        pass
 
 
 def _what(exc: BaseException) -> str:

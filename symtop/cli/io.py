@@ -37,6 +37,7 @@ PREFIX = ".symtop-"
 
 _DOING = ["symtop"]  # what is being computed (for the messages of a limit hit)
 _STAGED: set[str] = set()  # temporaries that exist right now (for the watchdog's cleanup)
+_DIRS: set[str] = set()  # directories outputs go to (the watcher process cleans them)
 _LOCK = threading.Lock()
 
 
@@ -87,7 +88,19 @@ def check_output(path: str, what: str = "output", suffix: str | None = None) -> 
         os.unlink(probe)
     except OSError as exc:
         raise UsageError(f"{what}: cannot write in {d}: {exc.strerror or exc}") from None
+    _DIRS.add(d)
     return full
+
+
+def temp_prefix(pid: int | None = None) -> str:
+    """The prefix of this process's temporaries: ``.symtop-<pid>-`` (so a watchdog process can
+    remove them after killing a stuck process, and never touches another writer's)."""
+    return f"{PREFIX}{os.getpid() if pid is None else pid}-"
+
+
+def output_dirs() -> list[str]:
+    """The directories checked by :func:`check_output` so far."""
+    return sorted(_DIRS)
 
 
 def check_outputs(paths: list[tuple[str, str]]) -> list[str]:
@@ -104,7 +117,7 @@ def _stage(path: str, data: bytes) -> str:
     full = os.path.abspath(path)
     d = os.path.dirname(full)
     try:
-        fd, tmp = tempfile.mkstemp(dir=d, prefix=PREFIX, suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=d, prefix=temp_prefix(), suffix=".tmp")
     except OSError as exc:
         raise UsageError(f"cannot write {path}: {exc.strerror or exc}") from None
     with _LOCK:

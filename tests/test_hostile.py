@@ -1,0 +1,480 @@
+"""Hostile command lines: nothing runs away, nothing is torn, nothing is overwritten.
+
+A table of command lines an attacker or an unlucky user types (code injection, resource bombs,
+look-alike letters, option-like formulas, bad numbers, odd and hostile paths, symlinks,
+concurrent writers, interrupts, a full disk, limits), each with its expected outcome: exit 2
+within a bound with nothing written and no traceback, or a correct answer.  Most run in-process
+(``symtop.cli.main``); those that need a process of their own (signals, concurrency, rlimits)
+run ``sys.executable -m symtop.cli``.  ``pytest -s tests/test_hostile.py`` prints the table
+with the measured times.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import signal
+import stat
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from symtop import cli
+from symtop.algebra.parse import read_formula
+
+SUM6 = "(M1+M2+M3+g1+g2+g3)"
+TABLE: list[tuple[str, str, float]] = []  # (case, outcome, seconds), printed at the end
+
+
+def run_main(argv: list[str]) -> tuple[int, str, str, float]:
+    out, err = io.StringIO(), io.StringIO()
+    t = time.perf_counter()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = cli.main(argv)
+    return code, out.getvalue(), err.getvalue(), time.perf_counter() - t
+
+
+def run_proc(args, timeout=120, **kw) -> tuple[subprocess.CompletedProcess, float]:
+    t = time.perf_counter()
+    p = subprocess.run(
+        [sys.executable, "-m", "symtop.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+        **kw,
+    )
+    return p, time.perf_counter() - t
+
+
+def listing(d: Path) -> list[str]:
+    return sorted(str(p.relative_to(d)) for p in d.rglob("*"))
+
+
+def no_temporaries(d: Path) -> bool:
+    return not [p for p in d.rglob(".symtop-*")]
+
+
+def is_png(path: Path) -> bool:
+    data = path.read_bytes()
+    if not (data.startswith(b"\x89PNG\r\n\x1a\n") and data.endswith(b"IEND\xaeB`\x82")):
+        return False
+    import matplotlib.image
+
+    return matplotlib.image.imread(str(path)).shape[2] in (3, 4)
+
+
+# --- exit 2, fast, nothing written ---------------------------------------------------------------
+
+REFUSED = [
+    # code injection
+    ("inject: __import__ in a formula", ["bracket", "__import__('os').system('touch PWNED')", "M3"]),
+    ("inject: Symbol('os.system')", ["bracket", "Symbol('os.system')", "M3"]),
+    ("inject: attribute chain", ["bracket", "M1.__class__.__mro__", "M3"]),
+    ("inject: lambda call", ["bracket", "(lambda: 0)()", "M3"]),
+    ("inject: --kappa code", ["bracket", "g1", "g2", "--kappa", "__import__('os')"]),
+    ("inject: claim id with shell", ["show", "Def3; touch PWNED"]),
+    ("inject: check --H code", ["check", "--H", "__import__('os').system('id')", "--F", "M1"]),
+    # resource bombs
+    ("bomb: (sum of 6)**30", ["bracket", f"{SUM6}**30", "M3"]),
+    ("bomb: Tuple(M1)*10**8", ["bracket", "Tuple(M1)*10**8", "M3"]),
+    ("bomb: (((200**200)**200)**200)**200*M1", ["bracket", "(((200**200)**200)**200)**200*M1", "M3"]),
+    ("bomb: (10**200)**200*M1", ["bracket", "(10**200)**200*M1", "M3"]),
+    ("bomb: Tuple(2,0)*(89*40534)", ["bracket", "Tuple(2,0)*(89*40534)", "M3"]),
+    ("bomb: product of two allowed powers", ["bracket", f"{SUM6}**14*{SUM6}**14", "M3"]),
+    ("bomb: bracket of two large polynomials", ["bracket", f"{SUM6}**12", f"{SUM6}**11"]),
+    ("bomb: check --H (sum)**30", ["check", "--H", f"{SUM6}**30", "--F", "M1"]),
+    ("bomb: exp(30*log(sum))", ["bracket", f"exp(30*log{SUM6})", "M3"]),
+    ("bomb: symbolic exponent", ["bracket", f"{SUM6}**M1*{SUM6}**(30-M1)", "M3"]),
+    # numbers and misplaced structure
+    ("number: 1e309*M1", ["bracket", "1e309*M1", "M3"]),
+    ("number: 0**0", ["bracket", "0**0*M1", "M3"]),
+    ("number: 0/0", ["bracket", "0/0*M1", "M3"]),
+    ("number: 129/M1", ["bracket", "129/M1", "M3"]),
+    ("structure: Rational(M1,2)", ["bracket", "Rational(M1,2)", "M3"]),
+    ("structure: Eq(M1,M2)+1", ["bracket", "Eq(M1,M2)+1", "M3"]),
+    ("structure: Tuple(1,2)+M1", ["bracket", "Tuple(1,2)+M1", "M3"]),
+    ("structure: sqrt()", ["bracket", "sqrt()", "M3"]),
+    ("structure: Rational(1,24,M3)", ["bracket", "Rational(1,24,M3)", "M3"]),
+    ("structure: a comparison", ["bracket", "M1 < M2", "M3"]),
+    ("structure: empty formula", ["bracket", "", "M3"]),
+    ("structure: NUL byte", ["bracket", "M1\x00", "M3"]),
+    # look-alikes and undeclared names
+    ("look-alike: Cyrillic М1", ["bracket", "М1*g2", "M3"]),
+    ("look-alike: fullwidth Ｍ1", ["bracket", "Ｍ1*g2", "M3"]),
+    ("look-alike: mathematical italic 𝑀1", ["bracket", "𝑀1*g2", "M3"]),
+    ("look-alike: minus sign −", ["bracket", "M1−g2", "M3"]),
+    ("undeclared: M_1", ["bracket", "M_1*g2", "M3"]),
+    ("undeclared: G2", ["bracket", "G2", "M3"]),
+    ("option-like formula without --", ["bracket", "-M1*g2", "M3"]),
+    # options
+    ("--kappa M1", ["bracket", "g1", "g2", "--kappa", "M1"]),
+    ("--kappa ''", ["bracket", "g1", "g2", "--kappa", ""]),
+    ("--kappa nan", ["bracket", "g1", "g2", "--kappa", "nan"]),
+    ("--c nan", ["diagram", "kovalevskaya", "--c", "nan", "-o", "{d}/a.png"]),
+    ("--c inf", ["diagram", "kovalevskaya", "--c", "inf", "-o", "{d}/a.png"]),
+    ("--c 1e400", ["diagram", "kovalevskaya", "--c", "1e400", "-o", "{d}/a.png"]),
+    ("--c ''", ["diagram", "kovalevskaya", "--c", "", "-o", "{d}/a.png"]),
+    ("--c abc", ["diagram", "kovalevskaya", "--c", "abc", "-o", "{d}/a.png"]),
+    ("--c 11 (out of range)", ["diagram", "kovalevskaya", "--c", "11", "-o", "{d}/a.png"]),
+    ("--timeout abc", ["--timeout", "abc", "list"]),
+    ("--timeout -1", ["--timeout", "-1", "list"]),
+    ("--timeout inf", ["--timeout", "inf", "list"]),
+    ("--timeout nan", ["list", "--timeout", "nan"]),
+    ("--max-memory 10M (below start)", ["--max-memory", "10M", "list"]),
+    ("--max-memory 1X", ["--max-memory", "1X", "list"]),
+    ("--max-memory -5G", ["--max-memory", "-5G", "list"]),
+    ("--max-memory 4096 (no unit)", ["--max-memory", "4096", "list"]),
+    # paths
+    ("path: verify --latex /nonexistent/a.tex", ["verify", "--latex", "/nonexistent/a.tex"]),
+    ("path: verify --latex DIR", ["verify", "Def3", "--latex", "{d}/adir"]),
+    ("path: verify --latex DIR/", ["verify", "Def3", "--latex", "{d}/x/"]),
+    ("path: report ok.md + /proc/x.json", ["report", "Def3", "--markdown", "{d}/ok.md", "--json", "/proc/x.json"]),
+    ("path: report one file twice", ["report", "Def3", "--markdown", "{d}/a.md", "--json", "{d}/a.md"]),
+    ("path: report file twice via ..", ["report", "Def3", "--markdown", "{d}/a.md", "--json", "{d}/adir/../a.md"]),
+    ("path: report --pdf without --latex", ["report", "Def3", "--pdf", "--markdown", "{d}/a.md"]),
+    ("path: diagram -o x.txt", ["diagram", "goryachev-chaplygin", "-o", "{d}/x.txt"]),
+    ("path: diagram -o ''", ["diagram", "goryachev-chaplygin", "-o", ""]),
+    ("path: diagram -o /sys/x.png", ["diagram", "goryachev-chaplygin", "-o", "/sys/x.png"]),
+    ("path: diagram -o a file as directory", ["diagram", "goryachev-chaplygin", "-o", "{d}/f/x.png"]),
+]  # fmt: skip
+
+
+@pytest.fixture
+def box(tmp_path):
+    (tmp_path / "adir").mkdir()
+    (tmp_path / "f").write_text("a file, not a directory\n")
+    return tmp_path
+
+
+@pytest.mark.parametrize("case,argv", REFUSED, ids=[c for c, _ in REFUSED])
+def test_refused_with_exit_2(case, argv, box, monkeypatch):
+    monkeypatch.chdir(box)
+    before = listing(box)
+    argv = [a.replace("{d}", str(box)) for a in argv]
+    code, out, err, secs = run_main(argv)
+    TABLE.append((case, f"exit {code}", secs))
+    assert code == 2, (out, err)
+    assert "Traceback" not in err and err.strip(), err
+    assert listing(box) == before  # nothing written, no temporary
+    assert not (box / "PWNED").exists()
+    assert secs < 10
+    if "nonexistent" in case:
+        assert secs < 2  # the output is checked before any work (104 claims take a minute)
+
+
+# --- correct answers -------------------------------------------------------------------------------
+
+
+def test_option_like_formula_after_double_dash():
+    code, out, err, secs = run_main(["bracket", "--", "-M1*g2", "M3"])
+    TABLE.append(("bracket -- '-M1*g2' M3 (a correct answer)", f"exit {code}: {out.strip()}", secs))
+    assert code == 0, err
+    M1, M2, g1, g2 = sp.symbols("M1 M2 g1 g2")
+    assert sp.expand(read_formula(out.strip()) - (M1 * g1 - M2 * g2)) == 0
+
+
+def test_negative_kappa_is_a_number():
+    code, out, err, secs = run_main(["bracket", "g1", "g2", "--kappa=-1/2"])
+    TABLE.append(("bracket g1 g2 --kappa=-1/2", f"exit {code}: {out.strip()}", secs))
+    assert code == 0, err
+    assert read_formula(out.strip()) == sp.Symbol("M3") / 2
+
+
+def test_tiny_c_draws(box):
+    out = box / "tiny.png"
+    code, _, err, secs = run_main(["diagram", "kovalevskaya", "--c", "1e-200", "-o", str(out)])
+    TABLE.append(("diagram --c 1e-200 (c·c underflows)", f"exit {code}, a PNG", secs))
+    assert code == 0, err
+    assert is_png(out) and no_temporaries(box)
+
+
+def test_odd_file_name_and_umask(box):
+    odd = box / "odd name ü\u00a0(1)\n.png"
+    old = os.umask(0o027)
+    try:
+        code, _, err, secs = run_main(["diagram", "goryachev-chaplygin", "-o", str(odd)])
+    finally:
+        os.umask(old)
+    TABLE.append(("odd file name, umask 027", f"exit {code}, mode 0640", secs))
+    assert code == 0, err
+    assert is_png(odd) and no_temporaries(box)
+    assert stat.S_IMODE(odd.stat().st_mode) == 0o640  # the umask's mode, not mkstemp's 0600
+
+
+def test_symlinks_never_followed(box, monkeypatch):
+    """A planted symlink at the old fixed temporary name, or at the output itself, leaves its
+    victim untouched."""
+    monkeypatch.chdir(box)
+    victim = box / "victim"
+    victim.write_text("precious\n")
+    (box / ".symtop-diagram-out.png").symlink_to(victim)
+    code, _, err, secs = run_main(["diagram", "goryachev-chaplygin", "-o", "out.png"])
+    assert code == 0, err
+    link = box / "link.png"
+    link.symlink_to(victim)
+    code2, _, err2, secs2 = run_main(["diagram", "goryachev-chaplygin", "-o", str(link)])
+    TABLE.append(
+        ("symlink at the old temporary name / at the output", "victim untouched", secs + secs2)
+    )
+    assert code2 == 0, err2
+    assert victim.read_text() == "precious\n"
+    assert is_png(box / "out.png") and is_png(link) and not link.is_symlink()
+    assert [p.name for p in box.glob(".symtop-*")] == [".symtop-diagram-out.png"]
+
+
+def test_report_without_pdflatex(box, monkeypatch):
+    from symtop.cli import report
+
+    monkeypatch.setattr(report, "pdflatex", lambda: None)
+    files = [box / "r.tex", box / "r.md", box / "r.json"]
+    argv = ["report", "Def8", "--no-witness", "--latex", str(files[0])]
+    argv += ["--markdown", str(files[1]), "--json", str(files[2])]
+    code, _, err, _ = run_main([*argv, "--require-pdf"])
+    assert code == 2 and "pdflatex" in err and not any(f.exists() for f in files)
+    code, _, err, secs2 = run_main([*argv, "--pdf"])
+    TABLE.append(("report --pdf without pdflatex", f"exit {code}, PDF skipped", secs2))
+    assert code == 0, err
+    assert "PDF skipped: pdflatex not found" in err
+    assert all(f.exists() and f.stat().st_size > 0 for f in files)
+    assert not (box / "r.pdf").exists() and no_temporaries(box)
+
+
+def test_proof_script_refuses_an_empty_subsection(capsys):
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "proofs"))
+    try:
+        from _appendix import main
+    finally:
+        sys.path.pop(0)
+    t = time.perf_counter()
+    assert main("2", ["--only", "9.9"]) == 2
+    assert main("2", ["--only", "2.9"]) == 2
+    err = capsys.readouterr().err
+    TABLE.append(("proofs/section2.py --only 9.9 / 2.9", "exit 2", time.perf_counter() - t))
+    assert "no claims in section 2.9" in err and "not a subsection" in err
+
+
+def test_time_limit_names_the_claim():
+    code, _, err, secs = run_main(["--timeout", "1", "verify", "--no-witness"])
+    TABLE.append(("--timeout 1 verify (all claims)", f"exit {code}", secs))
+    assert code == 2 and "time limit" in err and "while computing" in err, err
+    assert secs < 30
+
+
+def test_memory_limit_is_applied_and_restored(monkeypatch):
+    import resource
+
+    from symtop.cli import claims
+
+    seen = []
+    monkeypatch.setattr(
+        claims, "cmd_list", lambda args: seen.append(resource.getrlimit(resource.RLIMIT_AS)) or 0
+    )
+    before = resource.getrlimit(resource.RLIMIT_AS)
+    assert run_main(["--max-memory", "3G", "list"])[0] == 0
+    assert seen[0][0] == 3 * 2**30
+    assert resource.getrlimit(resource.RLIMIT_AS) == before
+
+
+def test_interrupt_between_two_files_writes_nothing(box, monkeypatch):
+    """SIGTERM after the first of two outputs is staged: exit 143, no file, no temporary."""
+    from symtop.cli import io as cio
+
+    real = cio._stage
+    calls = []
+
+    def stage(path, data):
+        calls.append(path)
+        tmp = real(path, data)
+        if len(calls) == 1:
+            os.kill(os.getpid(), signal.SIGTERM)  # delivered before the second file
+        return tmp
+
+    monkeypatch.setattr(cio, "_stage", stage)
+    argv = ["report", "Def8", "--no-witness", "--markdown", str(box / "a.md")]
+    code, _, err, secs = run_main([*argv, "--json", str(box / "b.json")])
+    TABLE.append(("SIGTERM between two output files", f"exit {code}, nothing written", secs))
+    assert code == 143 and "terminated" in err
+    assert not (box / "a.md").exists() and not (box / "b.json").exists()
+    assert no_temporaries(box)
+
+
+def test_full_disk_writes_nothing(box, monkeypatch):
+    """ENOSPC while writing the second file: exit 2 naming the path; no file, no temporary."""
+    import errno
+
+    from symtop.cli import io as cio
+
+    real = cio.os.fsync
+    n = []
+
+    def fsync(fd):
+        n.append(fd)
+        if len(n) == 2:
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return real(fd)
+
+    monkeypatch.setattr(cio.os, "fsync", fsync)
+    argv = ["report", "Def8", "--no-witness", "--markdown", str(box / "a.md")]
+    code, _, err, secs = run_main([*argv, "--json", str(box / "b.json")])
+    TABLE.append(("disk full at the second file (ENOSPC)", f"exit {code}, nothing written", secs))
+    assert code == 2 and "No space left" in err and "b.json" in err, err
+    assert listing(box) == ["adir", "f"]
+
+
+# --- in a process of their own -------------------------------------------------------------------
+
+
+def test_concurrent_diagram_writers_leave_one_complete_png(box):
+    out = box / "same.png"
+    t = time.perf_counter()
+    procs = [
+        subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "symtop.cli",
+                "diagram",
+                "kovalevskaya",
+                "--c",
+                c,
+                "-o",
+                str(out),
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for c in ("0.5", "1", "1.15")
+    ]
+    errs = [p.communicate(timeout=300)[1] for p in procs]
+    secs = time.perf_counter() - t
+    TABLE.append(("3 concurrent diagram writers, one file", "one complete PNG", secs))
+    assert [p.returncode for p in procs] == [0, 0, 0], errs
+    assert is_png(out) and no_temporaries(box)
+
+
+WRITER = """
+import sys
+from symtop.cli.io import write_bytes_atomic
+path, k = sys.argv[1], int(sys.argv[2])
+for i in range(15):
+    write_bytes_atomic(path, bytes([k]) * (1 << 20) + b"end%d" % k)
+"""
+
+
+def test_concurrent_writers_never_tear(box):
+    """Four processes rewrite one file 15 times each (1 MB each time) while it is read: every
+    read sees one writer's complete content."""
+    path = box / "x.bin"
+    path.write_bytes(b"\0" * (1 << 20) + b"end0")
+    t = time.perf_counter()
+    procs = [
+        subprocess.Popen([sys.executable, "-c", WRITER, str(path), str(k)]) for k in (1, 2, 3, 4)
+    ]
+    reads = 0
+    while any(p.poll() is None for p in procs):
+        data = path.read_bytes()
+        k = data[0]
+        assert data == bytes([k]) * (1 << 20) + b"end%d" % k
+        reads += 1
+    TABLE.append(
+        (f"4 concurrent writers × 15, {reads} reads", "never torn", time.perf_counter() - t)
+    )
+    assert [p.wait() for p in procs] == [0, 0, 0, 0]
+    assert no_temporaries(box)
+
+
+@pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_interrupt_of_a_running_command(box, sig, code):
+    out = box / "v.tex"
+    t = time.perf_counter()
+    p = subprocess.Popen(
+        [sys.executable, "-m", "symtop.cli", "verify", "--no-witness", "--latex", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    p.stdout.readline()  # the first claim has started
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=120)
+    TABLE.append(
+        (
+            f"{signal.Signals(sig).name} during verify --latex",
+            f"exit {p.returncode}",
+            time.perf_counter() - t,
+        )
+    )
+    assert p.returncode == code, err
+    assert "Traceback" not in err
+    assert listing(box) == ["adir", "f"]
+
+
+def test_real_memory_limit_and_watchdog():
+    """A real RLIMIT_AS: an 8 GB allocation under --max-memory 1G is exit 2 naming what was
+    computed; a loop stuck in C code past --timeout (it holds the GIL: no Python handler runs)
+    is killed by the watcher process, which says so."""
+    mem = (
+        "import sys, symtop.cli.claims as k; k.cmd_list = lambda a: len(bytearray(8 << 30)); "
+        "from symtop.cli import main; sys.exit(main(['--max-memory', '1G', 'list']))"
+    )
+    t = time.perf_counter()
+    p = subprocess.run(
+        [sys.executable, "-c", mem], capture_output=True, text=True, timeout=120, check=False
+    )
+    TABLE.append(
+        ("8 GB allocation under --max-memory 1G", f"exit {p.returncode}", time.perf_counter() - t)
+    )
+    assert p.returncode == 2 and "memory limit (1G" in p.stderr and "symtop list" in p.stderr
+    stuck = (
+        "import sys, symtop.cli as c, symtop.cli.claims as k; c.GRACE = 1; "
+        "k.cmd_list = lambda a: sum(range(10**13)); sys.exit(c.main(['--timeout', '1', 'list']))"
+    )
+    t = time.perf_counter()
+    p = subprocess.run(
+        [sys.executable, "-c", stuck], capture_output=True, text=True, timeout=120, check=False
+    )
+    secs = time.perf_counter() - t
+    TABLE.append(("C loop stuck past --timeout 1 (watcher kills)", f"exit {p.returncode}", secs))
+    assert p.returncode == -signal.SIGKILL and "time limit (1 s)" in p.stderr, p.stderr
+
+
+def test_real_full_disk_rlimit_fsize(box):
+    """A real write failure (RLIMIT_FSIZE: the kernel refuses the write with EFBIG)."""
+    import resource
+
+    def small_files():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (1000, 1000))
+
+    argv = ["report", "Def8", "--no-witness", "--markdown", str(box / "a.md")]
+    p, secs = run_proc([*argv, "--json", str(box / "b.json")], preexec_fn=small_files)
+    TABLE.append(("file size limit (EFBIG) while writing", f"exit {p.returncode}", secs))
+    assert p.returncode == 2 and "cannot write" in p.stderr, p.stderr
+    assert "Traceback" not in p.stderr
+    assert listing(box) == ["adir", "f"]
+
+
+def test_broken_pipe_is_quiet():
+    p = subprocess.Popen(
+        [sys.executable, "-m", "symtop.cli", "list"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    p.stdout.read(10)
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    p.wait(timeout=60)
+    assert p.returncode in (0, 141) and "Traceback" not in err and "Error" not in err, err
+
+
+def test_print_table():
+    """The table of the hostile suite (``pytest -s``)."""
+    if TABLE:
+        width = max(len(c) for c, _, _ in TABLE)
+        print("\n" + "\n".join(f"{c:{width}s}  {o:40s} {s:6.2f} s" for c, o, s in TABLE))
