@@ -1,4 +1,4 @@
-"""Section 2.2 (Figure k1, Appelrot classes) and 2.3 (energy intervals): the Kovalevskaya diagram.
+r"""Section 2.2 (Figure k1, Appelrot classes) and 2.3 (energy intervals): the Kovalevskaya diagram.
 
 Certificates: every decision issues what it exactly shows — stacked identities (Tuples of rational
 functions, stored unexpanded), ideal membership, ``sign`` certificates after a substitution stated in
@@ -44,8 +44,8 @@ from symtop.paper.sec2_2_bifurcation_ranges import (
     decide_class2,
     decide_classI,
     decide_f8,
-    decide_II_IV,
     decide_intervals,
+    decide_sqrt2,
     decide_t_ranges,
     route2_polys,
 )
@@ -437,10 +437,14 @@ def _claims():
             title="c > √2: classes II and IV intersect",
             printed_latex=r"Starting from $c>\sqrt 2$, the branches of classes~II and~IV begin to intersect",
             printed=Formula(c2=2),
-            decide=decide_II_IV,
+            decide=decide_sqrt2,
             perturb=lambda fm: fm.replace(c2=3),
             conventions=CONV,
-            method="factorisation of IV on the parabola",
+            statement="For every c > 0, the class-IV curve meets the interior of the class-II arc "
+            "(away from their common end t = c) iff c² > 2; the crossing is at t = −c, "
+            "h = c²/2 + 1.",
+            method="factorisation of IV on the parabola (its roots t = ±c, −1/c for every c); "
+            "identities at the roots",
         ),
         Claim(
             id="diagram.family",

@@ -327,3 +327,44 @@ def decide_t_ranges(fm: Formula) -> Check:
         f"(signs of {[str(p) for p in dec.polys]} shown).",
     )
     return Check(False, dc_replace(wit, summary=summary + " " + wit.summary).with_parts(*certs))
+
+
+# --- "starting from c > √2, classes II and IV intersect", for every c -----------------------------
+
+_N = c**2 * t - t**3 / 2 + c  # t·k on class IV, k = c² − h(t) (the lower branch h = c² − k)
+_CROSS = (t - c) * (t + c) * (c * t + 1) ** 2  # t²k²(t) − (t·k)²: IV meets the parabola
+
+
+def decide_sqrt2(fm: Formula) -> Check:
+    """For every c > 0: classes II and IV cross (away from their common end t = c) iff c² > the
+    printed value.  On g2p4f*, t²k²(t) − (t·k)² = (t − c)(t + c)(ct + 1)² with k = c² − h(t) (the
+    lower branch): the only candidates are t = c (the common end), t = −1/c, where k = −1/(2c²) < 0
+    (not on II: it is the III–IV tangency), and t = −c, realised on S'' (γ1 = −1) for every c,
+    where k = c²/2 − 1 and c²/2 + 1 − k = 2 > 0: inside the II arc iff c² > 2 (identities)."""
+    base = decide_II_IV(fm)
+    kk = lambda tv: sp.cancel(_N.subs(t, tv) / tv)
+    idc = cert.vanishing(
+        [
+            cert.minus(sp.expand(t**2 * B.IV_DISC / 4 - _N**2), sp.expand(_CROSS)),
+            cert.minus(kk(-1 / c), -1 / (2 * c**2)),
+            cert.minus(kk(-c), c**2 / 2 - 1),
+            cert.minus(c**2 / 2 + 1 - kk(-c), 2),
+        ],
+        "Identities on g2p4f* (k = c² − h(t)): t²k²(t) − (t·k)² = (t − c)(t + c)(ct + 1)²; "
+        "k(−1/c) = −1/(2c²); k(−c) = c²/2 − 1; c²/2 + 1 − k(−c) = 2.",
+        names=("c", "t"),
+    )
+    C = sp.Symbol("C")
+    at = kk(-c).subs(c**2, C)
+    lam_ = sp.Poly(at, C).coeff_monomial(C)
+    ok = bool(
+        base.holds and cert.proves(idc) and lam_ > 0 and sp.expand(at - lam_ * (C - fm["c2"])) == 0
+    )
+    summary = (
+        f"k(−c) = {at} (C = c²) = {lam_}·(C − {fm['c2']}) with {lam_} > 0: the crossing t = −c is "
+        f"inside class II iff c² > {fm['c2']}; t = −1/c is never on II; t = c is the common end."
+    )
+    if ok:
+        main = dc_replace(idc, summary=summary + " " + idc.summary)
+        return Check(True, main.with_parts(base.certificate))
+    return Check(False, base.certificate if not base.holds else idc)
