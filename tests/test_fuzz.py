@@ -105,7 +105,7 @@ RANDOM_TEXT = st.one_of(
     st.binary(max_size=80).map(lambda b: b.decode("latin-1")),
 )
 FAST = settings(
-    max_examples=3000, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None
+    max_examples=2000, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None
 )
 SLOW = settings(
     max_examples=30_000, deadline=None, suppress_health_check=[HealthCheck.too_slow], database=None

@@ -168,6 +168,46 @@ def test_refused_with_exit_2(case, argv, box, monkeypatch):
         assert secs < 2  # the output is checked before any work (104 claims take a minute)
 
 
+CLAIM_FILES = [
+    ("claims file: not TOML", "not = toml = [\n"),
+    ("claims file: bomb in H", '[[claim]]\nid="a"\nkind="integral"\nH="(M1+M2+M3+g1+g2+g3)**30"\nF="M1"\n'),
+    ("claims file: Symbol('os.system')", '[[claim]]\nid="a"\nkind="integral"\nH="M1**2"\nF="Symbol(\'os.system\')"\n'),
+    ("claims file: Cyrillic М2", '[[claim]]\nid="a"\nkind="integral"\nH="M1**2+М2"\nF="M1"\n'),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("case,text", CLAIM_FILES, ids=[c for c, _ in CLAIM_FILES])
+def test_hostile_claim_files(case, text, box):
+    f = box / "c.toml"
+    f.write_text('[source]\ntitle = "hostile"\n' + text, encoding="utf-8")
+    before = listing(box)
+    code, out, err, secs = run_main(["verify", "--claims", str(f), "--latex", str(box / "v.tex")])
+    TABLE.append((case, f"exit {code}", secs))
+    assert code == 2 and "Traceback" not in err and err.strip(), (out, err)
+    assert listing(box) == before
+
+
+def test_unwritable_latex_fails_fast_from_the_shell():
+    """The whole command, interpreter start-up included: the check precedes all work (the 104
+    claims take about a minute).  Wall time depends on the machine's load; the CPU time of the
+    process is what the command costs."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    p, secs = run_proc(["verify", "--latex", "/nonexistent/a.tex"])
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+    TABLE.append(
+        (
+            "shell: symtop verify --latex /nonexistent/a.tex",
+            f"exit {p.returncode}, CPU {cpu:.2f} s",
+            secs,
+        )
+    )
+    assert p.returncode == 2 and "/nonexistent" in p.stderr
+    assert cpu < 5  # a generous bound: start-up only, never the claims
+
+
 # --- correct answers -------------------------------------------------------------------------------
 
 
