@@ -346,11 +346,47 @@ def _polisher(top_name, h, c, idx, p0):
             hq, cq = _mp_exact(h), _mp_exact(c)
             _name, pt, _ = _families(top_name, hq, cq, mp)[idx]
             H = _energy_of(top_name)
-            p = mp.findroot(lambda q: H(pt(q)[0]) - hq, mp.mpf(p0))
+            p = _mp_bisect(lambda q: _value(pt, H, q) - hq, mp.mpf(repr(float(p0))))
             st, vals = pt(p)
             return [+v for v in st], {k: +v for k, v in vals.items()}
 
     return polish
+
+
+def _value(pt, H, q):
+    r = pt(q)
+    return None if r is None else H(r[0])
+
+
+def _mp_bisect(f, p0, width="1e-10", steps: int = 120):
+    """The root of f near the double-precision root p0, by bisection of a bracket
+    p0 ± width·max(1, |p0|) (narrowed until f is defined at both ends and changes sign)."""
+    d = mp.mpf(width) * max(1, abs(p0))
+    for _ in range(40):
+        a, b = p0 - d, p0 + d
+        fa, fb = f(a) if f(a) is not None else None, f(b) if f(b) is not None else None
+        if fa is not None and fb is not None and fa * fb <= 0:
+            break
+        d /= 4
+    else:
+        f0 = f(p0)
+        if f0 is not None and abs(f0) < mp.mpf(10) ** (-mp.mp.dps + 4):
+            return p0
+        raise ArithmeticError("no sign change around the double-precision root")
+    if fa == 0:
+        return a
+    for _ in range(steps):
+        m = (a + b) / 2
+        fm = f(m)
+        if fm is None:
+            raise ArithmeticError("the family leaves its domain inside the bracket")
+        if fm == 0:
+            return m
+        if fa * fm < 0:
+            b = m
+        else:
+            a, fa = m, fm
+    return (a + b) / 2
 
 
 def _mp_exact(v) -> mp.mpf:
@@ -433,7 +469,9 @@ def periodic_points(
         states = [y0] + [ret.states[i] for i in range((pp.k or 1) - 1)]
         pp.section_states = [list(map(float, s)) for s in states]
         pp.points = [flows.cylinder(s) for s in states]
-        if pp.k is not None:
+        # the section's Jacobian is formed for k = 1 only: for k ≥ 2 the central differences
+        # through the lift were found unreliable (the perturbed points change sheets)
+        if pp.k == 1:
             G_star = math.sqrt(sum(v * v for v in y0[:3]))
 
             def lift(lv, u, G_star=G_star):
@@ -546,7 +584,7 @@ class OrbitWitness:
 
 def orbit_witness(top_name: str, pp: PeriodicPoint, period_guess: float) -> OrbitWitness:
     """Polish the family point to 34 digits, the period by Newton on the hyperplane through it
-    orthogonal to the flow, and the monodromy by central differences (δ = 1e-12)."""
+    orthogonal to the flow, and the trace of the monodromy by forward differences."""
     with mp.workdps(WDPS + 6):
         y0, _vals = pp.polish(WDPS + 4)
         rhs = numeric.euler_poisson_rhs(_A(top_name), (1, 0, 0))
@@ -562,13 +600,14 @@ def orbit_witness(top_name: str, pp: PeriodicPoint, period_guess: float) -> Orbi
                 break
         yT = q_flow(top_name, y0, T)
         res = mp.sqrt(mp.fsum((u - v) ** 2 for u, v in zip(yT, y0)))
-        d = mp.mpf(10) ** -12
+        # forward differences at δ = 1e-15: truncation O(δ), rounding O(1e-34/δ), both far
+        # below what separates |λ + 1/λ| from 2 here
+        d = mp.mpf(10) ** -15
         tr = mp.mpf(0)
         for j in range(6):
-            yp, ym = list(y0), list(y0)
+            yp = list(y0)
             yp[j] += d
-            ym[j] -= d
-            tr += (q_flow(top_name, yp, T)[j] - q_flow(top_name, ym, T)[j]) / (2 * d)
+            tr += (q_flow(top_name, yp, T)[j] - yT[j]) / d
         lam = tr - 4
         kind = "elliptic" if abs(lam) < 2 else "hyperbolic"
         return OrbitWitness(pp.family, +T, +res, +lam, kind, pp.exact_kind, pp.section_kind)
@@ -591,6 +630,25 @@ def _period_guess(top_name: str, y0: list) -> float | None:
     return None
 
 
+@cache
+def _orbit_checks(top_name: str, h: float, c: float, g0: float) -> tuple:
+    """(periodic point, 30-digit OrbitWitness or None) for each distinct periodic solution with
+    exact stability at (h, c) on g = g0 — computed once per process (the statement's
+    convention is applied afterwards, so a perturbed statement costs nothing more)."""
+    out = []
+    seen = set()
+    for p in periodic_points(top_name, h, c, g0):
+        if p.k is None or p.exact_kind is None or p.polish is None:
+            continue
+        key = (p.family, round(p.trace or 0.0, 3), round(p.beta2, 6))
+        if key in seen:  # a symmetric copy of an orbit already witnessed
+            continue
+        seen.add(key)
+        T = _period_guess(top_name, p.start)
+        out.append((p, None if T is None else orbit_witness(top_name, p, T)))
+    return tuple(out)
+
+
 def witness_portraits(top_name: str, g0: float):
     """Each Appelrot periodic solution met on the section at every energy of the formula: a
     fixed point of the k-th return map (double precision, closing ≤ 1e-7), periodic at 30
@@ -604,37 +662,28 @@ def witness_portraits(top_name: str, g0: float):
         hs = [float(fm[k]) for k in fm if k.startswith("h")]
         ok, worst, parts = True, mp.mpf(0), []
         for h in hs:
-            pts = periodic_points(top_name, h, c, g0)
-            seen = set()
-            for p in pts:
-                if p.k is None or p.exact_kind is None or p.polish is None:
-                    continue
-                key = (p.family, round(p.trace or 0.0, 3))
-                if key in seen:  # a symmetric copy of an orbit already witnessed
-                    continue
-                seen.add(key)
-                T = _period_guess(top_name, p.start)
-                if T is None:
+            for p, w in _orbit_checks(top_name, h, c, g0):
+                if w is None:
                     ok = False
                     parts.append(f"h = {h:g} {p.family}: no return found")
                     continue
-                w = orbit_witness(top_name, p, T)
                 claimed = p.exact_kind if sign == -1 else _flip(p.exact_kind)
                 good = (
                     w.residual <= mp.mpf(10) ** -25
                     and p.closing is not None
                     and p.closing < 1e-7
                     and w.kind == claimed
-                    # on the rim of the physical region the section's Jacobian cannot be
-                    # formed (the lift leaves the level); the monodromy still decides there
+                    # for k ≥ 2, and on the rim of the physical region (the lift leaves the
+                    # level), the section's Jacobian is not formed; the monodromy decides there
                     and p.section_kind in (claimed, None)
                 )
                 ok = ok and good
                 worst = max(worst, w.residual)
+                sk = p.section_kind or "Jacobian not formed: k ≥ 2 or the rim"
                 parts.append(
                     f"h = {h:g} {p.family}: k = {p.k}, T = {mp.nstr(w.period, 12)}, "
                     f"|y(T) − y(0)| = {mp.nstr(w.residual, 3)}, λ + 1/λ = {mp.nstr(w.trace, 8)} "
-                    f"({w.kind}; section {p.section_kind or 'Jacobian unavailable (rim)'}"
+                    f"({w.kind}; section {sk}"
                     + (f", tr = {p.trace:.5g}" if p.trace is not None else "")
                     + f"; β² = {p.beta2:.5g})"
                 )
@@ -681,8 +730,15 @@ _K2 = (
     "\n"
     r"qualitatively different types are shown)."
 )
+_K3 = (
+    r"\fig { } [Phase portraits (sections by plane $g =\pi$) for"
+    "\n"
+    r"Kovalevskaya case for $c=1.15$ and for the fixed values of energy $h$,"
+)
 _GB = (
-    r"Letters $A_2,\,B_2,\,C_2,\,D_2,\,F_2$ denote the periodic solutions situated on"
+    r"Chaplygin case  for $h=1.3$ (section by plane $g =\pi/2 $). Letters"
+    "\n"
+    r"$A_2,\,B_2,\,C_2,\,D_2,\,F_2$ denote the periodic solutions situated on"
     "\n"
     r"the branches of the bifurcation diagram (Fig.~\ref{gb1}). By contrast with"
     "\n"
@@ -717,6 +773,42 @@ CLAIMS += [
         "monodromy",
         expected="witness-only",
         witness=witness_portraits("kovalevskaya", math.pi / 2),
+        perturb=_perturb_sign,
+        tags=("experiments", "portraits"),
+    ),
+    Claim(
+        id="sec2.3.portraits.k3.fixed",
+        label="k3",
+        section="2.3",
+        title="Portraits k3 (c = 1.15, g = π): the Appelrot periodic solutions are fixed points, "
+        "elliptic/hyperbolic as β²",
+        printed_latex=_K3,
+        printed=Formula(
+            h1=sp.Rational(1, 2),
+            h2=sp.Rational(3, 2),
+            h3=sp.Rational(1653, 1000),
+            h4=sp.Rational(168, 100),
+            h5=2,
+            c=sp.Rational(115, 100),
+            elliptic_sign=-1,
+        ),
+        decide=_undecided_portrait,
+        statement="At one energy in each of the five intervals of c = 1.15 (separated by the "
+        "special energies −271/800, 529/400, 3·10580^{1/3}/40, 1329/800, 359841/211600 of "
+        "symtop.theory.bifurcation.ranges; the paper prints no values: h = 1/2, 3/2, 1.653, 1.68, "
+        "2) every periodic solution of the classes II–IV crossing g = π is a fixed point of the "
+        "k-th return map, elliptic exactly when β² < 0.",
+        conventions=(
+            "x = 1",
+            "|γ| = 1",
+            "c = (M, γ) = 23/20",
+            "section g = π, g increasing",
+            "β² from symtop.theory.bifurcation.stability (elliptic iff β² < 0)",
+        ),
+        method="witness: double-precision return map (heyoka/DOP853) + 30-digit period and "
+        "monodromy",
+        expected="witness-only",
+        witness=witness_portraits("kovalevskaya", math.pi),
         perturb=_perturb_sign,
         tags=("experiments", "portraits"),
     ),
