@@ -25,6 +25,7 @@ Nothing here prints; ``symtop audit`` (:mod:`symtop.cli.audit`) renders the tabl
 
 from __future__ import annotations
 
+import re
 import signal
 import time
 from collections.abc import Iterator
@@ -332,7 +333,11 @@ def _bound_membership(claim: Claim, m: Mutant) -> bool:
     if rel == 0:
         return False
     (q,), r = target.div([rel])
-    return r == 0 and q.is_ground and q != 0
+    if r != 0 or q == 0:
+        return False
+    # a single stacked membership carries its tag: target = e1·(relation)
+    tags = [g for g, n in zip(R.gens, R.symbols) if re.fullmatch(r"e\d+_*", str(n))]
+    return q.is_ground or (len(q.terms()) == 1 and any(q == c * t for t in tags for c in [q.LC]))
 
 
 def equivalence(claim: Claim, m: Mutant) -> str:

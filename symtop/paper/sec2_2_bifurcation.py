@@ -464,7 +464,7 @@ def _claims():
             section="2.3",
             title="c = 0: three energy intervals",
             printed_latex=r"three intervals for the constant of energy $h$: $(-1,0)$, $(0,1)$, $(1,\infty)$",
-            printed=Formula(c=0, n=3),
+            printed=Formula(c=0, n=3, ends=sp.FiniteSet(-1, 0, 1)),
             decide=decide_intervals,
             perturb=lambda fm: fm.replace(n=4),
             conventions=CONV,

@@ -237,6 +237,16 @@ def decide_intervals(fm: Formula) -> Check:
     ok = n == fm["n"] and exact and bool(subs) and cert.proves(*subs)
     if n != fm["n"]:
         return Check(False, cert.undecided(summary + f" FAILS: {n} ≠ {fm['n']}."))
+    if "ends" in fm:  # the printed endpoints of the intervals must be the special energies
+        found = [sp.nsimplify(v) for v, _w in special_energies(cv)]
+        printed = list(fm["ends"])
+        same = all(any(sp.minimal_polynomial(v - u, X) == X for u in found) for v in printed) and all(
+            any(sp.minimal_polynomial(v - u, X) == X for u in printed) for v in found
+        )
+        if not same:
+            return Check(
+                False, cert.undecided(summary + f" FAILS: the printed ends {sorted(printed)} differ.")
+            )
     return Check(
         bool(ok), dc_replace(subs[0], summary=summary + " " + subs[0].summary).with_parts(*subs[1:])
     )
