@@ -471,6 +471,24 @@ def test_real_memory_limit_and_watchdog():
         ("8 GB allocation under --max-memory 1G", f"exit {p.returncode}", time.perf_counter() - t)
     )
     assert p.returncode == 2 and "memory limit (1G" in p.stderr and "symtop list" in p.stderr
+    claim = (
+        "import dataclasses, sys, symtop.cli.claims as k; from symtop import claims as sc; "
+        "k.run = lambda c, with_witness=True: sc.run(dataclasses.replace(c, decide=lambda f: "
+        "bytearray(8 << 30)), with_witness); from symtop.cli import main; "
+        "sys.exit(main(['--max-memory', '1G', 'verify', 'Def3']))"
+    )
+    t = time.perf_counter()
+    p = subprocess.run(
+        [sys.executable, "-c", claim], capture_output=True, text=True, timeout=120, check=False
+    )
+    TABLE.append(
+        (
+            "8 GB inside a claim, --max-memory 1G verify",
+            f"exit {p.returncode}",
+            time.perf_counter() - t,
+        )
+    )
+    assert p.returncode == 2 and "memory limit (1G" in p.stderr and "claim Def3" in p.stderr
     stuck = (
         "import sys, symtop.cli as c, symtop.cli.claims as k; c.GRACE = 1; "
         "k.cmd_list = lambda a: sum(range(10**13)); sys.exit(c.main(['--timeout', '1', 'list']))"

@@ -8,7 +8,7 @@ from symtop import registry
 from symtop.claims import run
 from symtop.render import report
 from symtop.cli.check import add_claims_option, pool
-from symtop.cli.io import UsageError, write_atomic
+from symtop.cli.io import UsageError, doing, raise_limit, write_atomic
 
 
 def register(sub) -> None:
@@ -108,7 +108,9 @@ def cmd_verify(args) -> int:
     for i, c in enumerate(claims, 1):
         if human:
             print(f"[{i:3d}/{len(claims)}] {c.id:32s} ", end="", flush=True)
+        doing(f"claim {c.id}")
         r = next(stream)
+        raise_limit(r)  # a memory-limit hit is exit 2, not a claim's error
         if args.json:  # every misprint carries its computed kind (symtop.theory.taxonomy)
             from symtop.theory.taxonomy import with_kind
 

@@ -28,6 +28,7 @@ __all__ = [
     "check_output",
     "check_outputs",
     "doing",
+    "raise_limit",
     "remove_staged",
     "write_atomic",
     "write_bytes_atomic",
@@ -52,6 +53,14 @@ def doing(what: str | None = None) -> str:
     if what is not None:
         _DOING[0] = what
     return _DOING[0]
+
+
+def raise_limit(result) -> None:
+    """Re-raise a memory-limit hit that a claim runner recorded as the claim's error (the runner
+    turns every exception into a result): the command line reports it as a limit, exit 2."""
+    err = getattr(result, "error", None) or ""
+    if err.startswith("MemoryError"):
+        raise MemoryError(f"claim {getattr(result, 'id', '?')}")
 
 
 def _umask() -> int:

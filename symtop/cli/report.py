@@ -93,7 +93,7 @@ def compile_latex(tex: str, runs: int = 2, timeout: float = 120) -> bytes:
 def cmd_report(args) -> int:
     from symtop import registry
     from symtop.claims import run
-    from symtop.cli.io import Outputs, UsageError, check_outputs, doing
+    from symtop.cli.io import Outputs, UsageError, check_outputs, doing, raise_limit
     from symtop.render.coverage import SeedNotFound, coverage
     from symtop.render.report import build, coverage_markdown, to_json, to_latex, to_markdown
 
@@ -132,6 +132,7 @@ def cmd_report(args) -> int:
     for c in claims:
         doing(f"claim {c.id}")
         results.append(run(c, with_witness=not args.no_witness))
+        raise_limit(results[-1])  # a memory-limit hit is exit 2, not a claim's error
     doing("the report")
     rep = build(claims, results, cov, recheck=not args.no_recheck, times=not args.no_times)
     rendered: list[tuple[str, str]] = []
