@@ -340,6 +340,18 @@ def _bound_membership(claim: Claim, m: Mutant) -> bool:
     return q.is_ground or (len(q.terms()) == 1 and any(q == c * t for t in tags for c in [q.LC]))
 
 
+def equivalence_of(claim: Claim, base: Formula, other: Formula) -> str:
+    """Why ``other`` states the same as ``base`` or is itself true, by the decider-independent
+    exact checks (same statement, still an integral, still an involution); "" when none applies."""
+    if _same(base, other):
+        return "same statement: every entry expands to the original one"
+    if _still_integral(claim, other):
+        return "still an integral: {F', H} = 0 exactly"
+    if _is_involution(other):
+        return "still an involution: D∘D = id composed exactly"
+    return ""
+
+
 def equivalence(claim: Claim, m: Mutant) -> str:
     """Why a surviving mutant is equivalent (an exact computation), or "" when it is not shown."""
     if _same(claim.printed, m.formula):

@@ -8,6 +8,7 @@ modules (tests/test_<module>.py) and are keyed by the paper's labels.
 import pytest
 
 from symtop import registry
+from symtop.audit import equivalence_of
 from symtop.claims import perturbed, run
 
 CLAIMS = registry.all_claims()
@@ -48,6 +49,16 @@ def test_perturbation_fails(claim):
         assert claim.witness is not None and not claim.witness(f).agrees
     else:
         assert chk.holds is False, f"perturbed formula {f} still decided {chk.holds}"
+
+
+@pytest.mark.parametrize("claim", CLAIMS, ids=IDS)
+def test_perturbation_is_not_itself_true(claim):
+    """The perturbation the previous test feeds the decider is no disguised truth: not the same
+    statement, not still an integral, not still an involution (exact checks of symtop.audit)."""
+    base = claim.corrected if claim.corrected is not None else claim.printed
+    f = claim.perturb(base)
+    why = equivalence_of(claim, base, f)
+    assert not why, f"the perturbation of {claim.id} is still true: {why}"
 
 
 @pytest.mark.parametrize(
