@@ -10,8 +10,8 @@ import dataclasses
 import json
 import os
 import re
-import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -405,7 +405,7 @@ def test_proof_script_runs():
     if not script.exists():
         pytest.skip("proofs/section1.py not present")
     p = subprocess.run(
-        [shutil.which("python") or "python", str(script), "--no-witness"],
+        [sys.executable, str(script), "--no-witness"],
         capture_output=True,
         text=True,
         timeout=120,
