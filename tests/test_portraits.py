@@ -31,7 +31,9 @@ def test_portrait_orbits_and_drift(k2b):
 def test_periodic_points_are_fixed_and_stability_agrees(k2b):
     pts = [p for p in k2b.periodic if p.k is not None]
     kinds = {p.exact_kind for p in pts if p.agrees}
-    assert {"elliptic", "hyperbolic"} <= kinds
+    assert "elliptic" in kinds  # the hyperbolic ones here close after k = 2 crossings (no
+    # section Jacobian is formed for k ≥ 2); GC's branch II below is hyperbolic with k = 1
+    assert any(p.k == 2 and p.exact_kind == "hyperbolic" for p in pts)
     for p in pts:
         assert p.closing < 1e-7
         assert p.agrees is not False, (p.family, p.exact_kind, p.section_kind, p.trace)
