@@ -1,0 +1,111 @@
+"""Benchmark: the integral search by weighted degree d = 2, 4, 6 beside a dense SymPy baseline.
+
+Rows (same run, this machine):
+
+* ``symtop search``: the whole parametric search of the Kovalevskaya family
+  H = ½(M1² + M2² + aM3²) − γ1 (every weight block: generic rank at a*, drop polynomials by
+  three projected determinants, every special value decided) — cold (first call) and warm.
+* ``symtop kernel at a = 2``: only the exact kernels at a = 2 (python-flint ``fmpq_mat``),
+  the same task as the baseline.
+* ``sympy linsolve at a = 2``: the dense baseline — an unknown F = Σ c_j m_j over all
+  monomials of weight ≤ d, {F, H} expanded with SymPy expressions, the coefficient equations
+  solved by ``sympy.linsolve``.  Run in a subprocess with a 60 s limit; "> 60 s" means it
+  was stopped there (and is reported as such, not extrapolated).
+
+Usage: ``python benchmarks/bench_search.py [--degrees 2 4 6] [--limit 60]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import time
+from math import comb
+
+BASELINE = r"""
+import sys, time
+import sympy as sp
+from symtop.theory.search import monomials
+d = int(sys.argv[1])
+M1, M2, M3, g1, g2, g3 = X = sp.symbols("M1 M2 M3 g1 g2 g3")
+H = (M1**2 + M2**2 + 2 * M3**2) / 2 - g1
+mons = [m for w in range(1, d + 1) for m in monomials((1, 1, 1, 2, 2, 2), w)]
+cs = sp.symbols(f"c0:{len(mons)}")
+F = sum(c * sp.Mul(*[v**e for v, e in zip(X, m)]) for c, m in zip(cs, mons))
+eps = {(0, 1): (2, 1), (1, 2): (0, 1), (2, 0): (1, 1), (1, 0): (2, -1), (2, 1): (0, -1), (0, 2): (1, -1)}
+t0 = time.perf_counter()
+dF = [sp.diff(F, v) for v in X]
+dH = [sp.diff(H, v) for v in X]
+br = 0
+for (i, j), (k, s) in eps.items():
+    br += -s * X[k] * dF[i] * dH[j] - s * X[3 + k] * (dF[i] * dH[3 + j] - dF[3 + j] * dH[i])
+eqs = sp.Poly(sp.expand(br), *X).coeffs()
+sol = sp.linsolve(eqs, cs)
+(vec,) = list(sol)
+free = set().union(*[v.free_symbols for v in vec]) & set(cs)
+print(f"{time.perf_counter() - t0:.3f} {len(free)} {len(eqs)}")
+"""
+
+
+def baseline(d: int, limit: float) -> tuple[str, str]:
+    t0 = time.perf_counter()
+    try:
+        out = subprocess.run(
+            [sys.executable, "-c", BASELINE, str(d)],
+            capture_output=True,
+            text=True,
+            timeout=limit,
+            check=True,
+        ).stdout.split()
+    except subprocess.TimeoutExpired:
+        return f"> {limit:.0f} s (stopped)", "—"
+    del t0
+    return f"{float(out[0]):.2f} s", out[1]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--degrees", type=int, nargs="*", default=[2, 4, 6])
+    ap.add_argument("--limit", type=float, default=60.0)
+    args = ap.parse_args(argv)
+
+    from fractions import Fraction
+
+    from symtop.theory import search as S
+
+    fam = S.family("kovalevskaya-family")
+    rows = []
+    for d in args.degrees:
+        nmon = sum(len(S.monomials(fam.weights, w)) for w in range(1, d + 1))
+        t0 = time.perf_counter()
+        res = S.search(fam, d)
+        cold = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        S.search(fam, d)
+        warm = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        dim = 0
+        red = S._Reducer(None)
+        for w in range(1, d + 1):
+            blk = S.build_block(fam, red, (w,))
+            dim += len(S.nullspace(blk.at(Fraction(2))))
+        kern = time.perf_counter() - t0
+        base, bdim = baseline(d, args.limit)
+        rows.append((d, nmon, comb(d + 6, 6), cold, warm, kern, dim, base, bdim, res.values))
+    print("Integral search, Kovalevskaya family H = ½(M1² + M2² + aM3²) − γ1, e(3)")
+    print(
+        "| d | monomials (weight ≤ d) | C(d+6,6) | symtop search cold | warm | "
+        "symtop kernel a=2 | dim | sympy linsolve a=2 | dim | values of a |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for d, n, c6, cold, warm, kern, dim, base, bdim, vals in rows:
+        print(
+            f"| {d} | {n} | {c6} | {cold:.2f} s | {warm:.2f} s | {kern:.2f} s | {dim} | {base} "
+            f"| {bdim} | {', '.join(vals)} |"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
