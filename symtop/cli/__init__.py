@@ -9,7 +9,8 @@
 
 Every command takes ``--timeout SECONDS`` (default 3600) and ``--max-memory SIZE`` (default 4G,
 the address space, e.g. 512M, 2G); ``0`` lifts a limit.  A formula that begins with ``-`` goes
-after ``--``:  symtop bracket -- "-M1*g2" M3.
+after ``--`` (symtop bracket -- "-M1*g2" M3) or, as an option's value, after ``=``
+(--kappa=-1/2, --H=-M1*g2).
 
 Exit codes: 0 when every claim has its expected status, 1 otherwise; 2 for bad input, a file
 that cannot be written, a refused formula or a time or memory limit hit (the message says what
@@ -76,7 +77,8 @@ class _Parser(argparse.ArgumentParser):
         ):
             hint = (
                 "\n  (a formula that begins with '-' goes after '--', e.g. "
-                'symtop bracket -- "-M1*g2" M3)'
+                'symtop bracket -- "-M1*g2" M3, or after "=" as an option\'s value, '
+                "e.g. --H=-M1*g2)"
             )
         self.print_usage(sys.stderr)
         self.exit(2, f"{self.prog}: error: {message}{hint}\n")
