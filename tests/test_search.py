@@ -81,7 +81,14 @@ def test_level_parser_rejects_undeclared_names():
         S.level_from_text("__import__('os')", fam)
 
 
-@pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.id)
+SLOW_CLAIMS = {"search.kovalevskaya.two_fields"}  # ~10 s each way: run with -m slow
+
+
+@pytest.mark.parametrize(
+    "claim",
+    [pytest.param(c, marks=pytest.mark.slow) if c.id in SLOW_CLAIMS else c for c in CLAIMS],
+    ids=lambda c: c.id,
+)
 def test_claims_verified_and_perturbations_fail(claim):
     r = run(claim, with_witness=False)
     assert r.status == "verified", r.error

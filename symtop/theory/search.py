@@ -1307,6 +1307,19 @@ def _families() -> dict[str, Family]:
             central=(("kappa", 2),),
             conventions=conv + ("r = (0, 0, x), normalised to 1", "κ: weight 2, symbolic"),
         ),
+        Family(
+            "kovalevskaya-two-fields",
+            "a top in two fields e(3)×R³ (M, α, β): H = ½(M1² + M2² + aM3²) − α1 − β2",
+            E3XR3,
+            T - sp.Symbol("al1") - sp.Symbol("be2"),
+            x_scaled=False,
+            conventions=conv
+            + (
+                "{M_i, α_j} = −ε_ijk α_k, {M_i, β_j} = −ε_ijk β_k, {α, α} = {α, β} = {β, β} = 0",
+                "two orthogonal fields of equal strength 1 (α along e1, β along e2 in H)",
+                "α, β: weight 2",
+            ),
+        ),
     ]
     return {f.name: f for f in fams}
 
