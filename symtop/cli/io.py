@@ -30,6 +30,7 @@ __all__ = [
     "doing",
     "raise_limit",
     "remove_staged",
+    "write_all",
     "write_atomic",
     "write_bytes_atomic",
 ]
@@ -216,6 +217,16 @@ class Outputs:
 
     def __exit__(self, *exc) -> None:
         self.discard()
+
+
+def write_all(files: list[tuple[str, str | bytes | None]]) -> None:
+    """Write several files all or nothing: each to its own temporary, renamed when all are
+    complete (``None`` contents are skipped)."""
+    with Outputs() as out:
+        for path, data in files:
+            if path is not None and data is not None:
+                out.add(path, data)
+        out.commit()
 
 
 def write_bytes_atomic(path: str, data: bytes) -> None:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import json
 import os
 
-from symtop.cli.io import UsageError, check_output, write_atomic, write_bytes_atomic
+from symtop.cli.io import UsageError, check_output, write_all
 from symtop.cli.portrait import parse_number
 
 
@@ -82,7 +82,8 @@ def cmd_motion(args) -> int:
         raise UsageError(str(exc)) from exc
     curves, secs = mo.compute(spec)
     data = mo.figure_bytes(spec, curves, ext)
-    if js is not None:
-        write_atomic(js, json.dumps(mo.to_json(spec, curves, secs)) + "\n")
-    write_bytes_atomic(out, data)
+    # all or nothing: both files renamed into place only when both are complete
+    write_all(
+        [(out, data), (js, json.dumps(mo.to_json(spec, curves, secs)) + "\n" if js else None)]
+    )
     return 0

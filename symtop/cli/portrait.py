@@ -19,7 +19,7 @@ import os
 import re
 from fractions import Fraction
 
-from symtop.cli.io import UsageError, check_output, write_atomic, write_bytes_atomic
+from symtop.cli.io import UsageError, check_output, write_all
 
 _PI = re.compile(r"^\s*(?:(\d+)\s*\*?\s*)?(?:pi|π)\s*(?:/\s*(\d+))?\s*$")
 _NUM = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?\s*$|^\s*[-+]?\d+\s*/\s*\d+\s*$")
@@ -116,9 +116,8 @@ def cmd_layer(args, fmt: str, out: str, js: str | None) -> int:
         raise UsageError("--jobs must be between 1 and 256")
     data = pr.layer_sweep(args.top, h, cs, args.replicates, args.jobs)
     fig = pr.layer_figure_bytes(data, fmt)
-    if js is not None:
-        write_atomic(js, json.dumps(data, indent=1) + "\n")
-    write_bytes_atomic(out, fig)
+    # all or nothing: both files renamed into place only when both are complete
+    write_all([(out, fig), (js, json.dumps(data, indent=1) + "\n" if js else None)])
     return 0
 
 
@@ -176,7 +175,5 @@ def cmd_portrait(args) -> int:
     if not P.sections:
         raise UsageError(f"no motion at h = {spec.h:g}, c = {spec.c:g} on the plane {spec.g0_text}")
     data = pr.figure_bytes(P, fmt)
-    if js is not None:
-        write_atomic(js, json.dumps(pr.to_json(P), indent=1) + "\n")
-    write_bytes_atomic(out, data)
+    write_all([(out, data), (js, json.dumps(pr.to_json(P), indent=1) + "\n" if js else None)])
     return 0
