@@ -9,13 +9,11 @@ Also: the special energies / interval count and the PNG for that c.
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 
 import sympy as sp
 
-from symtop.cli.diagram import draw_chaplygin, draw_kovalevskaya
+from symtop.render import diagrams as D
 from symtop.theory import bifurcation as B
 from symtop.theory.kovalevskaya_variables import kovalevskaya_P
 
@@ -38,7 +36,6 @@ def main() -> None:
     print(
         f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} {'png [s]':>8} {'total':>7}"
     )
-    d = tempfile.mkdtemp()
     for cv in ("0", "1/2", "23/20", "13/10", "3/2", "2"):
         cq = sp.Rational(cv)
         P = kovalevskaya_P(h, cq, k2)
@@ -46,12 +43,12 @@ def main() -> None:
         B.kovalevskaya_route2.cache_clear()
         _, t2 = timed(B.kovalevskaya_route2)
         (n, _pts), ti = timed(B.count_intervals, cq)
-        _, tp = timed(draw_kovalevskaya, float(cq), os.path.join(d, "k.png"))
+        _, tp = timed(lambda q: D.render(D.kovalevskaya_figure([q]), "png"), cq)
         print(f"{cv:>8} {t1:11.3f} {t2:11.3f} {ti:10.3f} {n:3d} {tp:8.3f} {t1 + t2 + ti + tp:7.2f}")
     B.chaplygin_route2.cache_clear()
     _, g1 = timed(B.chaplygin_route1)
     _, g2 = timed(B.chaplygin_route2)
-    _, gp = timed(draw_chaplygin, os.path.join(d, "g.png"))
+    _, gp = timed(lambda: D.render(D.chaplygin_figure(), "png"))
     print(f"Goryachev–Chaplygin: route 1 {g1:.3f} s, route 2 {g2:.3f} s, png {gp:.3f} s")
 
 

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import os
-
 import pytest
 import sympy as sp
 
 from symtop.algebra import certificates as cert
 from symtop.claims import perturbed, run
-from symtop.cli import main
 from symtop.paper import sec2_2_bifurcation as K
 from symtop.paper import sec3_2_gc_bifurcation as G
 from symtop.theory import bifurcation as B
@@ -92,50 +89,6 @@ def test_iv_physical():
     cv = sp.Rational(23, 20)
     assert B.iv_physical(2, cv) and not B.iv_physical(sp.Rational(1, 2), cv)
     assert B.iv_physical(-1, cv)
-
-
-def _png_ok(path):
-    with open(path, "rb") as fh:
-        head = fh.read(8)
-    return head == b"\x89PNG\r\n\x1a\n" and os.path.getsize(path) > 5000
-
-
-def test_diagram_commands(tmp_path):
-    p1 = tmp_path / "k1c.png"
-    p2 = tmp_path / "gb1.png"
-    assert main(["diagram", "kovalevskaya", "--c", "1.15", "-o", str(p1)]) == 0
-    assert main(["diagram", "goryachev-chaplygin", "-o", str(p2)]) == 0
-    assert _png_ok(p1) and _png_ok(p2)
-
-
-def test_diagram_bad_input_writes_nothing(tmp_path):
-    p = tmp_path / "x.png"
-    assert main(["diagram", "kovalevskaya", "--c", "abc", "-o", str(p)]) == 2
-    assert main(["diagram", "kovalevskaya", "-o", str(p)]) == 2
-    assert main(["diagram", "goryachev-chaplygin", "--c", "1", "-o", str(p)]) == 2
-    assert main(["diagram", "kovalevskaya", "--c", "1", "-o", str(tmp_path / "no" / "x.png")]) == 2
-    assert not p.exists() and os.listdir(tmp_path) == []
-
-
-def test_sampled_points_on_exact_branches():
-    from symtop.cli.diagram import chaplygin_curves, kovalevskaya_curves
-
-    r1 = B.kovalevskaya_route1()
-    cv = 1.15
-    polys = {n: sp.lambdify((h, c, k2), q.as_expr()) for n, q in r1.branches.items()}
-    key = {"I": "I", "II": "II+III", "III": "II+III", "IV": "IV"}
-    for cv_ in (cv, 0.0):
-        curves = kovalevskaya_curves(cv_)
-        assert {cu["cls"] for cu in curves} == {"I", "II", "III", "IV"}
-        for cu in curves:
-            for i in range(0, len(cu["h"]), max(1, len(cu["h"]) // 5)):
-                val = polys[key[cu["cls"]]](cu["h"][i], cv_, cu["k2"][i])
-                scale = 1 + abs(cu["h"][i]) ** 4 + abs(cu["k2"][i]) ** 3
-                assert abs(val) < 1e-8 * scale, (cu["cls"], cu["h"][i], cu["k2"][i], val)
-    g1 = {n: sp.lambdify((h, f), q.as_expr()) for n, q in B.chaplygin_route1().branches.items()}
-    for cu in chaplygin_curves():
-        for i in range(0, len(cu["h"]), 50):
-            assert abs(g1[cu["cls"]](cu["h"][i], cu["f"][i])) < 1e-8 * (1 + abs(cu["h"][i]) ** 3)
 
 
 def test_completeness_witness():

@@ -1,0 +1,291 @@
+"""What the bifurcation figures show (Figures k1, gb1), as data: sampled branches with their
+stability and parameter ranges, the special points with exact values, region labels.
+
+Curves are sampled from the exact parametrisations of :mod:`symtop.theory.bifurcation` (floating
+point only draws, never decides).  Stability is the proven one: class I elliptic (diagram.stab1),
+II elliptic and III hyperbolic (diagram.stab23), IV by the sign of β² = −4(1 + ct)(c + t³)/t⁵
+(diagram.stab4), at c = 0 the line k² = 1 by β² = 4h (diagram.stab4.c0); Goryachev–Chaplygin II
+hyperbolic, III elliptic (diagram.gc.stability), I by β² = 1 − h² (diagram.gc.stabilityI).
+Which t are drawn on class IV is the realised set of diagram.g2p4f*.t.  Special points are exact
+algebraic numbers (SymPy), evaluated only to place them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from symtop.theory import bifurcation as B
+from symtop.theory.bifurcation import cad
+
+__all__ = [
+    "Branch",
+    "Panel",
+    "Special",
+    "chaplygin_panel",
+    "iv_beta2",
+    "iv_physical_float",
+    "kovalevskaya_panel",
+    "root_count",
+]
+
+
+@dataclass
+class Branch:
+    """One drawn piece of a branch: class, legend text, stability (True elliptic, False
+    hyperbolic), coordinates (x = k² or f, y = h) and the parameter range it covers."""
+
+    cls: str
+    label: str
+    stable: bool
+    x: list[float]
+    y: list[float]
+    key: str = ""  # legend key: pieces with the same key share one legend entry
+
+
+@dataclass
+class Special:
+    """A special point: its name, what it is, exact coordinates (SymPy) and floats to place it."""
+
+    name: str
+    what: str
+    x: sp.Expr
+    y: sp.Expr
+
+    @property
+    def xy(self) -> tuple[float, float]:
+        return float(sp.N(self.x, 20)), float(sp.N(self.y, 20))
+
+
+@dataclass
+class Panel:
+    """One panel of a figure: branches, special points, axis ranges, labels."""
+
+    title: str
+    xlabel: str
+    branches: list[Branch]
+    specials: list[Special]
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    c: sp.Expr | None = None
+    levels: list[tuple[float, str]] = field(default_factory=list)  # horizontal energy levels
+    letters: list[tuple[float, float, str]] = field(default_factory=list)
+
+
+def iv_beta2(t: float, c: float) -> float:
+    """β² on class IV (claim diagram.stab4): −4(1 + ct)(c + t³)/t⁵."""
+    return -4 * (1 + c * t) * (c + t**3) / t**5
+
+
+def iv_physical_float(t: float, c: float) -> bool:
+    """Float mirror of :func:`symtop.theory.bifurcation.iv_physical` (drawing only)."""
+    if t == 0:
+        return False
+    if abs(c) <= abs(t):
+        return True
+    q1, qm = t * (t - c), -t * (t + c)
+    if q1 * qm <= 0:
+        return True
+    return q1 > 0 and qm > 0 and t * t <= 2 and t**4 + 4 * c * t + 4 >= 0
+
+
+def _fmt(v: float) -> str:
+    return f"{v:.3g}"
+
+
+def _iv_pieces(c: float, ymax: float, xmax: float, n: int = 24000) -> list[Branch]:
+    """Class IV for c > 0: the realised t (diagram.g2p4f*.t) split where β² changes sign."""
+    tmax = math.sqrt(2 * (ymax + 1)) + 1
+    out: list[Branch] = []
+    seg: Branch | None = None
+    prev_t = None
+    for i in range(n + 1):
+        tv = -tmax + 2 * tmax * i / n
+        if abs(tv) < 1e-9:
+            tv = 1e-9
+        hv, kv = tv * tv / 2 - c / tv, 1 + tv * c + tv**4 / 4
+        ok = iv_physical_float(tv, c) and kv >= 0 and hv <= ymax * 1.05 and kv <= xmax * 1.05
+        st = iv_beta2(tv, c) < 0
+        if tv > 0:
+            key, lab = "IV+", r"IV, $t \geq c$: elliptic"
+        elif st:
+            key = "IVarc"
+            lab = r"IV arc, $t$ between $-c^{1/3}$ and $-1/c$: elliptic"
+        else:
+            key, lab = "IV-", r"IV, $t < 0$: hyperbolic"
+        cont = seg is not None and seg.key == key and prev_t is not None and tv - prev_t < 0.01
+        if ok and cont:
+            seg.x.append(kv)
+            seg.y.append(hv)
+        else:
+            if seg is not None and len(seg.x) > 1:
+                out.append(seg)
+            seg = Branch("IV", lab, st, [kv], [hv], key) if ok else None
+        prev_t = tv if ok else None
+    if seg is not None and len(seg.x) > 1:
+        out.append(seg)
+    return out
+
+
+def kovalevskaya_panel(cq: sp.Rational) -> Panel:
+    """The panel of Fig. k1 for the area constant c = cq ≥ 0 (the diagram depends on c² only)."""
+    c = float(cq)
+    c2 = c * c
+    ymin, ymax = c2 / 2 - 1.6, c2 + 2.6
+    tx = 1 / (4 * c2 * c2) if c2 > 0 else 0.0  # the III end (t = −1/c)
+    xmax = 1.2 * max((c2 / 2 + 1) ** 2, min(tx, 6.0), 1.6)
+    n = 800
+    br = [Branch("I", r"I, $k^2 = 0,\ h \geq c^2$: elliptic", True, [0, 0], [c2, ymax], "I")]
+    ks = [i * (c2 / 2 + 1) / n for i in range(n + 1)]
+    br.append(
+        Branch(
+            "II",
+            r"II, $h = c^2 - k,\ \frac{c^2}{2} - 1 \leq h \leq c^2$: elliptic",
+            True,
+            [k * k for k in ks],
+            [c2 - k for k in ks],
+            "II",
+        )
+    )
+    kmax = min(1 / (2 * c2), ymax - c2) if c2 > 0 else ymax - c2
+    ks = [i * kmax / n for i in range(n + 1)]
+    br.append(
+        Branch(
+            "III",
+            r"III, $h = c^2 + k,\ c^2 \leq h \leq c^2 + \frac{1}{2c^2}$: hyperbolic",
+            False,
+            [k * k for k in ks],
+            [c2 + k for k in ks],
+            "III",
+        )
+    )
+    if c2 == 0:
+        br.append(Branch("IV", r"IVa, $k^2 = 1,\ h < 0$: elliptic", True, [1, 1], [-1, 0], "IVa"))
+        br.append(
+            Branch("IV", r"IVb, $k^2 = 1,\ h > 0$: hyperbolic", False, [1, 1], [0, ymax], "IVb")
+        )
+        hs = [i * ymax / n for i in range(n + 1)]
+        br.append(
+            Branch(
+                "IV", r"IVa, $h^2 = k^2 - 1$: elliptic", True, [1 + x * x for x in hs], hs, "IVs"
+            )
+        )
+    else:
+        br += _iv_pieces(c, ymax, xmax)
+    sp_ = kovalevskaya_specials(cq)
+    return Panel(
+        _cstr(cq),
+        "k²",
+        br,
+        sp_,
+        (-0.06 * xmax, xmax),
+        (ymin, ymax),
+        cq,
+    )
+
+
+def _cstr(cq: sp.Rational) -> str:
+    """c as the reader typed it: a short decimal when exact, else the fraction."""
+    d = f"{float(cq):.6g}"
+    return d if sp.nsimplify(d) == cq else sp.latex(cq)
+
+
+def kovalevskaya_specials(cq: sp.Rational) -> list[Special]:
+    """The special points of the physical diagram at c = cq, exact."""
+    c = sp.nsimplify(cq)
+    t = B.t
+    K2, H = B.IV_K2.subs(B.c, c), B.IV_H.subs(B.c, c)
+    out: list[Special] = [Special("V", "vertex h = c², k² = 0", sp.Integer(0), c**2)]
+    if c == 0:
+        out += [
+            Special("E", "II end = start of k² = 1", sp.Integer(1), sp.Integer(-1)),
+            Special("M", "IVa meets IVb (diagram.meet)", sp.Integer(1), sp.Integer(0)),
+            Special("X", "k² = 1 crosses III", sp.Integer(1), sp.Integer(1)),
+        ]
+        return out
+    out.append(Special("E", "II end = IV end (t = c)", (1 + c**2 / 2) ** 2, c**2 / 2 - 1))
+    out.append(
+        Special("T", "III end = III–IV tangency (t = −1/c)", 1 / (4 * c**4), c**2 + 1 / (2 * c**2))
+    )
+    xv = (c**2 / 2 - 1) ** 2, c**2 / 2 + 1
+    out.append(Special("X", f"IV crosses {'II' if c**2 > 2 else 'III'} (t = −c)", *xv))
+
+    def realised(tv) -> bool:
+        return B.iv_physical_signs(lambda e: cad.sign_of(sp.expand(e).subs({B.c: c, t: tv})))
+
+    tc = -sp.root(c, 3)
+    if realised(tc) and cad.sign_of(K2.subs(t, tc)) >= 0:
+        out.append(
+            Special(
+                "C", "cusp of IV (t³ = −c)", sp.simplify(K2.subs(t, tc)), sp.simplify(H.subs(t, tc))
+            )
+        )
+    for r in sp.Poly(4 + 4 * c * t + t**4, t).real_roots():
+        if realised(r):
+            out.append(Special("D", "IV meets k² = 0", sp.Integer(0), H.subs(t, r)))
+    return out
+
+
+def root_count(hq: sp.Rational, cq: sp.Rational, kq: sp.Rational) -> int:
+    """The number of distinct real roots of the proven P(s) at rational (h, c, k²) (exact)."""
+    from symtop.theory.kovalevskaya_variables import kovalevskaya_P
+
+    return sp.Poly(kovalevskaya_P(hq, cq, kq), sp.Symbol("s")).count_roots()
+
+
+def chaplygin_panel() -> Panel:
+    """Fig. gb1: f = 0 (I), h = 3t²/2 ± 1, f = t³ (II, III) on (M, γ) = 0, energy levels 0.3, 1.3."""
+    ymin, ymax, n = -1.6, 3.2, 600
+    br = [
+        Branch(
+            "I",
+            r"I, $f = 0,\ -1 < h < 1$: hyperbolic type ($\beta^2 = 1 - h^2$)",
+            False,
+            [0, 0],
+            [-1, 1],
+            "Ih",
+        ),
+        Branch("I", r"I, $f = 0,\ h > 1$: elliptic", True, [0, 0], [1, ymax], "Ie"),
+    ]
+    for cls, sh, st in (("II", 1.0, False), ("III", -1.0, True)):
+        tm = math.sqrt(max(ymax - sh, 0) * 2 / 3)
+        ts = [-tm + 2 * tm * i / n for i in range(n + 1)]
+        kind = "hyperbolic" if not st else "elliptic"
+        br.append(
+            Branch(
+                cls,
+                rf"{cls}, $h = \frac{{3}}{{2}}t^2 {'+' if sh > 0 else '-'} 1,\ f = t^3$: {kind}",
+                st,
+                [x**3 for x in ts],
+                [1.5 * x * x + sh for x in ts],
+                cls,
+            )
+        )
+    h1, h2 = sp.Rational(3, 10), sp.Rational(13, 10)
+    letters = []
+    for hv, i in ((h1, 1), (h2, 2)):
+        t3 = sp.sqrt((hv + 1) * sp.Rational(2, 3))
+        letters += [
+            (-float(t3**3), float(hv), f"A_{i}"),
+            (0.0, float(hv), f"B_{i}"),
+            (float(t3**3), float(hv), f"C_{i}"),
+        ]
+    t2 = sp.sqrt((h2 - 1) * sp.Rational(2, 3))
+    letters += [(-float(t2**3), float(h2), "D_2"), (float(t2**3), float(h2), "F_2")]
+    specials = [
+        Special("O", "minimum h = −1 (I meets III)", sp.Integer(0), sp.Integer(-1)),
+        Special("P", "I meets II, I changes type (h = 1)", sp.Integer(0), sp.Integer(1)),
+    ]
+    return Panel(
+        "Goryachev–Chaplygin, (M, γ) = 0",
+        "f",
+        br,
+        specials,
+        (-3.5, 3.5),
+        (ymin, ymax),
+        None,
+        [(float(h1), "h = 0.3"), (float(h2), "h = 1.3")],
+        letters,
+    )

@@ -1,0 +1,395 @@
+"""Draw the bifurcation diagrams (Figures k1, gb1) for a talk: PNG, PDF or SVG bytes.
+
+* Fig. k1: one panel per value of c, side by side; solid = elliptic (stable), dashed = hyperbolic
+  (unstable); grey = no real motion (k² < 0, or h below the lower envelope of classes II and IV);
+  each region of the complement labelled with the number of distinct real roots of the proven
+  P(s) there (an exact count at a rational point of the region, :func:`diagram_data.root_count`);
+  special points marked with letters, their exact values in the caption table; an inset where
+  special points come within a few pixels of each other (cusp, tangency, crossings).
+* Fig. gb1: the three branches on (M, γ) = 0, the energy levels h = 0.3 and h = 1.3 of the phase
+  portraits and the letters A_i, B_i, C_i, D_2, F_2 of the paper.
+
+Nothing here decides anything: the data come from :mod:`symtop.render.diagram_data`.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+
+import sympy as sp
+
+from symtop.render.diagram_data import (
+    Panel,
+    chaplygin_panel,
+    kovalevskaya_panel,
+    root_count,
+)
+
+__all__ = ["FORMATS", "chaplygin_figure", "kovalevskaya_figure", "render"]
+
+FORMATS = ("png", "pdf", "svg")
+COLORS = {"I": "#1f77b4", "II": "#ff7f0e", "III": "#2ca02c", "IV": "#d62728"}
+ARC = "#7a0010"  # the elliptic arc of class IV (differs from the t ≥ c branch)
+GREY = "0.86"
+NEAR_PX = 16  # special points closer than this (in pixels) get an inset
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"font.size": 11, "mathtext.fontset": "cm"})
+    return plt
+
+
+def _draw_branches(ax, panel: Panel, lw: float = 2.0, legend: bool = True) -> dict:
+    handles: dict = {}
+    for b in panel.branches:
+        color = ARC if b.key == "IVarc" else COLORS[b.cls]
+        (ln,) = ax.plot(b.x, b.y, "-" if b.stable else "--", color=color, lw=lw, zorder=3)
+        if legend and b.key not in handles:
+            handles[b.key] = (ln, b.label)
+    return handles
+
+
+def _envelope(panel: Panel):
+    """The lower envelope of the elliptic lower branches (II and IV t ≥ c, resp. h² = k² − 1):
+    below it (and for k² < 0) there is no real motion."""
+    import numpy as np
+
+    pieces = [b for b in panel.branches if b.key in ("II", "IV+", "IVs")]
+    xs = np.linspace(0, panel.xlim[1], 600)
+    env = np.full_like(xs, np.inf)
+    for b in pieces:
+        bx, by = np.array(b.x), np.array(b.y)
+        order = np.argsort(bx)
+        bx, by = bx[order], by[order]
+        inside = (xs >= bx[0]) & (xs <= bx[-1])
+        env[inside] = np.minimum(env[inside], np.interp(xs[inside], bx, by))
+    return xs, env
+
+
+def _shade(ax, panel: Panel) -> None:
+    xs, env = _envelope(panel)
+    lo = panel.ylim[0] - 1
+    ax.axvspan(panel.xlim[0] - 1, 0, color=GREY, zorder=0, lw=0)
+    ok = env < 1e9
+    ax.fill_between(xs[ok], lo, env[ok], color=GREY, zorder=0, lw=0)
+
+
+def _region_labels(ax, panel: Panel, avoid: list[float] | None = None) -> None:
+    """Label each region of the complement of the branches (sign pattern of k², the parabola and
+    the class-IV polynomial, on a grid) with the exact number of real roots of P(s)."""
+    import numpy as np
+
+    from symtop.theory import bifurcation as B
+
+    cq = panel.c
+    iv = sp.lambdify((B.h, B.k2), B.iv_implicit().as_expr().subs(B.c, cq), "numpy")
+    nx, ny = 150, 120
+    X = np.linspace(panel.xlim[0], panel.xlim[1], nx)
+    Y = np.linspace(panel.ylim[0], panel.ylim[1], ny)
+    KK, HH = np.meshgrid(X, Y)
+    c2 = float(cq) ** 2
+    xs, env = _envelope(panel)
+    motion = (KK > 0) & (HH > np.interp(KK, xs, env))
+    sig = (
+        np.sign(iv(HH, KK)).astype(int) * 3
+        + np.sign((HH - c2) ** 2 - KK).astype(int)
+        + 10 * motion.astype(int)
+    )
+    seen = np.zeros_like(motion)
+    for j0 in range(ny):
+        for i0 in range(nx):
+            if seen[j0, i0] or not motion[j0, i0]:
+                continue
+            comp, stack = [], [(j0, i0)]
+            seen[j0, i0] = True
+            while stack:
+                j, i = stack.pop()
+                comp.append((j, i))
+                for dj, di in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                    a, b = j + dj, i + di
+                    if 0 <= a < ny and 0 <= b < nx and not seen[a, b] and sig[a, b] == sig[j, i]:
+                        seen[a, b] = True
+                        stack.append((a, b))
+            if len(comp) < 60:
+                continue
+            cj = sum(j for j, _ in comp) / len(comp)
+            ci = sum(i for _, i in comp) / len(comp)
+
+            def under_inset(j, i):
+                fx = (X[i] - panel.xlim[0]) / (panel.xlim[1] - panel.xlim[0])
+                fy = (Y[j] - panel.ylim[0]) / (panel.ylim[1] - panel.ylim[0])
+                return bool(avoid) and (
+                    avoid[0] - 0.05 < fx < avoid[0] + avoid[2] + 0.05
+                    and avoid[1] - 0.05 < fy < avoid[1] + avoid[3] + 0.08
+                )
+
+            cand = sorted(comp, key=lambda q: (q[0] - cj) ** 2 + (q[1] - ci) ** 2)
+            cand = [q for q in cand if not under_inset(*q)]
+            if not cand:
+                continue
+            jm, i_m = cand[0]
+            kq = sp.Rational(round(X[i_m] * 1000), 1000)
+            hq = sp.Rational(round(Y[jm] * 1000), 1000)
+            n = root_count(hq, sp.nsimplify(cq), kq)
+            ax.text(
+                float(kq),
+                float(hq),
+                str(n),
+                ha="center",
+                va="center",
+                fontsize=10,
+                color="0.25",
+                bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "0.6", "lw": 0.6},
+                zorder=5,
+            )
+
+
+def _mark_specials(ax, panel: Panel, fontsize: int = 10) -> None:
+    for sp_ in panel.specials:
+        x, y = sp_.xy
+        if panel.xlim[0] <= x <= panel.xlim[1] and panel.ylim[0] <= y <= panel.ylim[1]:
+            ax.plot([x], [y], "o", ms=4.5, color="black", zorder=6)
+            ax.annotate(
+                sp_.name,
+                (x, y),
+                xytext=(4, 4),
+                textcoords="offset points",
+                fontsize=fontsize,
+                zorder=7,
+            )
+
+
+def _crowded(ax, panel: Panel, fig) -> list:
+    """The special points within NEAR_PX pixels of another one (in this panel's pixel scale)."""
+    w, h = (
+        ax.get_position().width * fig.get_figwidth() * fig.dpi,
+        (ax.get_position().height * fig.get_figheight() * fig.dpi),
+    )
+    sx = w / (panel.xlim[1] - panel.xlim[0])
+    sy = h / (panel.ylim[1] - panel.ylim[0])
+    pts = [s for s in panel.specials if panel.xlim[0] <= s.xy[0] <= panel.xlim[1]]
+    near = []
+    for a in pts:
+        for b in pts:
+            if a is not b:
+                dx, dy = (a.xy[0] - b.xy[0]) * sx, (a.xy[1] - b.xy[1]) * sy
+                if (dx * dx + dy * dy) ** 0.5 < NEAR_PX and a not in near:
+                    near.append(a)
+    return near
+
+
+def _free_corner(panel: Panel) -> list[float]:
+    """The inset rectangle (axes fraction) among four candidates that covers no special point
+    and the fewest curve samples."""
+    cands = [
+        [0.52, 0.04, 0.45, 0.40],
+        [0.52, 0.56, 0.45, 0.40],
+        [0.27, 0.04, 0.45, 0.40],
+        [0.52, 0.30, 0.45, 0.40],
+    ]
+    (x0, x1), (y0, y1) = panel.xlim, panel.ylim
+
+    def inside(r, x, y):
+        fx, fy = (x - x0) / (x1 - x0), (y - y0) / (y1 - y0)
+        return r[0] - 0.03 <= fx <= r[0] + r[2] + 0.03 and r[1] - 0.03 <= fy <= r[1] + r[3] + 0.06
+
+    def cost(r):
+        n = sum(inside(r, x, y) for b in panel.branches for x, y in zip(b.x, b.y))
+        return n + 10**6 * sum(inside(r, *s.xy) for s in panel.specials)
+
+    return min(cands, key=cost)
+
+
+def _inset(ax, panel: Panel, near: list) -> list[float]:
+    xs = [s.xy[0] for s in near]
+    ys = [s.xy[1] for s in near]
+    dx = max(max(xs) - min(xs), 0.02 * (panel.xlim[1] - panel.xlim[0]))
+    dy = max(max(ys) - min(ys), 0.02 * (panel.ylim[1] - panel.ylim[0]))
+    x0, x1 = min(xs) - 0.9 * dx, max(xs) + 0.9 * dx
+    y0, y1 = min(ys) - 0.9 * dy, max(ys) + 0.9 * dy
+    rect = _free_corner(panel)
+    axi = ax.inset_axes(rect)
+    _shade(axi, Panel(panel.title, "", panel.branches, [], (x0, x1), (y0, y1), panel.c))
+    _draw_branches(axi, panel, lw=1.6, legend=False)
+    _mark_specials(axi, Panel("", "", [], near, (x0, x1), (y0, y1)), fontsize=9)
+    axi.set_xlim(x0, x1)
+    axi.set_ylim(y0, y1)
+    axi.tick_params(labelsize=7)
+    axi.set_facecolor("white")
+    ax.indicate_inset_zoom(axi, edgecolor="0.3")
+    return rect
+
+
+def _exact(e: sp.Expr) -> str:
+    """LaTeX of an exact coordinate; a CRootOf is shown as the root of its minimal polynomial."""
+    if e.has(sp.CRootOf):
+        X = sp.Symbol("X")
+        return rf"\mathrm{{root\ of}}\ {sp.latex(sp.minimal_polynomial(e, X))}"
+    return sp.latex(sp.nsimplify(e) if e.is_Rational else e)
+
+
+def _caption(fig, ax, panel: Panel, y: float, x: float | None = None) -> None:
+    """The special points of one panel, exact, in a block under the panel (or at x)."""
+    x = ax.get_position().x0 if x is None else x
+    step = 0.205 / fig.get_figheight()
+    i = 0
+    for s in panel.specials:
+        xv, yv = s.xy
+        fig.text(x, y - i * step, f"{s.name}: {s.what}", fontsize=9, va="top")
+        fig.text(
+            x + 0.012,
+            y - (i + 1) * step,
+            f"$k^2 = {_exact(s.x)}$,  $h = {_exact(s.y)}$   (≈ {xv:.4g}, {yv:.4g})",
+            fontsize=9,
+            va="top",
+        )
+        i += 2
+
+
+def _legend(fig, handles: dict, ncol: int, y: float, x: float = 0.5, loc: str = "upper center"):
+    import matplotlib.patches as mpatches
+
+    hs = [h for h, _ in handles.values()] + [mpatches.Patch(color=GREY, label="")]
+    labs = [lab for _, lab in handles.values()] + ["no real motion"]
+    fig.legend(hs, labs, loc=loc, bbox_to_anchor=(x, y), ncol=ncol, fontsize=10, frameon=False)
+
+
+def kovalevskaya_figure(cs: Sequence[sp.Rational]):
+    """Fig. k1: a panel for each c (c ≥ 0), a shared legend and the caption table."""
+    plt = _plt()
+    panels = [kovalevskaya_panel(sp.nsimplify(abs(cq))) for cq in cs]
+    n = len(panels)
+    side = n <= 2  # legend and caption beside the panels, else below them
+    rows = max(2 * len(p.specials) for p in panels)
+    Wp, Hp, Hl, Ht = 4.6 * n + 0.8, 5.0, 1.4, 0.205 * rows + 0.6
+    W = Wp + (6.2 if side else 0)
+    FH = 0.5 + Hp + 0.6 if side else 0.5 + Hp + 0.55 + Hl + Ht
+    fig = plt.figure(
+        figsize=(W, max(FH, 0.9 + 0.26 * (len(panels[0].branches) + 2) + 0.205 * rows))
+    )
+    FH = fig.get_figheight()
+    axes = fig.subplots(1, n, squeeze=False)[0]
+    fig.subplots_adjust(
+        left=0.75 / W,
+        right=(Wp - 0.25) / W,
+        top=1 - 0.45 / FH,
+        bottom=1 - (0.45 + Hp) / FH,
+        wspace=0.25,
+    )
+    handles: dict = {}
+    for ax, p in zip(axes, panels):
+        _shade(ax, p)
+        handles.update({k: v for k, v in _draw_branches(ax, p).items() if k not in handles})
+        _mark_specials(ax, p)
+        ax.set_xlim(*p.xlim)
+        ax.set_ylim(*p.ylim)
+        ax.set_xlabel(r"$k^2$")
+        ax.set_ylabel(r"$h$")
+        ax.set_title(f"Kovalevskaya, $c = {p.title}$")
+        near = _crowded(ax, p, fig)
+        rect = _inset(ax, p, near) if len(near) >= 2 else None
+        _region_labels(ax, p, rect)
+    note = (
+        "Circled numbers: distinct real roots of the proven P(s)\nin the region (exact count at a "
+        "rational point).\nSpecial points, exact:"
+    )
+    if side:
+        x0 = (Wp + 0.1) / W
+        _legend(fig, handles, 1, 1 - 0.4 / FH, x0, "upper left")
+        ty = 1 - (0.55 + 0.27 * (len(handles) + 1)) / FH
+        fig.text(x0 + 0.01, ty, note, fontsize=10, va="top")
+        ty -= 0.75 / FH
+        for i, p in enumerate(panels):
+            _caption(fig, None, p, ty, x0 + 0.01)
+            ty -= (0.205 * 2 * len(p.specials) + 0.15) / FH
+        return fig
+    y_leg = 1 - (0.45 + Hp + 0.55) / FH
+    _legend(fig, handles, min(4, max(2, n)), y_leg)
+    ty = y_leg - Hl / FH
+    fig.text(0.6 / W, ty + 0.32 / FH, note.replace("\n", " "), fontsize=10, va="top")
+    for ax, p in zip(axes, panels):
+        _caption(fig, ax, p, ty)
+    return fig
+
+
+def _letters(ax, p: Panel, x0=None, x1=None, fontsize: int = 12) -> None:
+    for x, y, lab in p.letters:
+        if x0 is not None and not (x0 <= x <= x1):
+            continue
+        ax.plot([x], [y], "o", ms=5, color="black", zorder=6)
+        name, i = lab.split("_")
+        dx = -4 if x < 0 else (4 if x > 0 else 0)
+        ha = "right" if x < 0 else ("left" if x > 0 else "center")
+        ax.annotate(
+            f"${name}_{i}$",
+            (x, y),
+            xytext=(dx, 6),
+            textcoords="offset points",
+            fontsize=fontsize,
+            ha=ha,
+            zorder=7,
+        )
+
+
+def _gc_axes(ax, p: Panel, xlim, ylim, fontsize: int = 12) -> dict:
+    import numpy as np
+
+    fs = np.linspace(xlim[0], xlim[1], 600)
+    ax.fill_between(fs, ylim[0] - 1, 1.5 * np.abs(fs) ** (2 / 3) - 1, color=GREY, lw=0, zorder=0)
+    handles = _draw_branches(ax, p)
+    for y, lab in p.levels:
+        ax.axhline(y, color="0.4", lw=0.9, ls=":", zorder=1)
+    _letters(ax, p, xlim[0], xlim[1], fontsize)
+    _mark_specials(ax, Panel("", "", [], p.specials, xlim, ylim))
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    return handles
+
+
+def chaplygin_figure():
+    """Fig. gb1 with the energy levels and letters of Figs. gb2, gb3; an inset at f ≈ 0, h ≈ 1.3
+    where D_2, B_2, F_2 and the start of II lie within a few pixels."""
+    plt = _plt()
+    p = chaplygin_panel()
+    fig, ax = plt.subplots(figsize=(7.6, 7.0))
+    fig.subplots_adjust(left=0.1, right=0.97, top=0.94, bottom=0.3)
+    handles = _gc_axes(ax, p, p.xlim, p.ylim)
+    for y, lab in p.levels:
+        ax.text(p.xlim[1] - 0.05, y + 0.04, f"${lab}$", ha="right", va="bottom", fontsize=10)
+    ax.set_xlabel(r"$f$")
+    ax.set_ylabel(r"$h$")
+    ax.set_title(r"Goryachev–Chaplygin, $(\mathbf{M}, \boldsymbol{\gamma}) = 0$")
+    axi = ax.inset_axes([0.03, 0.04, 0.30, 0.34])
+    _gc_axes(axi, p, (-0.16, 0.16), (0.9, 1.45), fontsize=10)
+    axi.tick_params(labelsize=7)
+    ax.indicate_inset_zoom(axi, edgecolor="0.3")
+    _legend(fig, handles, 2, 0.2)
+    fig.text(
+        0.1,
+        0.065,
+        "O: h = −1 (the minimum; I meets III).  P: h = 1 (I changes type, II begins).\n"
+        "Letters: the periodic solutions of the phase portraits, Figs. gb2 (h = 0.3) and gb3 "
+        "(h = 1.3).",
+        fontsize=9,
+        va="top",
+    )
+    return fig
+
+
+def render(fig, fmt: str) -> bytes:
+    """The figure as bytes of the given format (png, pdf, svg); closes the figure."""
+    import matplotlib.pyplot as plt
+
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown format {fmt!r}")
+    buf = io.BytesIO()
+    meta = {"png": {}, "pdf": {"CreationDate": None}, "svg": {"Date": None}}[fmt]
+    fig.savefig(buf, format=fmt, dpi=150, metadata=meta)
+    plt.close(fig)
+    return buf.getvalue()

@@ -1,0 +1,147 @@
+"""Tests for the figures (Figures k1, gb1): symtop.render.diagram_data, symtop.render.diagrams and
+the ``symtop diagram`` command."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+import sympy as sp
+
+from symtop.cli import main
+from symtop.render import diagram_data as DD
+from symtop.theory import bifurcation as B
+
+h, c, k2, f = B.h, B.c, B.k2, B.f
+MAGIC = {"png": b"\x89PNG\r\n\x1a\n", "pdf": b"%PDF", "svg": b"<?xml"}
+
+
+def _ok(path, fmt):
+    with open(path, "rb") as fh:
+        head = fh.read(8)
+    return head.startswith(MAGIC[fmt]) and os.path.getsize(path) > 5000
+
+
+def test_diagram_commands_all_formats(tmp_path, capsys):
+    k1 = tmp_path / "k1.pdf"
+    assert main(["diagram", "kovalevskaya", "--c", "0", "0.5", "1.15", "2", "-o", str(k1)]) == 0
+    assert _ok(k1, "pdf")
+    out = capsys.readouterr().out
+    assert "c = 1.15 (= 23/20)" in out and "c = 0:" in out
+    assert "c⋅" not in out and "⋅c" not in out  # the polynomials are specialised to each c
+    gb = tmp_path / "gb1.svg"
+    assert main(["diagram", "goryachev-chaplygin", "-o", str(gb)]) == 0
+    assert _ok(gb, "svg")
+    png = tmp_path / "k1c.png"
+    assert main(["diagram", "kovalevskaya", "--c", "1.15", "-o", str(png)]) == 0
+    assert _ok(png, "png")
+    assert sorted(os.listdir(tmp_path)) == ["gb1.svg", "k1.pdf", "k1c.png"]  # no temporaries
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["kovalevskaya", "--c", "abc"],
+        ["kovalevskaya"],
+        ["kovalevskaya", "--c", "nan"],
+        ["kovalevskaya", "--c", "11"],
+        ["kovalevskaya", "--c"] + ["1"] * 7,
+        ["goryachev-chaplygin", "--c", "1"],
+    ],
+)
+def test_diagram_bad_input_writes_nothing(tmp_path, argv):
+    p = tmp_path / "x.png"
+    assert main(["diagram", *argv, "-o", str(p)]) == 2
+    assert os.listdir(tmp_path) == []
+
+
+def test_diagram_bad_output(tmp_path):
+    assert main(["diagram", "kovalevskaya", "--c", "1", "-o", str(tmp_path / "x.jpg")]) == 2
+    assert main(["diagram", "kovalevskaya", "--c", "1", "-o", str(tmp_path / "no" / "x.png")]) == 2
+    assert os.listdir(tmp_path) == []
+
+
+def test_sampled_points_on_exact_branches():
+    polys = {
+        n: sp.lambdify((h, c, k2), q.as_expr()) for n, q in B.kovalevskaya_route1().branches.items()
+    }
+    key = {"I": "I", "II": "II+III", "III": "II+III", "IV": "IV"}
+    for cq in (sp.Integer(0), sp.Rational(1, 2), sp.Rational(23, 20), sp.Integer(2)):
+        p = DD.kovalevskaya_panel(cq)
+        assert {b.cls for b in p.branches} == {"I", "II", "III", "IV"}
+        for b in p.branches:
+            for i in range(0, len(b.x), max(1, len(b.x) // 7)):
+                val = polys[key[b.cls]](b.y[i], float(cq), b.x[i])
+                scale = 1 + abs(b.y[i]) ** 4 + abs(b.x[i]) ** 3
+                assert abs(val) < 1e-8 * scale, (cq, b.cls, b.x[i], b.y[i], val)
+    g1 = {n: sp.lambdify((h, f), q.as_expr()) for n, q in B.chaplygin_route1().branches.items()}
+    for b in DD.chaplygin_panel().branches:
+        for i in range(0, len(b.y), 50):
+            assert abs(g1[b.cls](b.y[i], b.x[i])) < 1e-8 * (1 + abs(b.y[i]) ** 3)
+
+
+def test_iv_pieces_distinct_and_stability_from_beta2():
+    p = DD.kovalevskaya_panel(sp.Rational(23, 20))
+    iv = [b for b in p.branches if b.cls == "IV"]
+    labels = {b.key: (b.label, b.stable) for b in iv}
+    assert set(labels) == {"IV+", "IV-", "IVarc"}
+    assert len({lab for lab, _ in labels.values()}) == 3
+    assert labels["IV+"][1] and labels["IVarc"][1] and not labels["IV-"][1]
+    for b in DD.kovalevskaya_panel(sp.Integer(0)).branches:  # c = 0: k² = 1 is decided now
+        if b.key in ("IVa", "IVb"):
+            assert b.stable == (b.key == "IVa")
+
+
+def test_special_points_exact():
+    """Each special point lies exactly on the branches it names (minimal-polynomial zero test)."""
+    from symtop.theory.bifurcation import cad
+
+    for cq in (sp.Rational(1, 2), sp.Rational(23, 20), sp.Integer(2)):
+        iv = B.iv_implicit().as_expr().subs(c, cq)
+        par = ((h - cq**2) ** 2 - k2).subs(c, cq)
+        for s in DD.kovalevskaya_specials(cq):
+            pt = {h: s.y, k2: s.x}
+            if s.name in ("E", "T", "X", "V"):
+                assert cad.sign_of(par.subs(pt)) == 0, (cq, s.name)
+            if s.name in ("E", "T", "X", "C", "D"):
+                assert cad.sign_of(iv.subs(pt)) == 0, (cq, s.name)
+    names = [s.name for s in DD.kovalevskaya_specials(sp.Rational(23, 20))]
+    assert names == ["V", "E", "T", "X", "C"]  # no D below the Delone contact (4/3)^{3/4}
+    assert "D" in [s.name for s in DD.kovalevskaya_specials(sp.Integer(2))]
+
+
+def test_inset_where_points_crowd():
+    from symtop.render import diagrams as D
+
+    plt = D._plt()
+    for cq, want in ((sp.Rational(23, 20), True), (sp.Integer(0), False)):
+        p = DD.kovalevskaya_panel(cq)
+        fig, ax = plt.subplots(figsize=(4.6, 5))
+        ax.set_xlim(*p.xlim)
+        ax.set_ylim(*p.ylim)
+        near = D._crowded(ax, p, fig)
+        plt.close(fig)
+        assert (len(near) >= 2) == want
+        if want:
+            assert {s.name for s in near} >= {"C", "T", "X"}
+
+
+def test_region_root_counts():
+    # above the vertex between I and III at c = 1.15 (k² small, h large): P has 3 real roots;
+    # in the middle of the physical region: 5 (exact counts)
+    cq = sp.Rational(23, 20)
+    assert DD.root_count(sp.Integer(3), cq, sp.Rational(3, 10)) == 3
+    assert DD.root_count(sp.Rational(3, 1), cq, sp.Rational(2)) == 5
+
+
+def test_gc_letters_on_their_branches():
+    p = DD.chaplygin_panel()
+    where = {"A": "III", "C": "III", "B": "I", "D": "II", "F": "II"}
+    eq = {n: q.as_expr() for n, q in B.chaplygin_route1().branches.items()}
+    for x, y, lab in p.letters:
+        q = eq[where[lab[0]]]
+        assert abs(float(q.subs({h: y, f: x}))) < 1e-9, lab
+    assert sorted(lab for _, _, lab in p.letters) == sorted(
+        ["A_1", "B_1", "C_1", "A_2", "B_2", "C_2", "D_2", "F_2"]
+    )
+    assert sorted(y for y, _ in p.levels) == [0.3, 1.3]
