@@ -84,6 +84,8 @@ def _mp_run(y0, T, dps):
     rhs = numeric.euler_poisson_rhs((1, 1, 2), (1, 0, 0))
     with mp.workdps(dps + 5):
         y = [mp.mpf(repr(v)) for v in y0]
+        n = mp.sqrt(mp.fsum(v * v for v in y[3:6]))  # |γ| = 1 at this precision
+        y = y[:3] + [v / n for v in y[3:6]]
     return numeric.trajectory(rhs, y, [T], dps=dps)[0]
 
 

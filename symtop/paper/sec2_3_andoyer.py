@@ -561,7 +561,12 @@ def q_flow(top_name: str, y0, T) -> list:
     mpmath Taylor series of symtop.bodies.numeric (Def1 coded independently)."""
     ta = _q_integrator(top_name)
     if ta is None:
-        rhs = numeric.euler_poisson_rhs(_A(top_name), (1, 0, 0))
+        base = numeric.euler_poisson_rhs(_A(top_name), (1, 0, 0))
+
+        # the flow on all of R⁶: the monodromy's difference quotients leave |γ| = 1 by 1e-15
+        def rhs(t, y):
+            return base(t, y)
+
         return numeric.trajectory(rhs, y0, [T], dps=WDPS + 2)[0]
     import heyoka as hy
 
