@@ -287,7 +287,11 @@ def proves(*certs: Certificate) -> bool:
 
 
 def stacked(
-    memberships: Sequence, generators: Sequence, summary: str, tag: str = "e"
+    memberships: Sequence,
+    generators: Sequence,
+    summary: str,
+    tag: str = "e",
+    statement: tuple | None = None,
 ) -> Certificate:
     """One ``ideal`` certificate for several memberships over the same ``generators``.
 
@@ -296,6 +300,10 @@ def stacked(
     variables e1, e2, … the single identity ``Σ_i e_i·t_i**p_i == Σ_j (Σ_i e_i·q_ij)·g_j``
     holds iff every ``t_i**p_i == Σ_j q_ij·g_j`` does (compare the coefficients of e_i), so
     :meth:`Certificate.recheck` re-verifies all of them at once.
+
+    ``statement``: ``(inputs, constructions, structure)`` with one construction per membership
+    (how its target is built from the inputs); the stacked certificate is then bound to it, its
+    construction ``Σ_i e_i·(construction_i)**p_i``.
     """
     memberships = [
         m if isinstance(m, tuple) else (m.target, m.cofactors, m.power) for m in memberships
@@ -317,9 +325,16 @@ def stacked(
         for j, q in enumerate(cs):
             cof[j] += e * q.set_ring(S)
     powers = ", ".join(f"{t}: {m[2]}" for t, m in zip(tags, memberships))
-    return membership(
+    c = membership(
         target, gens, cof, summary + f" (Stacked with tags {', '.join(tags)}; powers {powers}.)"
     )
+    if statement is None:
+        return c
+    inputs, constructions, structure = statement
+    if len(constructions) != len(memberships):
+        raise ValueError("stacked: one construction per membership")
+    text = " + ".join(f"{t}*({k})**{m[2]}" for t, k, m in zip(tags, constructions, memberships))
+    return bound(c, inputs, text, structure, variables=tuple(names) + tuple(tags))
 
 
 # --- builders over SymPy expressions (rational functions, points, signs) ------------------------

@@ -19,7 +19,7 @@ Inverses of parameters (1/c, 1/m) are extra generators ``ci``, ``mi`` with the l
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mpmath as mp
 import sympy as sp
@@ -27,7 +27,7 @@ import sympy as sp
 from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.ideals import Reducer, time_derivative
-from symtop.algebra.rings import PHASE, phase_ring, to_poly
+from symtop.algebra.rings import PHASE, phase_ring, poly_str, to_poly
 from symtop.bodies.brackets import LiePoisson
 from symtop.bodies.tops import general_top, goryachev_chaplygin, kovalevskaya
 from symtop.claims import Check, Formula, Witness
@@ -152,6 +152,22 @@ def _spec(R, refute_at: Mapping[str, object]):
     return out
 
 
+def _bound_refutation(c, red, t, i: int, statement: tuple | None):
+    """A refutation bound to its statement: residue = construction_i − Σ cofactor·generator."""
+    if statement is None:
+        return c
+    cof, rem = red.reduce(t)
+    if rem != red.decide(t).remainder:
+        return c
+    inputs, constructions, structure = statement
+    c = replace(
+        c,
+        generators=tuple(poly_str(g) for g in red.generators),
+        cofactors=tuple(poly_str(q) for q in cof),
+    )
+    return cert.bound(c, inputs, constructions[i], structure)
+
+
 def decide_targets(
     targets: Sequence,
     gens: Sequence,
@@ -160,8 +176,10 @@ def decide_targets(
     prefer: Sequence[str] = (),
     refute_at: Mapping[str, object] | None = None,
     labels: Sequence[str] = (),
+    statement: tuple | None = None,
 ) -> Check:
-    """Each target (a power ≤ max_power of it) in the ideal of ``gens``: one bundled certificate.
+    """Each target (a power ≤ max_power of it) in the ideal of ``gens``: one bundled certificate
+    (bound to ``statement`` = (inputs, one construction per target, structure) when given).
 
     ``refute_at``: parameter values at which a failure is sought first (cheap): a target
     not in (gens + parameter − value) is not in (gens) either, so a failure there is a
@@ -178,15 +196,13 @@ def decide_targets(
                 if not red.is_groebner():
                     raise ArithmeticError("internal: the basis is not a Gröbner basis")
                 where = ", ".join(f"{k} = {v}" for k, v in refute_at.items())
-                return Check(
-                    False,
-                    cert.nonzero(
-                        m.remainder,
-                        summary + f" FAILS for {lab}: not in the ideal even at {where} "
-                        f"(powers 1..{max_power}); normal form modulo a Gröbner basis (re-checked: all "
-                        f"S-polynomials reduce to 0):",
-                    ),
+                c = cert.nonzero(
+                    m.remainder,
+                    summary + f" FAILS for {lab}: not in the ideal even at {where} "
+                    f"(powers 1..{max_power}); normal form modulo a Gröbner basis (re-checked: all "
+                    f"S-polynomials reduce to 0):",
                 )
+                return Check(False, _bound_refutation(c, red, t, targets.index(t), statement))
     red = Reducer(list(gens), prefer)
     res = []
     for t, lab in zip(targets, labels):
@@ -194,14 +210,12 @@ def decide_targets(
         if not m.holds:
             if not red.is_groebner():
                 raise ArithmeticError("internal: the basis is not a Gröbner basis")
-            return Check(
-                False,
-                cert.nonzero(
-                    m.remainder,
-                    summary + f" FAILS for {lab}: normal form modulo a Gröbner basis "
-                    f"(re-checked: all S-polynomials reduce to 0; powers 1..{max_power} tried):",
-                ),
+            c = cert.nonzero(
+                m.remainder,
+                summary + f" FAILS for {lab}: normal form modulo a Gröbner basis "
+                f"(re-checked: all S-polynomials reduce to 0; powers 1..{max_power} tried):",
             )
+            return Check(False, _bound_refutation(c, red, t, targets.index(t), statement))
         res.append(m)
     # guard against a vacuous truth: the ideal must be proper (1 ∉ I, so the complex set is
     # nonempty; the trajectory witnesses start on a real point of it)
@@ -211,7 +225,10 @@ def decide_targets(
     return Check(
         True,
         cert.stacked(
-            res, res[0].generators, summary + f" Powers: {powers}. The ideal is proper (1 ∉ I)."
+            res,
+            res[0].generators,
+            summary + f" Powers: {powers}. The ideal is proper (1 ∉ I).",
+            statement=statement,
         ),
     )
 
@@ -231,6 +248,9 @@ def decide_invariant(
     fr = [to_poly(r, R) for r in rels]
     gens = fr + level_polys(R, levels)
     ders = [time_derivative(f, field) for f in fr]
+    # the statement: H of the body and each relation (polynomial form); ḟ_i = {f_i, H} on e(3)
+    inputs = [("H", _H)] + [(f"f{i + 1}", f) for i, f in enumerate(fr)]
+    constructions = [f"bracket(f{i + 1}, H)" for i in range(len(fr))]
     return decide_targets(
         ders,
         gens,
@@ -241,6 +261,7 @@ def decide_invariant(
         prefer,
         refute_at,
         labels=[f"d/dt({sp.sstr(r)})" for r in rels],
+        statement=(inputs, constructions, "e3"),
     )
 
 
@@ -260,6 +281,7 @@ def decide_on_set(
     R, _field, _H = setting(body, [*rels, *ons, *[invert(lv) for lv in levels]])
     gens = [to_poly(r, R) for r in ons] + level_polys(R, levels)
     targets = [to_poly(r, R) for r in rels]
+    inputs = [(f"r{i + 1}", t) for i, t in enumerate(targets)]
     return decide_targets(
         targets,
         gens,
@@ -268,6 +290,7 @@ def decide_on_set(
         prefer,
         refute_at,
         labels=[sp.sstr(r) for r in rels],
+        statement=(inputs, [f"r{i + 1}" for i in range(len(targets))], ""),
     )
 
 
