@@ -31,7 +31,7 @@ rational point a*, and proven generic because n − r_w = dim K_w there, or, whe
 new integral for every a, because the kernel over Q(a) is computed).  The rank drops below
 r_w exactly where every r_w × r_w minor vanishes.  For random integer matrices U (r_w × m),
 V (n × r_w), ``D(a) = det(U·B_w(a)·V)`` is (Cauchy–Binet) a combination of r_w-minors, so
-every drop value is a root of gcd(D_1, D_2, D_3); the gcd is computed exactly
+every drop value is a root of gcd(D_1, D_2); the gcd is computed exactly
 (``det(P + aQ)`` from the characteristic polynomial of (P + sQ)⁻¹Q, python-flint) and
 factored over Q.  Each root is then decided exactly: the rank at a rational root over Q, at
 an irrational one over the number field Q[a]/(p(a)).  So the set of special values is
@@ -489,13 +489,16 @@ def _interpolate(values: list) -> flint.fmpq_poly:
 
 def pencil_det(P: flint.fmpz_mat, Q: flint.fmpz_mat) -> flint.fmpq_poly:
     """det(P + a·Q) as a polynomial in a, for square integer P, Q (exact): the determinant is
-    of degree ≤ r in a, so its values at a = 0, …, r (``fmpz_mat.det``, fraction-free and
-    multi-modular in FLINT) fix it; Newton interpolation over Q.  (Measured 10× faster than
-    the characteristic polynomial of (P + sQ)⁻¹Q at r = 116.)"""
+    of degree ≤ rank Q in a, so its values at a = 0, …, rank Q (``fmpz_mat.det``,
+    fraction-free and multi-modular in FLINT) fix it; Newton interpolation over Q.
+    (Measured 10× faster than the characteristic polynomial of (P + sQ)⁻¹Q at r = 116.)"""
     r = P.nrows()
     if r == 0:
         return flint.fmpq_poly([1])
-    return _interpolate([(P + Q * k).det() for k in range(r + 1)])
+    # the degree in a is at most rank Q (each term of degree k carries a k × k minor of Q),
+    # so rank Q + 1 values suffice
+    deg = Q.rank()
+    return _interpolate([(P + Q * k).det() for k in range(deg + 1)])
 
 
 def _int_pencil(block: Block) -> tuple[flint.fmpz_mat, flint.fmpz_mat, int]:
@@ -514,18 +517,19 @@ def _int_pencil(block: Block) -> tuple[flint.fmpz_mat, flint.fmpz_mat, int]:
     return P, Q, L
 
 
-def projections(seed: int, r: int, m: int, n: int, tries: int = 3):
+def projections(seed: int, r: int, m: int, n: int, tries: int = 2):
     """The seeded random integer matrices (U_t, V_t), t < tries (entries in [−9, 9])."""
     rng = random.Random(seed)
+    vals = range(-9, 10)
     out = []
     for _ in range(tries):
-        U = [[rng.randint(-9, 9) for _j in range(m)] for _i in range(r)]
-        V = [[rng.randint(-9, 9) for _j in range(r)] for _i in range(n)]
+        U = [rng.choices(vals, k=m) for _i in range(r)]
+        V = [rng.choices(vals, k=r) for _i in range(n)]
         out.append((U, V))
     return out
 
 
-def drop_polynomials(block: Block, r: int, seed: int, tries: int = 3):
+def drop_polynomials(block: Block, r: int, seed: int, tries: int = 2):
     """D_t(a) = det(U_t·B(a)·V_t) for ``tries`` seeded random integer projections and their
     monic gcd: every a where rank B(a) < r is a root of each D_t (Cauchy–Binet)."""
     P, Q, L = _int_pencil(block)
