@@ -1,14 +1,29 @@
-"""Independent numeric witnesses (mpmath, ≥ 30 digits).  They never decide a claim.
+"""Numeric witnesses (mpmath, ≥ 30 digits).  They never decide a claim.
 
-The equations of motion are coded here directly from Def1 (I ω̇ + ω × Iω = μ r × γ,
-γ̇ = γ × ω), not from the bracket engine, so that a trajectory witness is
-independent of the algebra it witnesses.
+Two right-hand sides:
+
+* :func:`euler_poisson_rhs` codes Def1 directly (I ω̇ + ω × Iω = μ r × γ, γ̇ = γ × ω), not
+  from the bracket engine, so that the paper's gravity claims are witnessed independently
+  of the algebra they witness (deliberately);
+* :func:`flow_rhs` derives ẋ = {x, H} from the bracket of any declared phase space for any
+  polynomial H (a gyrostat, a Kirchhoff Hamiltonian, a top in two fields): a user's
+  Hamiltonian gets a witness without typing equations.  Tests compare it with Def1.
+
+Every witness point is physical: real, |γ| = 1 to working precision (on e(3) and the
+κ-bundle), and on the stated level.  :func:`check_physical` raises :class:`UnphysicalPoint`
+otherwise; :func:`points_witness`, :func:`conserved_witness`, :func:`random_state` and a
+:func:`trajectory` of a phase-space flow call it, and :func:`recording` collects the points
+they saw (tests/test_witness_physical.py runs every claim's witness under it).  A points
+witness uses at least :data:`MIN_POINTS` points.
 """
 
 from __future__ import annotations
 
+import contextlib
 import random
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextvars import ContextVar
+from fractions import Fraction
 
 import mpmath as mp
 import sympy as sp
@@ -16,6 +31,80 @@ import sympy as sp
 from symtop.claims import Witness
 
 DIGITS = 36
+MIN_POINTS = 8
+
+__all__ = [
+    "DIGITS",
+    "MIN_POINTS",
+    "UnphysicalPoint",
+    "check_physical",
+    "conserved_witness",
+    "euler_poisson_rhs",
+    "flow_rhs",
+    "integral_witness",
+    "mp_function",
+    "mpf",
+    "points_witness",
+    "poly_function",
+    "random_state",
+    "recording",
+    "trajectory",
+]
+
+
+class UnphysicalPoint(ValueError):
+    """A witness point that is not a real state with |γ| = 1 on the stated level."""
+
+
+_RECORD: ContextVar[list | None] = ContextVar("symtop_witness_points", default=None)
+
+
+@contextlib.contextmanager
+def recording() -> Iterator[list]:
+    """Collect ``(what, state)`` for every witness point checked inside the block."""
+    points: list = []
+    token = _RECORD.set(points)
+    try:
+        yield points
+    finally:
+        _RECORD.reset(token)
+
+
+def _tol(dps: int):
+    return mp.mpf(10) ** (-(dps - 8))
+
+
+def check_physical(
+    y: Sequence,
+    dps: int = DIGITS,
+    fields: Sequence[tuple[int, int]] | None = ((3, 6),),
+    level: Sequence[tuple[str, Callable, object]] = (),
+    what: str = "witness point",
+) -> list:
+    """Raise :class:`UnphysicalPoint` unless ``y`` is real, each unit field (slices
+    ``fields``, default γ = y[3:6]) has norm 1 and every ``(name, F, value)`` of ``level``
+    has F(*y) = value, all to within 10^-(dps-8).  Returns the state (as mpf)."""
+    with mp.workdps(dps + 5):
+        tol = _tol(dps)
+        out = []
+        for i, v in enumerate(y):
+            if isinstance(v, (complex, mp.mpc)):
+                if abs(mp.im(v)) > tol:
+                    raise UnphysicalPoint(f"{what}: component {i} is not real: {mp.nstr(v, 8)}")
+                v = mp.re(v)
+            out.append(mp.mpf(v))
+        for a, b in fields or ():
+            n2 = mp.fsum(v * v for v in out[a:b])
+            if abs(n2 - 1) > tol:
+                raise UnphysicalPoint(f"{what}: |y[{a}:{b}]|² = {mp.nstr(n2, 12)}, not 1")
+        for name, F, value in level:
+            r = F(*out) - mpf(value, dps + 5)
+            if abs(r) > tol * max(1, abs(mpf(value, dps + 5))):
+                raise UnphysicalPoint(f"{what}: not on the level {name}: residual {mp.nstr(r, 5)}")
+        rec = _RECORD.get()
+        if rec is not None:
+            rec.append((what, list(out)))
+        return out
 
 
 def cross(a, b):
@@ -49,13 +138,14 @@ def euler_poisson_rhs(a: Sequence, r: Sequence, mu=1) -> Callable:
         dM = [u + mu * v for u, v in zip(cross(M, w), cross(r, g))]
         return dM + list(cross(g, w))
 
+    f.unit_fields = ((3, 6),)
     return f
 
 
 class _Series:
     """A lazily computed Taylor series: coefficients on demand, memoized (for polynomial ODEs)."""
 
-    __slots__ = ("fn", "c")
+    __slots__ = ("c", "fn")
 
     def __init__(self, fn):
         self.fn, self.c = fn, []
@@ -128,28 +218,41 @@ def trajectory(rhs: Callable, y0: Sequence, times: Sequence, dps: int = DIGITS) 
     state) the Taylor coefficients are computed exactly by series arithmetic; other
     right-hand sides fall back to ``mpmath.odefun`` (also a Taylor method).
     """
+    fields = getattr(rhs, "unit_fields", None)
     with mp.workdps(dps + 5):
         y = [mpf(v, dps + 5) for v in y0]
+        if fields is not None:  # a flow on a phase space: its states must be physical
+            check_physical(y, dps, fields, what="trajectory start")
         try:
             out, t_prev = [], mp.mpf(0)
             for t in times:
                 y = _taylor(rhs, y, mpf(t, dps + 5) - t_prev, dps + 3)
                 t_prev = mpf(t, dps + 5)
                 out.append(list(y))
-            return out
         except TypeError:
             sol = mp.odefun(rhs, 0, y)
-            return [list(sol(mpf(t, dps + 5))) for t in times]
+            out = [list(sol(mpf(t, dps + 5))) for t in times]
+        if fields is not None:
+            for t, yt in zip(times, out):
+                check_physical(yt, dps, fields, what=f"trajectory at t = {t}")
+        return out
 
 
 def random_state(rng: random.Random, unit_gamma: bool = True, dps: int = DIGITS) -> list:
-    """A random state (M, γ) with rational-looking entries; |γ| = 1 when asked."""
+    """A random state (M, γ) with rational-looking entries and |γ| = 1.
+
+    ``unit_gamma=False`` (γ not normalised) is for non-witness uses only: under
+    :func:`recording` such a state is recorded unchecked and fails the physical test."""
     with mp.workdps(dps):
         M = [mp.mpf(rng.randint(-900, 900)) / 1000 for _ in range(3)]
         g = [mp.mpf(rng.randint(-900, 900)) / 1000 for _ in range(3)]
         if unit_gamma:
             n = mp.sqrt(sum(v * v for v in g))
             g = [v / n for v in g]
+            return check_physical(M + g, dps, what="random state")[:6]
+        rec = _RECORD.get()
+        if rec is not None:
+            rec.append(("random state, |γ| ≠ 1", M + g))
         return M + g
 
 
@@ -167,11 +270,18 @@ def conserved_witness(
     steps: int = 4,
     dps: int = DIGITS,
     what: str = "F",
+    level: Sequence[tuple[str, Callable, object]] = (),
 ) -> Witness:
-    """|F(y(t)) − F(y(0))| along a Def1 trajectory, at ``steps`` times up to ``t_end``."""
+    """|F(y(t)) − F(y(0))| along a Def1 trajectory, at ``steps`` times up to ``t_end``.
+
+    Every state, the start included, is checked physical (real, |γ| = 1, on ``level``)."""
+    fields = getattr(rhs, "unit_fields", ((3, 6),))
     with mp.workdps(dps):
         times = [mp.mpf(t_end) * (i + 1) / steps for i in range(steps)]
+        check_physical(y0, dps, fields, level, what=f"{what}: initial state")
         ys = trajectory(rhs, y0, times, dps)
+        for t, y in zip(times, ys):
+            check_physical(y, dps, fields, level, what=f"{what}: state at t = {mp.nstr(t, 5)}")
         f0 = F(*y0)
         res = max(abs(F(*y) - f0) for y in ys)
         scale = max(1, abs(f0))
@@ -188,19 +298,24 @@ def conserved_witness(
 
 def points_witness(
     residual: Callable,
-    n: int = 5,
+    n: int = MIN_POINTS,
     dps: int = DIGITS,
     seed: int = 1,
-    unit_gamma: bool = False,
+    unit_gamma: bool = True,
     what: str = "",
     relative_to: Callable | None = None,
 ) -> Witness:
-    """max |residual(state)| at ``n`` random states (residual evaluated in mpmath)."""
+    """max |residual(state)| at ``n`` ≥ :data:`MIN_POINTS` random physical states (real,
+    |γ| = 1), the residual evaluated in mpmath."""
+    if n < MIN_POINTS:
+        raise ValueError(f"a points witness uses at least {MIN_POINTS} points, not {n}")
+    if not unit_gamma:
+        raise UnphysicalPoint("witness points have |γ| = 1 (unit_gamma=False is refused)")
     rng = random.Random(seed)
     with mp.workdps(dps):
         worst = mp.mpf(0)
         for _ in range(n):
-            y = random_state(rng, unit_gamma, dps)
+            y = random_state(rng, True, dps)
             worst = max(worst, abs(residual(*y)))
         tol = mp.mpf(10) ** (-(dps - 8))
         return Witness(
@@ -211,3 +326,148 @@ def points_witness(
             bool(worst <= tol),
             what or f"{n} random states",
         )
+
+
+# -- flows derived from the bracket, for any declared space and polynomial H ------------------
+
+
+def _compile(p, variables: Sequence[str], values: dict[str, Fraction]) -> tuple:
+    """A ring polynomial as ``((coefficient, exponents over variables), ...)`` with the
+    parameters replaced by exact rationals (every parameter must have a value)."""
+    names = [str(s) for s in p.ring.symbols]
+    unknown = [n for n in names if n not in variables and n not in values]
+    if unknown:
+        raise ValueError(f"no value for the parameters {unknown}")
+    vpos = [names.index(v) if v in names else None for v in variables]
+    ppos = [(i, values[n]) for i, n in enumerate(names) if n not in variables]
+    terms: dict[tuple, Fraction] = {}
+    for mon, c in p.items():
+        co = Fraction(int(c.numerator), int(c.denominator))
+        for i, v in ppos:
+            if mon[i]:
+                co *= v ** mon[i]
+        if co:
+            key = tuple(mon[i] if i is not None else 0 for i in vpos)
+            terms[key] = terms.get(key, Fraction(0)) + co
+    return tuple((c, e) for e, c in terms.items() if c)
+
+
+def _evaluator(compiled: Sequence[tuple], n: int) -> Callable:
+    """y ↦ (Σ c·y^e for each compiled polynomial), using only + and × (Taylor-series safe)."""
+    deg = [max([e[i] for poly in compiled for _, e in poly] or [0]) for i in range(n)]
+    cache: dict[int, list] = {}
+
+    def coeffs():
+        prec = mp.mp.prec
+        if prec not in cache:
+            cache[prec] = [
+                [(mp.mpf(c.numerator) / c.denominator, e) for c, e in poly] for poly in compiled
+            ]
+        return cache[prec]
+
+    def ev(y):
+        pw = []
+        for i in range(n):
+            row = [1, y[i]]
+            for _ in range(2, deg[i] + 1):
+                row.append(row[-1] * y[i])
+            pw.append(row)
+        out = []
+        for poly in coeffs():
+            acc = mp.mpf(0)
+            for c, e in poly:
+                t = c
+                for i, k in enumerate(e):
+                    if k:
+                        t = t * pw[i][k]
+                acc = acc + t
+            out.append(acc)
+        return out
+
+    return ev
+
+
+def _as_ring_poly(space, H, values):
+    from symtop.algebra.rings import to_poly
+
+    if isinstance(H, str):
+        H = space.parse(H)
+    if not hasattr(H, "ring"):
+        H = to_poly(H, space.ring())
+    vals = {k: Fraction(str(v)) for k, v in (values or {}).items()}
+    return H, vals
+
+
+def flow_rhs(space, H, values: dict | None = None) -> Callable:
+    """The right-hand side ẋ = {x, H} of ``space``'s bracket, as ``f(t, y)`` for mpmath.
+
+    ``H``: a polynomial of a ring holding the space's variables (e.g. ``top.H``), a SymPy
+    expression or a formula string in the declared names; ``values``: exact values for every
+    parameter of H's ring (and κ, when it is a parameter).  Derived from the bracket, never
+    typed: for the paper's gravity claims :func:`euler_poisson_rhs` stays the independent
+    coding of Def1, and tests compare the two."""
+    H, vals = _as_ring_poly(space, H, values)
+    field = space.vector_field(H)
+    compiled = [_compile(p, space.variables, vals) for p in field]
+    ev = _evaluator(compiled, len(space.variables))
+
+    def f(t, y):
+        return ev(y)
+
+    f.unit_fields = () if space.name == "e3xr3" else ((3, 6),)
+    f.space = space
+    return f
+
+
+def poly_function(p, variables: Sequence[str], values: dict | None = None) -> Callable:
+    """An mpmath evaluator ``F(*y)`` of a ring polynomial (no SymPy expression tree)."""
+    vals = {k: Fraction(str(v)) for k, v in (values or {}).items()}
+    ev = _evaluator([_compile(p, variables, vals)], len(variables))
+    return lambda *y: ev(y)[0]
+
+
+def integral_witness(
+    space,
+    H,
+    F,
+    values: dict | None = None,
+    y0: Sequence | None = None,
+    t_end=1,
+    steps: int = MIN_POINTS,
+    dps: int = DIGITS,
+    seed: int = 7,
+    level: Sequence[tuple[str, object]] = (),
+    what: str = "F",
+) -> Witness:
+    """F along the bracket-derived flow of H from a physical start (random unless ``y0``).
+
+    ``level``: ``(polynomial, value)`` pairs the start must satisfy (e.g. a Casimir level);
+    a random start is not projected onto them, so give ``y0`` when a level is stated."""
+    H, _vals = _as_ring_poly(space, H, values)
+    F, _ = _as_ring_poly(space, F, values)
+    rhs = flow_rhs(space, H, values)
+    Ff = poly_function(F, space.variables, values)
+    lev = [
+        (
+            str(p.as_expr()),
+            poly_function(_as_ring_poly(space, p, values)[0], space.variables, values),
+            v,
+        )
+        for p, v in level
+    ]
+    if y0 is None:
+        rng = random.Random(seed)
+        if space.name == "e3xr3":
+            with mp.workdps(dps):
+                y0 = [mp.mpf(rng.randint(-900, 900)) / 1000 for _ in range(9)]
+        else:
+            y0 = random_state(rng, True, dps)
+    w = conserved_witness(Ff, rhs, y0, t_end, steps, dps, what, lev)
+    return Witness(
+        w.method,
+        w.digits,
+        w.max_residual,
+        w.tolerance,
+        w.agrees,
+        w.detail.replace("Def1 trajectory", f"trajectory of {{x, H}} on {space.name}"),
+    )

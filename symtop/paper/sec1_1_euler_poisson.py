@@ -104,7 +104,7 @@ def witness_def1(f: Formula) -> Witness:
             )
 
         worst = mp.mpf(0)
-        for _ in range(4):
+        for _ in range(numeric.MIN_POINTS):
             y = numeric.random_state(rng)
             dH = [mp.diff(lambda s, i=i: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)]
             vM = [u + v for u, v in zip(numeric.cross(y[:3], dH[:3]), numeric.cross(y[3:], dH[3:]))]
@@ -123,7 +123,7 @@ def witness_def1(f: Formula) -> Witness:
             mp.nstr(tol, 3),
             bool(worst <= tol),
             "Def1 transcription, Def1 coded in mpmath, and Def6 with a "
-            "numerical gradient of Def4, at 4 random states and random A, r",
+            "numerical gradient of Def4, at 8 random states and random A, r",
         )
 
 
@@ -170,7 +170,7 @@ def witness_def6(f: Formula) -> Witness:
             (0, 2, 1): -1,
         }
         worst = mp.mpf(0)
-        for _ in range(3):
+        for _ in range(numeric.MIN_POINTS):
             y = numeric.random_state(rng)
             dH = [mp.diff(lambda s, i=i: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)]
             ref = [mp.mpf(0)] * 6
@@ -185,7 +185,7 @@ def witness_def6(f: Formula) -> Witness:
             mp.nstr(worst, 5),
             mp.nstr(tol, 3),
             bool(worst <= tol),
-            "random cubic H, 3 random states, numerical gradient",
+            "random cubic H, 8 random states, numerical gradient",
         )
 
 
@@ -267,8 +267,8 @@ def witness_jacobi(f: Formula) -> Witness:
             return fun[(a, b)](*y, kap) if (a, b) in fun else mp.mpf(0)
 
         worst = mp.mpf(0)
-        for _ in range(2):
-            y = numeric.random_state(rng, unit_gamma=False)
+        for _ in range(numeric.MIN_POINTS):
+            y = numeric.random_state(rng)
             for a, b, c in [(0, 1, 2), (0, 1, 5), (0, 4, 5), (3, 4, 5), (1, 2, 3)]:
                 J = 0
                 for d in range(6):
@@ -285,7 +285,7 @@ def witness_jacobi(f: Formula) -> Witness:
             mp.nstr(worst, 5),
             mp.nstr(tol, 3),
             bool(worst <= tol),
-            "5 triples at 2 random points, random κ, numerical derivatives",
+            "5 triples at 8 random points (|γ| = 1), random κ, numerical derivatives",
         )
 
 
@@ -402,8 +402,8 @@ def witness_any_H(f: Formula) -> Witness:
             return [mp.diff(lambda s, i=i: fn(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)]
 
         worst = mp.mpf(0)
-        for _ in range(3):
-            y = numeric.random_state(rng, unit_gamma=False)
+        for _ in range(numeric.MIN_POINTS):
+            y = numeric.random_state(rng)
             dH = grad(H, y)
             for F in fs:
                 dF = grad(F, y)
@@ -420,7 +420,7 @@ def witness_any_H(f: Formula) -> Witness:
             mp.nstr(worst, 5),
             mp.nstr(tol, 3),
             bool(worst <= tol),
-            "{F, H} for a random cubic H, numerical gradients, 3 states",
+            "{F, H} for a random cubic H, numerical gradients, 8 states (|γ| = 1)",
         )
 
 
