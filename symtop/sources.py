@@ -233,6 +233,25 @@ def _statement_formula(kind: str, tbl: Mapping, sp_: PhaseSpace, where: str):
     return items, quantities
 
 
+def _polynomial(items, kind: str, sp_: PhaseSpace, where: str) -> None:
+    """Every formula must be a polynomial over Q in the declared names (an identity may have
+    denominators): checked when the file is read, so a bad formula is a usage error."""
+    R = sp_.ring()
+    for k, e in items:
+        try:
+            if kind == "identity":
+                from symtop.algebra.rings import field_of
+
+                field_of(R.symbols).from_expr(sp.sympify(e))
+            else:
+                to_poly(sp.expand(e), R)
+        except Exception:  # noqa: BLE001 - sympy raises several types for non-polynomials
+            what = "a rational function" if kind == "identity" else "a polynomial"
+            raise SourceError(
+                f"{where} {k}: {expr_str(e)} is not {what} over Q in the declared names"
+            ) from None
+
+
 def _hypotheses_of(tbl: Mapping, sp_: PhaseSpace, quantities, where: str):
     lists = {
         k: _str_list(tbl.get(k, []), f"{where} {k}") for k in ("on", "nonzero", "real", "component")
@@ -358,7 +377,14 @@ def claim_from_table(
     if expected not in STATUSES:
         raise SourceError(f"{where}: unknown expected status {expected!r}; one of {STATUSES}")
     items, quantities = _statement_formula(kind, tbl, sp_, where)
+    _polynomial(items, kind, sp_, where)
     hyps = _hypotheses_of(tbl, sp_, quantities, where)
+    _polynomial(
+        [(f"hypothesis {t!r}", e) for t, e in zip(hyps.describe(), hyps.equations + hyps.nonzero)],
+        "hypotheses",
+        sp_,
+        where,
+    )
     items += [(f"on{i + 1}", e) for i, e in enumerate(hyps.equations)]
     items += [(f"nonzero{i + 1}", e) for i, e in enumerate(hyps.nonzero)]
     items += [(f"component{i + 1}", e) for i, e in enumerate(hyps.component)]
