@@ -207,3 +207,16 @@ def test_levels_of_named_quantities_and_real_conditions(tmp_path):
     hy = Hypotheses.parse(on=["x = 2*h"], real=["x > 0", "h < 1"], names=s.names)
     for pt in physical_points(s, hy, n=3):
         assert pt["x"] > 0 and pt["h"] < 1
+
+
+def test_printed_formulas_read_back():
+    """The JSON's formula strings read back with SymPy and with symtop's restricted reader."""
+    import sympy
+
+    from symtop.algebra import parse
+
+    reader = getattr(parse, "read_formula", parse.parse_formula)
+    for c in load_claims(EX):
+        s = c.printed.sympy_str()
+        assert sympy.parse_expr(s) is not None
+        assert reader(s) is not None
