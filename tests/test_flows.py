@@ -108,3 +108,20 @@ def test_verify_jobs_gives_the_results_of_one_job(capsys):
     assert out[0] == out[1]
     assert [c["id"] for c in out[1]["claims"]][:2] == ids[:2]
     assert main(["verify", "--jobs", "0", "Def5"]) == 2
+
+
+def test_arb_taylor_coefficients_equal_the_mpmath_recursion():
+    """absolute.Flow's Taylor coefficients, now computed in python-flint arb, agree with the
+    mpmath recursion to the working precision (including signs: mpf.man_exp drops them)."""
+    import mpmath as mp
+
+    from symtop.bodies import absolute as ab
+
+    with mp.workdps(40):
+        y = ab.delone_start("1/2", "1/3", 34)
+        a = [mp.mpf(v) for v in (1, 1, 2)]
+        r = [mp.mpf(v) for v in (1, 0, 0)]
+        c1 = ab.taylor_coefficients(y, a, r, 30)
+        c2 = ab.taylor_coefficients_arb(y, a, r, 30, 150)
+        assert max(abs(u - v) for i in range(9) for u, v in zip(c1[i], c2[i])) < mp.mpf(10) ** -36
+        assert any(v < 0 for row in c2 for v in row)

@@ -80,6 +80,68 @@ def taylor_coefficients(y: Sequence, a: Sequence, r: Sequence, order: int) -> li
     return c
 
 
+def _to_arb(v):
+    import flint
+
+    sign, man, exp, _bc = mp.mpf(v)._mpf_  # (−1)^sign·man·2^exp (mpf.man_exp drops the sign)
+    return flint.arb((-int(man) if sign else int(man), int(exp)))  # exact
+
+
+def _to_mp(a) -> mp.mpf:
+    m, e = a.mid().man_exp()
+    return mp.mpf((int(m), int(e)))
+
+
+def taylor_coefficients_arb(y: Sequence, a: Sequence, r: Sequence, order: int, bits: int):
+    """:func:`taylor_coefficients` computed in python-flint ``arb`` at ``bits`` bits (the same
+    recursion; the Cauchy products in C), returned as mpf midpoints."""
+    import flint
+
+    old = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        zero = flint.arb(0)
+        ya = [_to_arb(v) for v in y]
+        A = [_to_arb(v) for v in a]
+        R = [_to_arb(v) for v in r]
+        c = [[v] for v in ya]
+        M, g, al = c[0:3], c[3:6], c[6:9]
+        w = [[A[j] * M[j][0]] for j in range(3)]
+
+        def dot(p, q, n):
+            s = zero
+            for k in range(n + 1):
+                s += p[k] * q[n - k]
+            return s
+
+        def cross_n(u, v, n):
+            return (
+                dot(u[1], v[2], n) - dot(u[2], v[1], n),
+                dot(u[2], v[0], n) - dot(u[0], v[2], n),
+                dot(u[0], v[1], n) - dot(u[1], v[0], n),
+            )
+
+        for n in range(order):
+            dM = cross_n(M, w, n)
+            gn = (g[0][n], g[1][n], g[2][n])
+            rg = (
+                R[1] * gn[2] - R[2] * gn[1],
+                R[2] * gn[0] - R[0] * gn[2],
+                R[0] * gn[1] - R[1] * gn[0],
+            )
+            dg = cross_n(g, w, n)
+            da = cross_n(al, w, n)
+            for i in range(3):
+                M[i].append((dM[i] + rg[i]) / (n + 1))
+                g[i].append(dg[i] / (n + 1))
+                al[i].append(da[i] / (n + 1))
+            for j in range(3):
+                w[j].append(A[j] * M[j][n + 1])
+        return [[_to_mp(v) for v in row] for row in c]
+    finally:
+        flint.ctx.prec = old
+
+
 def _horner(cs, s):
     return mp.polyval(cs[::-1], s)
 
@@ -105,7 +167,10 @@ class Flow:
         """Integrate (Taylor steps) up to at least time t."""
         with mp.workdps(self.wp):
             while not self.steps or self.t_end < t:
-                cs = taylor_coefficients(self.y_end, self.a, self.r, self.order)
+                # the Taylor coefficients in arb (C arithmetic), at the working precision
+                cs = taylor_coefficients_arb(
+                    self.y_end, self.a, self.r, self.order, int(self.wp * 3.33) + 16
+                )
                 N = self.order
                 big = max(max(abs(c[N]), abs(c[N - 1])) for c in cs)
                 h = mp.mpf("0.7") * (self.eps / big) ** (mp.mpf(1) / N) if big else mp.mpf(1)
