@@ -43,7 +43,7 @@ from symtop.algebra.elliptic import (
     sn,
 )
 from symtop.algebra.ideals import Reducer
-from symtop.algebra.rings import PHASE
+from symtop.algebra.rings import PHASE, expr_str
 from symtop.bodies import numeric
 from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Claim, Formula, Witness
@@ -87,18 +87,19 @@ def level(name: str) -> Level:
     if name in ("class3", "g2p4f15"):
         R = PolyRing(PHASE + ("h", "x"), QQ, grevlex)
         m1, m2, m3, G1, G2, G3, H_, X = R.gens
-        H = (m1**2 + m2**2 + 2 * m3**2) / 2 - X * G1
-        F3 = ((m1**2 - m2**2) / 2 + X * G1) ** 2 + (m1 * m2 + X * G2) ** 2
+        body = kovalevskaya("x").evaluate([m1, m2, m3, G1, G2, G3, X])  # Def8, bodies.tops
+        H, F3 = body["H"], body["F3"]
         k2 = H_**2 if name == "class3" else X**2
         gens = (H - H_, F3 - k2, m1 * G1 + m2 * G2 + m3 * G3, G1**2 + G2**2 + G3**2 - 1)
         names = ("H - h", "F3 - h^2" if name == "class3" else "F3 - x^2", "(M, g)", "|g|^2 - 1")
     elif name == "staude":
         R = PolyRing(PHASE + ("c", "x"), QQ, grevlex)
         m1, m2, m3, G1, G2, G3, C, X = R.gens
-        H = (m1**2 + m2**2 + 2 * m3**2) / 2 - X * G1
+        body = kovalevskaya("x").evaluate([m1, m2, m3, G1, G2, G3, X])
+        H = body["H"]
         gens = (
-            (m1**2 - m2**2) / 2 + X * G1,
-            m1 * m2 + X * G2,
+            body["k1"],
+            body["k2"],
             H - 2 * X,
             m1 * G1 + m2 * G2 + m3 * G3 - C,
             C**2 - 2 * X,
@@ -204,13 +205,11 @@ def decide_f9(f: Formula) -> Check:
     K1 = evaluate(f["k1"], sym, R)
     K2 = evaluate(f["k2"], sym, R)
     X = R(f["x"]) if f["x"] != x else R.gens[6]
-    F3 = ((R.gens[0] ** 2 - R.gens[1] ** 2) / 2 + X * R.gens[3]) ** 2 + (
-        R.gens[0] * R.gens[1] + X * R.gens[4]
-    ) ** 2
+    F3 = kovalevskaya("x").evaluate([*R.gens[:6], X])["F3"]
     p = K1**2 + K2**2 - F3
     c = cert.identity(p, f"k1² + k2² − F3 at x = {f['x']} in Q[M, γ, x].")
     statement = [("x_", f["x"]), ("k1", f["k1"]), ("k2", f["k2"])]
-    F3_text = "((M1**2 - M2**2)/2 + x_*g1)**2 + (M1*M2 + x_*g2)**2"
+    F3_text = expr_str(kovalevskaya().expr_of("F3", x=sp.Symbol("x_")))
     return Check(p == 0, cert.bound(c, statement, f"k1**2 + k2**2 - ({F3_text})"))
 
 
@@ -378,8 +377,8 @@ def _remark_c_norm(f: Formula, angle: Callable) -> tuple[PolyElement, list[PolyE
     norm = A**2 - r2 * B**2
     n1, n2, n3, q1, q2, q3 = R9.gens
     hh = R9(hv)
-    Hh = (n1**2 + n2**2 + 2 * n3**2) / 2 - xv * q1
-    F3 = ((n1**2 - n2**2) / 2 + xv * q1) ** 2 + (n1 * n2 + xv * q2) ** 2
+    body = kovalevskaya("x").evaluate([n1, n2, n3, q1, q2, q3, xv])
+    Hh, F3 = body["H"], body["F3"]
     gens = [
         Hh - hh,
         F3 - (hh - cv**2) ** 2,
@@ -770,8 +769,7 @@ def _class3_point(seed: int, dps: int = 40, cval=0):
             return Mv + [G1, dd * u2 - s * u3, dd * u3 + s * u2]
 
         def F(hv):
-            m1, m2, _m3, G1, G2, _G3 = state(hv)
-            return ((m1**2 - m2**2) / 2 + G1) ** 2 + (m1 * m2 + G2) ** 2 - (hv - cc**2) ** 2
+            return kovalevskaya(1).evaluate(state(hv))["F3"] - (hv - cc**2) ** 2
 
         hv = mp.findroot(F, mp.mpf("0.5"))
         return state(hv), hv
