@@ -518,6 +518,34 @@ def test_real_full_disk_rlimit_fsize(box):
     assert listing(box) == ["adir", "f"]
 
 
+def test_hostile_certificate_json_is_refused(box):
+    """A re-check of a hostile JSON (a power bomb in a certificate's target) is refused, not
+    expanded: python -m symtop.recheck exits 2 at once, Certificate.recheck is False."""
+    import json
+
+    from symtop.algebra.certificates import Certificate
+
+    bomb = f"{SUM6}**40 - {SUM6}**40"
+    cert = {"kind": "identity", "summary": "x", "variables": ["M1", "M2", "M3", "g1", "g2", "g3"]}
+    cert |= {"target": bomb, "generators": [], "cofactors": [], "power": 1, "residue": "0"}
+    cert |= {"point": {}, "extra": {}, "parts": []}
+    path = box / "bomb.json"
+    path.write_text(json.dumps({"claims": [{"id": "x", "certificate": cert}]}))
+    t = time.perf_counter()
+    assert Certificate.from_dict(cert).recheck() is False
+    t0 = time.perf_counter() - t
+    p = subprocess.run(
+        [sys.executable, "-m", "symtop.recheck", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    TABLE.append(("recheck of a certificate with a power bomb", f"exit {p.returncode}", t0))
+    assert p.returncode == 2 and "too large" in p.stdout + p.stderr
+    assert "Traceback" not in p.stderr
+
+
 def test_broken_pipe_is_quiet():
     p = subprocess.Popen(
         [sys.executable, "-m", "symtop.cli", "list"],

@@ -120,6 +120,62 @@ def _structure(name: str, gen: dict, values: dict) -> dict:
     return pi
 
 
+# --- bounded work: the size of a product or power is estimated before it is formed -------------
+
+MAX_TERMS = 200_000  # terms of any product or power (numerator or denominator)
+MAX_BITS = 200_000  # bits of its coefficients
+
+
+def _parts(v) -> tuple:
+    return (v.numer, v.denom) if isinstance(v, FracElement) else (v,)
+
+
+def _size(p) -> tuple[int, int, int]:
+    """Terms, total degree and coefficient bits (numerator + denominator) of a polynomial."""
+    if not p:
+        return 1, 0, 1
+    deg = max(sum(m) for m in p)
+    bits = max(abs(c.numerator).bit_length() + c.denominator.bit_length() for c in p.values())
+    return len(p), deg, bits
+
+
+def _refuse(what: str, n: int, limit: int, unit: str) -> None:
+    raise FormulaRefused(f"too large: {what} of about {n:.3g} {unit}, more than {limit}")
+
+
+def _bound_product(a, b) -> None:
+    """Refuse a product (or quotient) whose expanded size is past the limits."""
+    if isinstance(a, tuple) or isinstance(b, tuple):
+        return
+    for pa in _parts(a):
+        for pb in _parts(b):
+            if not isinstance(pa, PolyElement) or not isinstance(pb, PolyElement):
+                continue
+            (ta, _, ba), (tb, _, bb) = _size(pa), _size(pb)
+            if ta * tb > MAX_TERMS:
+                _refuse("a product", ta * tb, MAX_TERMS, "terms")
+            if ba + bb + min(ta, tb).bit_length() > MAX_BITS:
+                _refuse("a product", ba + bb, MAX_BITS, "coefficient bits")
+
+
+def _bound_power(a, e: int, nvars: int) -> None:
+    """Refuse a power whose expanded size is past the limits (before it is computed)."""
+    import math
+
+    for p in _parts(a):
+        if not isinstance(p, PolyElement):
+            continue
+        t, deg, bits = _size(p)
+        if t > 1:
+            terms = math.comb(t + e - 1, min(e, t - 1))
+            if terms > MAX_TERMS:
+                terms = min(terms, math.comb(nvars + deg * e, min(nvars, deg * e)))
+            if terms > MAX_TERMS:
+                _refuse("a power", terms, MAX_TERMS, "terms")
+        if e * (bits + t.bit_length()) > MAX_BITS:
+            _refuse("a power", e * bits, MAX_BITS, "coefficient bits")
+
+
 # --- the reader ------------------------------------------------------------------------------------
 
 
@@ -253,6 +309,7 @@ class Reader:
         return a - b
 
     def _mul(self, a, b):
+        _bound_product(a, b)
         if isinstance(b, FracElement) and not isinstance(a, FracElement):
             return b * a
         return a * b
@@ -265,6 +322,7 @@ class Reader:
             raise RecheckError("division by zero")
         if isinstance(b, PolyElement) and b.is_ground:
             return a * self.R.domain.quo(QQ.one, b.LC)
+        _bound_product(a, b)
         return self._field(a) / self._field(b)
 
     def _pow(self, a, b):
@@ -274,6 +332,7 @@ class Reader:
         e = int(b.LC)
         if abs(e) > MAX_EXPONENT:
             raise RecheckError(f"exponent {e} too large")
+        _bound_power(a, abs(e), len(self.names))
         return a**e if e >= 0 else self._div(self.R.one, a ** (-e))
 
     def _map(self, fn, v):
