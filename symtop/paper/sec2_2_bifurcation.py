@@ -55,6 +55,7 @@ from symtop.paper.sec2_2_bifurcation_stability import (
     decide_stability_I,
     decide_stability_iv,
 )
+from symtop.paper.sec2_2_bifurcation_witness import witness_routes
 from symtop.theory import bifurcation as B
 
 h, c, k2, t, s = B.h, B.c, B.k2, B.t, B.s
@@ -233,79 +234,6 @@ def decide_merge(fm: Formula) -> Check:
     )
     ok = cert.proves(on, ident, sg)
     return Check(bool(ok), on.with_parts(ident, sg))
-
-
-def witness_routes(fm: Formula):
-    """mpmath witness of completeness: random critical points of the *full* Lagrange system
-    d(H + λF3 + μF1 + νF2) = 0, |γ| = 1 (two random affine cuts make them isolated; Newton at
-    40 digits), off the slices S, S''; each must lie on one factor of the route-1 locus of fm["P"]."""
-    import random
-
-    import mpmath as mp
-
-    from symtop.bodies.tops import kovalevskaya
-    from symtop.claims import Witness
-
-    mp.mp.dps = 40
-    top = kovalevskaya(1)
-    X = B.X6
-    H, F3 = top.H.as_expr(), top.integrals["F3"].as_expr()
-    lam_, mu_, nu_ = sp.symbols("lam mu nu")
-    F1 = X[0] * X[3] + X[1] * X[4] + X[2] * X[5]
-    F2 = X[3] ** 2 + X[4] ** 2 + X[5] ** 2
-    K = H + lam_ * F3 + mu_ * F1 + nu_ * F2
-    vars_ = list(X) + [lam_, mu_, nu_]
-    eqs = [sp.diff(K, x_) for x_ in X] + [F2 - 1]
-    polys = [
-        sp.lambdify((h, c, k2), q.as_expr(), "mpmath")
-        for q in B.kovalevskaya_route1(fm["P"]).polys()
-    ]
-    HF = sp.lambdify(X, [H, F1, F3], "mpmath")
-    rng = random.Random(5)
-    worst, n, off = mp.mpf(0), 0, 0
-    f0 = sp.lambdify(vars_, eqs, "mpmath")
-    J0 = sp.lambdify(vars_, sp.Matrix(eqs).jacobian(vars_), "mpmath")
-    for _ in range(12):
-        w = [[mp.mpf(rng.uniform(-1, 1)) for _ in range(10)] for _ in range(2)]
-
-        def fun(*q, w=w):
-            return list(f0(*q)) + [sum(wi * qi for wi, qi in zip(ww[:9], q)) + ww[9] for ww in w]
-
-        def jac(*q, w=w):
-            return mp.matrix(J0(*q).tolist() + [ww[:9] for ww in w])
-
-        x0 = [mp.mpf(rng.uniform(-1.5, 1.5)) for _ in range(9)]
-        try:  # Newton at low precision, then refined at 40 digits (mpmath only witnesses)
-            with mp.workdps(15):
-                sol = mp.findroot(fun, x0, J=jac, tol=mp.mpf(10) ** -12, maxsteps=40)
-            sol = mp.findroot(
-                fun, [mp.mpf(sol[i]) for i in range(9)], J=jac, tol=mp.mpf(10) ** -30, maxsteps=10
-            )
-        except (ZeroDivisionError, ValueError):
-            continue
-        pt = [sol[i] for i in range(6)]
-        if any(abs(mp.im(v_)) > mp.mpf(10) ** -25 for v_ in pt):
-            continue
-        pt = [mp.re(v_) for v_ in pt]
-        hv, cv, kv = HF(*pt)
-        scale = 1 + abs(hv) ** 4 + abs(cv) ** 4 + abs(kv) ** 3
-        r = min(abs(p(hv, cv, kv)) for p in polys) / scale
-        worst = max(worst, r)
-        n += 1
-        off += not (
-            (abs(pt[1]) < 1e-12 and abs(pt[4]) < 1e-12)
-            or (abs(pt[2]) < 1e-12 and abs(pt[5]) < 1e-12)
-        )
-    tol = mp.mpf(10) ** -20
-    return Witness(
-        "random critical points of the full Lagrange system (Newton, 40 digits)",
-        40,
-        mp.nstr(worst, 5),
-        mp.nstr(tol, 3),
-        bool(n >= 3 and worst < tol),
-        f"{n} critical points found, {off} of them off the slices S, S''; the largest distance "
-        "to the nearest route-1 factor (scaled) is max_residual",
-    )
 
 
 def _claims():

@@ -187,15 +187,12 @@ def _energy_root_part(v, what, cv, X):
     return m, None
 
 
-def decide_intervals(fm: Formula) -> Check:
-    """The number of energy intervals = the number of distinct special energies (each an exact
-    algebraic number: its minimal polynomial and isolating interval are recorded; distinct
-    numbers have disjoint isolating intervals or different minimal polynomials)."""
+def _energy_certificates(cv, X):
+    """Per special energy at c = cv: a row of text and the certificate parts (a rational energy is
+    a root of its minimal polynomial; a cusp energy by the identity modulo t³ + c; an irrational one
+    lies in its isolating interval by a sign change)."""
     from symtop.theory.bifurcation import special_energies
 
-    cv = sp.nsimplify(fm["c"])
-    X = sp.Symbol("X")
-    n, _pts = B.count_intervals(cv)
     rows, parts, pts_ok, locs, exact = [], [], [], [], True
     for v, what in special_energies(cv):
         m, part = _energy_root_part(v, what, cv, X)
@@ -220,6 +217,19 @@ def decide_intervals(fm: Formula) -> Check:
             pts_ok.append(cert.vanishing_at([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
         else:
             parts.append(part[1])
+    return rows, parts, pts_ok, locs, exact
+
+
+def decide_intervals(fm: Formula) -> Check:
+    """The number of energy intervals = the number of distinct special energies (each an exact
+    algebraic number: its minimal polynomial and isolating interval are recorded; distinct
+    numbers have disjoint isolating intervals or different minimal polynomials)."""
+    from symtop.theory.bifurcation import special_energies
+
+    cv = sp.nsimplify(fm["c"])
+    X = sp.Symbol("X")
+    n, _pts = B.count_intervals(cv)
+    rows, parts, pts_ok, locs, exact = _energy_certificates(cv, X)
     summary = (
         f"c = {cv}: special energies "
         + "; ".join(rows)
@@ -240,12 +250,13 @@ def decide_intervals(fm: Formula) -> Check:
     if "ends" in fm:  # the printed endpoints of the intervals must be the special energies
         found = [sp.nsimplify(v) for v, _w in special_energies(cv)]
         printed = list(fm["ends"])
-        same = all(any(sp.minimal_polynomial(v - u, X) == X for u in found) for v in printed) and all(
-            any(sp.minimal_polynomial(v - u, X) == X for u in printed) for v in found
-        )
+        same = all(
+            any(sp.minimal_polynomial(v - u, X) == X for u in found) for v in printed
+        ) and all(any(sp.minimal_polynomial(v - u, X) == X for u in printed) for v in found)
         if not same:
             return Check(
-                False, cert.undecided(summary + f" FAILS: the printed ends {sorted(printed)} differ.")
+                False,
+                cert.undecided(summary + f" FAILS: the printed ends {sorted(printed)} differ."),
             )
     return Check(
         bool(ok), dc_replace(subs[0], summary=summary + " " + subs[0].summary).with_parts(*subs[1:])

@@ -102,17 +102,18 @@ def decide_stability_iv(fm: Formula) -> Check:
         return Check(True, idc.with_parts(sg, sg_strict))
     if idc.kind != "identity":
         return Check(False, idc)
-    # the arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0
+    return Check(False, _arc_counterexample(b2).with_parts(idc))
+
+
+def _arc_counterexample(b2):
+    """The arc is empty (as printed) or wrong: an exact point of the t < 0 branch with β² < 0."""
     cex = {c: 8, t: -1}
-    return Check(
-        False,
-        cert.signed(
-            [-b2.subs(cex)],
-            [],
-            f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
-            f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
-            strict=True,
-        ).with_parts(idc),
+    return cert.signed(
+        [-b2.subs(cex)],
+        [],
+        f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
+        f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
+        strict=True,
     )
 
 

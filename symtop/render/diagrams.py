@@ -80,6 +80,31 @@ def _shade(ax, panel: Panel) -> None:
     ax.fill_between(xs[ok], lo, env[ok], color=GREY, zorder=0, lw=0)
 
 
+def _components(sig, mask) -> list[list[tuple[int, int]]]:
+    """Connected components (4-neighbours) of equal ``sig`` inside ``mask`` on a grid."""
+    import numpy as np
+
+    ny, nx = sig.shape
+    seen = np.zeros_like(mask)
+    out = []
+    for j0 in range(ny):
+        for i0 in range(nx):
+            if seen[j0, i0] or not mask[j0, i0]:
+                continue
+            comp, stack = [], [(j0, i0)]
+            seen[j0, i0] = True
+            while stack:
+                j, i = stack.pop()
+                comp.append((j, i))
+                for dj, di in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                    a, b = j + dj, i + di
+                    if 0 <= a < ny and 0 <= b < nx and not seen[a, b] and sig[a, b] == sig[j, i]:
+                        seen[a, b] = True
+                        stack.append((a, b))
+            out.append(comp)
+    return out
+
+
 def _region_labels(ax, panel: Panel, avoid: list[float] | None = None) -> None:
     """Label each region of the complement of the branches (sign pattern of k², the parabola and
     the class-IV polynomial, on a grid) with the exact number of real roots of P(s)."""
@@ -101,53 +126,39 @@ def _region_labels(ax, panel: Panel, avoid: list[float] | None = None) -> None:
         + np.sign((HH - c2) ** 2 - KK).astype(int)
         + 10 * motion.astype(int)
     )
-    seen = np.zeros_like(motion)
-    for j0 in range(ny):
-        for i0 in range(nx):
-            if seen[j0, i0] or not motion[j0, i0]:
-                continue
-            comp, stack = [], [(j0, i0)]
-            seen[j0, i0] = True
-            while stack:
-                j, i = stack.pop()
-                comp.append((j, i))
-                for dj, di in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-                    a, b = j + dj, i + di
-                    if 0 <= a < ny and 0 <= b < nx and not seen[a, b] and sig[a, b] == sig[j, i]:
-                        seen[a, b] = True
-                        stack.append((a, b))
-            if len(comp) < 60:
-                continue
-            cj = sum(j for j, _ in comp) / len(comp)
-            ci = sum(i for _, i in comp) / len(comp)
+    for comp in _components(sig, motion):
+        if len(comp) < 60:
+            continue
+        cj = sum(j for j, _ in comp) / len(comp)
+        ci = sum(i for _, i in comp) / len(comp)
 
-            def under_inset(j, i):
-                fx = (X[i] - panel.xlim[0]) / (panel.xlim[1] - panel.xlim[0])
-                fy = (Y[j] - panel.ylim[0]) / (panel.ylim[1] - panel.ylim[0])
-                return bool(avoid) and (
-                    avoid[0] - 0.05 < fx < avoid[0] + avoid[2] + 0.05
-                    and avoid[1] - 0.05 < fy < avoid[1] + avoid[3] + 0.08
-                )
-
-            cand = sorted(comp, key=lambda q: (q[0] - cj) ** 2 + (q[1] - ci) ** 2)
-            cand = [q for q in cand if not under_inset(*q)]
-            if not cand:
-                continue
-            jm, i_m = cand[0]
-            kq = sp.Rational(round(X[i_m] * 1000), 1000)
-            hq = sp.Rational(round(Y[jm] * 1000), 1000)
-            n = root_count(hq, sp.nsimplify(cq), kq)
-            ax.text(
-                float(kq),
-                float(hq),
-                str(n),
-                ha="center",
-                va="center",
-                fontsize=10,
-                color="0.25",
-                bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "0.6", "lw": 0.6},
-                zorder=5,
+        def under_inset(j, i):
+            fx = (X[i] - panel.xlim[0]) / (panel.xlim[1] - panel.xlim[0])
+            fy = (Y[j] - panel.ylim[0]) / (panel.ylim[1] - panel.ylim[0])
+            return bool(avoid) and (
+                avoid[0] - 0.05 < fx < avoid[0] + avoid[2] + 0.05
+                and avoid[1] - 0.05 < fy < avoid[1] + avoid[3] + 0.08
             )
+
+        cand = sorted(comp, key=lambda q: (q[0] - cj) ** 2 + (q[1] - ci) ** 2)
+        cand = [q for q in cand if not under_inset(*q)]
+        if not cand:
+            continue
+        jm, i_m = cand[0]
+        kq = sp.Rational(round(X[i_m] * 1000), 1000)
+        hq = sp.Rational(round(Y[jm] * 1000), 1000)
+        n = root_count(hq, sp.nsimplify(cq), kq)
+        ax.text(
+            float(kq),
+            float(hq),
+            str(n),
+            ha="center",
+            va="center",
+            fontsize=10,
+            color="0.25",
+            bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "0.6", "lw": 0.6},
+            zorder=5,
+        )
 
 
 def _mark_specials(ax, panel: Panel, fontsize: int = 10) -> None:
@@ -260,6 +271,24 @@ def _legend(fig, handles: dict, ncol: int, y: float, x: float = 0.5, loc: str = 
     fig.legend(hs, labs, loc=loc, bbox_to_anchor=(x, y), ncol=ncol, fontsize=10, frameon=False)
 
 
+def _draw_panels(fig, axes, panels: Sequence[Panel]) -> dict:
+    """Shade, draw, mark, inset and label every panel; the legend handles (first of each key)."""
+    handles: dict = {}
+    for ax, p in zip(axes, panels):
+        _shade(ax, p)
+        handles.update({k: v for k, v in _draw_branches(ax, p).items() if k not in handles})
+        _mark_specials(ax, p)
+        ax.set_xlim(*p.xlim)
+        ax.set_ylim(*p.ylim)
+        ax.set_xlabel(r"$k^2$")
+        ax.set_ylabel(r"$h$")
+        ax.set_title(f"Kovalevskaya, $c = {p.title}$")
+        near = _crowded(ax, p, fig)
+        rect = _inset(ax, p, near) if len(near) >= 2 else None
+        _region_labels(ax, p, rect)
+    return handles
+
+
 def kovalevskaya_figure(cs: Sequence[sp.Rational]):
     """Fig. k1: a panel for each c (c ≥ 0), a shared legend and the caption table."""
     plt = _plt()
@@ -282,19 +311,7 @@ def kovalevskaya_figure(cs: Sequence[sp.Rational]):
         bottom=1 - (0.45 + Hp) / FH,
         wspace=0.25,
     )
-    handles: dict = {}
-    for ax, p in zip(axes, panels):
-        _shade(ax, p)
-        handles.update({k: v for k, v in _draw_branches(ax, p).items() if k not in handles})
-        _mark_specials(ax, p)
-        ax.set_xlim(*p.xlim)
-        ax.set_ylim(*p.ylim)
-        ax.set_xlabel(r"$k^2$")
-        ax.set_ylabel(r"$h$")
-        ax.set_title(f"Kovalevskaya, $c = {p.title}$")
-        near = _crowded(ax, p, fig)
-        rect = _inset(ax, p, near) if len(near) >= 2 else None
-        _region_labels(ax, p, rect)
+    handles = _draw_panels(fig, axes, panels)
     note = (
         "Circled numbers: distinct real roots of the proven P(s)\nin the region (exact count at a "
         "rational point).\nSpecial points, exact:"

@@ -282,88 +282,80 @@ def kovalevskaya_route2() -> dict:
     return out
 
 
+_SMP = [
+    {c: Q(3, 2), a_: Q(3, 5), b_: Q(4, 5), t: Q(5, 4)},
+    {c: Q(-2, 3), a_: Q(-5, 13), b_: Q(12, 13), t: Q(-7, 3)},
+    {c: Q(1, 3), a_: Q(8, 17), b_: Q(15, 17), t: Q(2, 5)},
+]
+_CIRCLE = a_**2 + b_**2 - 1
+_DELONE_SAMPLES = [
+    {M1: Q(1, 2), M3: Q(2, 3), b_: Q(3, 7)},
+    {M1: Q(-1, 3), M3: Q(1, 5), b_: Q(1, 9)},
+]
+# the known components of Φ on each slice: (factor, parametrisation, parameters, samples, what,
+# extra equations for the elimination)
+_KNOWN = {
+    "S": (
+        (
+            M1**2 + 2 * g1,  # 2k1 = 0 (then F3 = k1² = 0)
+            {g1: -(M1**2) / 2, g3: b_},
+            (M1, M3, b_),
+            _DELONE_SAMPLES,
+            "I: k1 = 0 on S, so F3 = k1² = 0 (Delone)",
+            [M1**4 / 4 + b_**2 - 1],
+        ),
+        (
+            M1 * M3 + g3,  # γ3 = −M1 M3 (Bobylev–Steklov), M1 = t
+            {M1: t, M3: -b_ / t, g1: a_, g3: b_},
+            (t, a_, b_),
+            _SMP,
+            "IV: γ3 = −M1M3, M1 = t (Bobylev–Steklov)",
+            [_CIRCLE],
+        ),
+        (
+            M3 * g1 - M1 * g3,  # (M1, M3) ∥ (γ1, γ3): M = c γ
+            {M1: c * a_, M3: c * b_, g1: a_, g3: b_},
+            (c, a_, b_),
+            _SMP,
+            "II+III: M = cγ in the (1,3)-plane",
+            [_CIRCLE],
+        ),
+    ),
+    "S''": (
+        (
+            M2,  # M2 = M3 = γ3 = 0, M1 = t
+            {M1: t, M2: 0, g1: a_, g2: b_},
+            (t, a_, b_),
+            _SMP,
+            "IV: M2 = 0 on S'' (M1 = t)",
+            [_CIRCLE],
+        ),
+    ),
+}
+
+
+def _is_psi(e: sp.Expr) -> bool:
+    """Ψ: with z = w(c + ip) (z = M1 + iM2, w = γ1 + iγ2, |w| = 1), Ψ ≡ cp − γ2 mod |w|² = 1."""
+    par = {M1: c * a_ - p_ * b_, M2: c * b_ + p_ * a_, g1: a_, g2: b_}
+    psi = mod_circle(e.subs(par))
+    return prim(psi, (c, p_, a_, b_)) == prim(c * p_ - b_, (c, p_, a_, b_))
+
+
 def _kovalevskaya_component(name, comp, zero, circ, values, gens):
     """Match the factor of Φ with a covering parametrisation of its zero set on the slice."""
     e = sp.expand(comp)
-    q = Q
-    smp = [
-        {c: q(3, 2), a_: q(3, 5), b_: q(4, 5), t: q(5, 4)},
-        {c: q(-2, 3), a_: q(-5, 13), b_: q(12, 13), t: q(-7, 3)},
-        {c: q(1, 3), a_: q(8, 17), b_: q(15, 17), t: q(2, 5)},
-    ]
-    if name == "S":
-        if prim(e, X6) == prim(M1**2 + 2 * g1, X6):  # 2k1 = 0 (then F3 = k1² = 0)
-            sm = [{M1: q(1, 2), M3: q(2, 3), b_: q(3, 7)}, {M1: q(-1, 3), M3: q(1, 5), b_: q(1, 9)}]
-            comp_ = _component(
-                name,
-                comp,
-                zero,
-                {g1: -(M1**2) / 2, g3: b_},
-                (M1, M3, b_),
-                values,
-                gens,
-                sm,
-                "I: k1 = 0 on S, so F3 = k1² = 0 (Delone)",
-                extra=[sp.expand(M1**4 / 4 + b_**2 - 1)],
-            )
-            return comp_
-        if prim(e, X6) == prim(M1 * M3 + g3, X6):  # γ3 = −M1 M3 (Bobylev–Steklov), M1 = t
+    for factor, par, params, samples, what, extra in _KNOWN[name]:
+        if prim(e, X6) == prim(factor, X6):
+            extra = [sp.expand(x_) for x_ in extra]
             return _component(
-                name,
-                comp,
-                zero,
-                {M1: t, M3: -b_ / t, g1: a_, g3: b_},
-                (t, a_, b_),
-                values,
-                gens,
-                smp,
-                "IV: γ3 = −M1M3, M1 = t (Bobylev–Steklov)",
-                extra=[a_**2 + b_**2 - 1],
+                name, comp, zero, par, params, values, gens, samples, what, extra=extra
             )
-        if prim(e, X6) == prim(M3 * g1 - M1 * g3, X6):  # (M1, M3) ∥ (γ1, γ3): M = c γ
-            return _component(
-                name,
-                comp,
-                zero,
-                {M1: c * a_, M3: c * b_, g1: a_, g3: b_},
-                (c, a_, b_),
-                values,
-                gens,
-                smp,
-                "II+III: M = cγ in the (1,3)-plane",
-                extra=[a_**2 + b_**2 - 1],
-            )
-    if name == "S''":
-        if prim(e, X6) == prim(M2, X6):  # M2 = M3 = γ3 = 0, M1 = t
-            return _component(
-                name,
-                comp,
-                zero,
-                {M1: t, M2: 0, g1: a_, g2: b_},
-                (t, a_, b_),
-                values,
-                gens,
-                smp,
-                "IV: M2 = 0 on S'' (M1 = t)",
-                extra=[a_**2 + b_**2 - 1],
-            )
-        # Ψ: with z = w(c + ip) (z = M1 + iM2, w = γ1 + iγ2, |w| = 1), Ψ ≡ cp − γ2 mod |w|² = 1
-        par = {M1: c * a_ - p_ * b_, M2: c * b_ + p_ * a_, g1: a_, g2: b_}
-        psi = mod_circle(e.subs(par))
-        if prim(psi, (c, p_, a_, b_)) == prim(c * p_ - b_, (c, p_, a_, b_)):
-            par2 = {M1: c * a_ - b_**2 / c, M2: c * b_ + a_ * b_ / c, g1: a_, g2: b_}
-            return _component(
-                name,
-                comp,
-                zero,
-                par2,
-                (c, a_, b_),
-                values,
-                gens,
-                smp,
-                "II+III: Ψ ≡ cp − γ2, p = γ2/c (c ≠ 0)",
-                extra=[a_**2 + b_**2 - 1],
-            )
+    if name == "S''" and _is_psi(e):
+        par2 = {M1: c * a_ - b_**2 / c, M2: c * b_ + a_ * b_ / c, g1: a_, g2: b_}
+        what = "II+III: Ψ ≡ cp − γ2, p = γ2/c (c ≠ 0)"
+        return _component(
+            name, comp, zero, par2, (c, a_, b_), values, gens, _SMP, what, extra=[_CIRCLE]
+        )
     return None
 
 
@@ -396,49 +388,13 @@ def chaplygin_route2() -> dict:
     _, fl = sp.factor_list(phi_r)
     comps = [fa for fa, _m in fl if sp.Poly(fa, rho, a_, b_).total_degree() > 0]
     vals = [mod_circle(V.subs(zero).subs(par)) for V in (H, F)]
-    components = []
+    components, out_f = [], []
     for comp in comps:
-        if sp.expand(comp - b_) == 0:  # γ3 = 0: γ = (±1, 0, 0), M = (0, 0, ±ρ): f = 0, h = 2ρ² ∓ 1
-            pt = {**par, b_: 0}
-            vv = [sp.expand(V.subs({b_: 0, a_: sg})) for V in vals for sg in (1, -1)]
-            img = prim(f, gens) if vv[2] == 0 and vv[3] == 0 else None
-            components.append(
-                Component(
-                    "S, (M, γ) = 0",
-                    comp,
-                    pt,
-                    (rho, a_),
-                    True,
-                    img,
-                    jacobian(vv[:1], [rho]).subs({rho: Q(1, 2)}).rank(),
-                    "I: γ3 = 0 (f = 0 along it)",
-                )
-            )
-            continue
-        # the other factor is quadratic in a (= γ1): solve it for a? it is linear in ρ²-coefficients;
-        # eliminate (ρ, a, b) from comp, the circle and the values
-        facs = _implicit(vals, (b_, a_, rho), gens, [comp, a_**2 + b_**2 - 1])
-        samples = _gc_samples(comp, rho)
-        img = _pick(facs, vals, (rho, a_, b_), gens, samples) if samples else None
-        # the factor is linear in a = γ1: a = A(ρ); h depends on (ρ, a) only (b² = 1 − a²)
-        Pa = sp.Poly(comp, a_)
-        dim = 0
-        if Pa.degree() == 1:
-            A = -Pa.nth(0) / Pa.LC()
-            dim = int(sp.cancel(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
-        components.append(
-            Component(
-                "S, (M, γ) = 0",
-                comp,
-                par,
-                (rho, a_, b_),
-                True,
-                img,
-                dim,
-                "II, III: the second factor of Φ",
-            )
-        )
-        out_f = facs
+        if sp.expand(comp - b_) == 0:
+            components.append(_gc_component_I(comp, par, vals, rho, gens))
+        else:
+            cp, out_f = _gc_component_II_III(comp, par, vals, rho, gens)
+            components.append(cp)
     return {
         "phi": phi,
         "rows_vanish": zero_rows,
@@ -447,6 +403,32 @@ def chaplygin_route2() -> dict:
         "factors_of_eliminant": out_f,
         "seconds": time.perf_counter() - t0,
     }
+
+
+def _gc_component_I(comp, par, vals, rho, gens) -> Component:
+    """γ3 = 0 on the level: γ = (±1, 0, 0), M = (0, 0, ±ρ): f = 0, h = 2ρ² ∓ 1."""
+    pt = {**par, b_: 0}
+    vv = [sp.expand(V.subs({b_: 0, a_: sg})) for V in vals for sg in (1, -1)]
+    img = prim(f, gens) if vv[2] == 0 and vv[3] == 0 else None
+    dim = jacobian(vv[:1], [rho]).subs({rho: Q(1, 2)}).rank()
+    return Component(
+        "S, (M, γ) = 0", comp, pt, (rho, a_), True, img, dim, "I: γ3 = 0 (f = 0 along it)"
+    )
+
+
+def _gc_component_II_III(comp, par, vals, rho, gens) -> tuple[Component, list]:
+    """The second factor of Φ: eliminate (ρ, a, b) from it, the circle and the values; it is
+    linear in a = γ1 (a = A(ρ)), and h depends on (ρ, a) only (b² = 1 − a²)."""
+    facs = _implicit(vals, (b_, a_, rho), gens, [comp, a_**2 + b_**2 - 1])
+    samples = _gc_samples(comp, rho)
+    img = _pick(facs, vals, (rho, a_, b_), gens, samples) if samples else None
+    Pa = sp.Poly(comp, a_)
+    dim = 0
+    if Pa.degree() == 1:
+        A = -Pa.nth(0) / Pa.LC()
+        dim = int(sp.cancel(sp.diff(sp.together(vals[0].subs(a_, A)), rho)) != 0)
+    what = "II, III: the second factor of Φ"
+    return Component("S, (M, γ) = 0", comp, par, (rho, a_, b_), True, img, dim, what), facs
 
 
 def _gc_samples(comp, rho) -> list[dict]:
