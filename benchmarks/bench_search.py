@@ -9,7 +9,7 @@ Rows (same run, this machine):
   the same task as the baseline.
 * ``sympy linsolve at a = 2``: the dense baseline — an unknown F = Σ c_j m_j over all
   monomials of weight ≤ d, {F, H} expanded with SymPy expressions, the coefficient equations
-  solved by ``sympy.linsolve``.  Run in a subprocess with a 60 s limit; "> 60 s" means it
+  solved by ``sympy.linsolve``; ``over Q(a)``: the same with a symbolic (generic kernel only).  Run in a subprocess with a 60 s limit; "> 60 s" means it
   was stopped there (and is reported as such, not extrapolated).
 
 Usage: ``python benchmarks/bench_search.py [--degrees 2 4 6] [--limit 60]``.
@@ -29,7 +29,8 @@ import sympy as sp
 from symtop.theory.search import monomials
 d = int(sys.argv[1])
 M1, M2, M3, g1, g2, g3 = X = sp.symbols("M1 M2 M3 g1 g2 g3")
-H = (M1**2 + M2**2 + 2 * M3**2) / 2 - g1
+aa = sp.Symbol("a") if sys.argv[2] == "param" else 2
+H = (M1**2 + M2**2 + aa * M3**2) / 2 - g1
 mons = [m for w in range(1, d + 1) for m in monomials((1, 1, 1, 2, 2, 2), w)]
 cs = sp.symbols(f"c0:{len(mons)}")
 F = sum(c * sp.Mul(*[v**e for v, e in zip(X, m)]) for c, m in zip(cs, mons))
@@ -48,11 +49,11 @@ print(f"{time.perf_counter() - t0:.3f} {len(free)} {len(eqs)}")
 """
 
 
-def baseline(d: int, limit: float) -> tuple[str, str]:
+def baseline(d: int, limit: float, mode: str = "a2") -> tuple[str, str]:
     t0 = time.perf_counter()
     try:
         out = subprocess.run(
-            [sys.executable, "-c", BASELINE, str(d)],
+            [sys.executable, "-c", BASELINE, str(d), mode],
             capture_output=True,
             text=True,
             timeout=limit,
@@ -92,18 +93,24 @@ def main(argv=None) -> int:
             dim += len(S.nullspace(blk.at(Fraction(2))))
         kern = time.perf_counter() - t0
         base, bdim = baseline(d, args.limit)
-        rows.append((d, nmon, comb(d + 6, 6), cold, warm, kern, dim, base, bdim, res.values))
+        pbase, _pdim = baseline(d, args.limit, "param")
+        rows.append((d, nmon, comb(d + 6, 6), cold, warm, kern, dim, base, bdim, pbase, res.values))
     print("Integral search, Kovalevskaya family H = ½(M1² + M2² + aM3²) − γ1, e(3)")
     print(
         "| d | monomials (weight ≤ d) | C(d+6,6) | symtop search cold | warm | "
-        "symtop kernel a=2 | dim | sympy linsolve a=2 | dim | values of a |"
+        "symtop kernel a=2 | dim | sympy linsolve a=2 | dim | sympy linsolve over Q(a) | "
+        "values of a |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for d, n, c6, cold, warm, kern, dim, base, bdim, vals in rows:
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for d, n, c6, cold, warm, kern, dim, base, bdim, pbase, vals in rows:
         print(
             f"| {d} | {n} | {c6} | {cold:.2f} s | {warm:.2f} s | {kern:.2f} s | {dim} | {base} "
-            f"| {bdim} | {', '.join(vals)} |"
+            f"| {bdim} | {pbase} | {', '.join(vals)} |"
         )
+    print(
+        "sympy linsolve over Q(a) gives only the generic kernel (H and the Casimirs' "
+        "products); it does not find the special values a = 1, 2 — symtop's search does."
+    )
     return 0
 
 
