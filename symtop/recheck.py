@@ -29,17 +29,30 @@ __all__ = ["certificates", "check_file", "main"]
 
 
 def certificates(doc) -> Iterator[tuple[str, dict]]:
-    """(claim id, certificate dict) for every top-level certificate of a verify/report JSON."""
-    claims = doc.get("claims") if isinstance(doc, dict) else doc
+    """(claim id, certificate dict) for every top-level certificate of a verify or report JSON.
+
+    ``symtop verify --json`` lists the claims under ``claims``; ``symtop report --json`` under
+    ``sections[].claims``.  A certificate stored without its strings (a summary only) cannot be
+    re-checked: that is bad input, not a failed proof."""
+    if isinstance(doc, dict) and isinstance(doc.get("sections"), list) and "claims" not in doc:
+        claims = [c for s in doc["sections"] if isinstance(s, dict) for c in s.get("claims") or ()]
+    else:
+        claims = doc.get("claims") if isinstance(doc, dict) else doc
     if not isinstance(claims, list):
-        raise RecheckError("expected a JSON object with a 'claims' list")
+        raise RecheckError("expected a JSON object with a 'claims' list (or 'sections')")
     for cl in claims:
         if not isinstance(cl, dict):
             raise RecheckError("a claim entry is not an object")
         for key in ("certificate", "corrected_certificate"):
             c = cl.get(key)
             if isinstance(c, dict) and "kind" in c and "summary" in c:
-                yield f"{cl.get('id')}:{key}", c
+                full = c.get("full", c)  # a report may nest the stored certificate
+                if full.get("kind") != "none" and not isinstance(full.get("target"), str):
+                    raise RecheckError(
+                        f"{cl.get('id')}: the {key} is stored without its strings (target, "
+                        "generators, cofactors): it cannot be re-checked from this JSON"
+                    )
+                yield f"{cl.get('id')}:{key}", full
 
 
 def _walk(c: dict) -> Iterator[dict]:

@@ -468,13 +468,14 @@ def positive_open(parts, variables, summary: str) -> tuple[Certificate, Certific
     vs = [sp.Symbol(str(x_)) for x_ in variables]
     rests, ids, mons = [], [], []
     for p in parts:
-        n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
+        pp = _plain(p)
+        n_, d_ = sp.fraction(sp.cancel(sp.together(pp)))
         P = sp.Poly(sp.expand(n_), *vs)
         mins = [min(m_[i_] for m_ in P.monoms()) for i_ in range(len(vs))]
         mon = sp.Mul(*[x_**e_ for x_, e_ in zip(vs, mins)])
         rests.append(sp.cancel(sp.expand(n_) / mon) / d_)
         mons.append(mon)
-        ids.append(_plain(p) - mon * rests[-1])
+        ids.append(minus(pp, sp.Mul(mon, rests[-1], evaluate=False)))  # stored unreduced
     idc = vanishing(
         ids,
         summary + f" Split: part = monomial·r with monomials {[str(m_) for m_ in mons]}.",

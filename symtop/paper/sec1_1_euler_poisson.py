@@ -69,11 +69,24 @@ def decide_def1(f: Formula) -> Check:
     vf = top.vector_field()
     printed = [sp.sympify(f[k]).subs(TO_BODY) for k in f]
     diffs = [p - v.as_expr() for p, v in zip(printed, vf)]
-    return _field_check(
+    chk = _field_check(
         diffs,
         "Def1 with ω = A M, I = A⁻¹ minus the Hamiltonian field {x, H} of Def4 "
         "under Def3 is zero in Q(a, r, μ)[M, γ], component by component.",
     )
+    back = ", ".join(f"{k}, {expr_str(v)}" for k, v in TO_BODY.items())
+    statement = [("H", top.H)] + [(f"P_{k}", f[k]) for k in f]
+    construction = (
+        "Tuple("
+        + ", ".join(f"subs(P_{k}, {back}) - bracket({x}, H)" for k, x in zip(f, PHASE))
+        + ")"
+    )
+    names = sorted(
+        {s.name for e in [*f.values(), *TO_BODY, *TO_BODY.values()] for s in e.free_symbols}
+        | set(PHASE)
+        | {str(v) for v in top.H.ring.symbols}
+    )
+    return Check(chk.holds, cert.bound(chk.certificate, statement, construction, "e3", names))
 
 
 def witness_def1(f: Formula) -> Witness:
@@ -303,7 +316,11 @@ def decide_def4(f: Formula) -> Check:
         "Def4 with M = Iω, A = I⁻¹ minus the energy ½(Iω, ω) − μ(r, γ) is zero.",
     )
     names = sorted(
-        {s.name for e in [f["H"], energy, *back, *back.values()] for s in sp.sympify(e).free_symbols}
+        {
+            s.name
+            for e in [f["H"], energy, *back, *back.values()]
+            for s in sp.sympify(e).free_symbols
+        }
         | set(PHASE)
     )
     subs = ", ".join(f"{k}, {expr_str(v)}" for k, v in back.items())
@@ -337,9 +354,7 @@ def _decide_casimirs(f: Formula, use_kappa: bool) -> Check:
             "Tuple(" + ", ".join(f"bracket({k}, {x})" for k in f for x in R.gens[:6]) + ")"
         )
         statement = [(k, to_poly(f[k], R)) for k in f]
-        return Check(
-            True, cert.bound(c, statement, construction, "kappa" if use_kappa else "e3")
-        )
+        return Check(True, cert.bound(c, statement, construction, "kappa" if use_kappa else "e3"))
     k, x, v = bad[0]
     return Check(False, cert.nonzero(v, f"{{{k}, {x}}} is not zero:"))
 
