@@ -30,7 +30,6 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyElement, PolyRing
@@ -148,6 +147,8 @@ class Top:
         missing = [n for n in self.space.names if n not in point]
         if missing:
             raise ValueError(f"no value for {missing}")
+        # plain ints become Fractions so that "/ 2" stays exact
+        point = {k: Fraction(v) if type(v) is int else v for k, v in point.items()}
         return self.builder(point)
 
     def expr_of(self, name: str, **values) -> sp.Expr:
@@ -312,9 +313,11 @@ def _fixed(builder, values: dict):
 def _num(value, like):
     """The number ``value`` (int, 'p/q', Fraction, SymPy Rational) as an element like ``like``."""
     q = Fraction(str(value))
-    if isinstance(like, mp.mpf):
-        return mp.mpf(q.numerator) / q.denominator
-    return like**0 * sp.Rational(q.numerator, q.denominator)
+    if isinstance(like, sp.Basic) or hasattr(like, "ring"):  # SymPy, ring and field elements
+        return like**0 * sp.Rational(q.numerator, q.denominator)
+    if isinstance(like, (int, Fraction)):
+        return q
+    return like**0 * q.numerator / q.denominator  # mpmath, python-flint numbers
 
 
 def _get(v: Mapping, spec, like):

@@ -521,7 +521,7 @@ def _counterexample(r, pt: dict):
     q = {k: _fq(v) for k, v in pt.items()}
     z1v, z2v = q["M1"] + I_ * q["M2"], q["M1"] - I_ * q["M2"]
     x1v, x2v = z1v**2 / 2 + q["g1"] + I_ * q["g2"], z2v**2 / 2 + q["g1"] - I_ * q["g2"]
-    hv = (q["M1"] ** 2 + q["M2"] ** 2 + 2 * q["M3"] ** 2) / 2 - q["g1"]
+    hv = kovalevskaya(1).evaluate(q)["H"]  # Def8 at x = 1, bodies.tops
     cv = q["M1"] * q["g1"] + q["M2"] * q["g2"] + q["M3"] * q["g3"]
     val = r.compose(Sg, z1v, z2v, x1v, x2v, lc.constant(hv), lc.constant(cv), ctx=lc)
     _, val = divmod(val, I_**2 + 1)
@@ -682,10 +682,9 @@ def kovalevskaya_R(h_val, c_val, k2_val) -> sp.Expr:
 def kovalevskaya_integrals(state):
     """(h, c, k²) = (H, (M, γ), F3) of a state (Def8, x = 1), in mpmath."""
     m1, m2, m3, q1, q2, q3 = state
-    H = (m1**2 + m2**2 + 2 * m3**2) / 2 - q1
+    body = kovalevskaya(1).evaluate(state)  # Def8 at x = 1, bodies.tops
     C = m1 * q1 + m2 * q2 + m3 * q3
-    K = ((m1**2 - m2**2) / 2 + q1) ** 2 + (m1 * m2 + q2) ** 2
-    return H, C, K
+    return body["H"], C, body["F3"]
 
 
 def kovalevskaya_s(state, h=None, c=None, k2=None, form: Formula | None = None):
