@@ -339,7 +339,11 @@ def evaluate(expr, mapping: Mapping, K):
 
 
 def decide_stacked(
-    parts: Sequence[tuple[str, object]], tower_or_reduce, summary: str, tag: str = "e"
+    parts: Sequence[tuple[str, object]],
+    tower_or_reduce,
+    summary: str,
+    tag: str = "e",
+    statement: tuple | None = None,
 ) -> tuple[bool, cert.Certificate]:
     """Decide several numerators at once, with one certificate (:func:`cert.stacked`).
 
@@ -347,7 +351,8 @@ def decide_stacked(
     :class:`Tower` or a pair ``(relations, reduce)`` with ``reduce(p) -> (nf, cofactors)``.
     With fresh tag variables e1, e2, … the target Σ e_i·p_i lies in the ideal
     iff every p_i does, so a single membership certificate covers all parts; if one
-    fails, a ``nonzero`` certificate of the stacked normal forms Σ e_i·nf_i.
+    fails, a ``nonzero`` certificate of the stacked normal forms Σ e_i·nf_i.  ``statement``:
+    (inputs, one construction per part, structure) to bind the certificate to.
     """
     if isinstance(tower_or_reduce, Tower):
         rels, red = tower_or_reduce.relations(), tower_or_reduce.reduce
@@ -360,7 +365,13 @@ def decide_stacked(
         for t, (name, _p, nf, _c) in zip(tags, reduced)
     )
     if all(nf == 0 for _n, _p, nf, _c in reduced):
-        c = cert.stacked([(p, c, 1) for _n, p, _nf, c in reduced], list(rels), summary, tag=tag)
+        c = cert.stacked(
+            [(p, c, 1) for _n, p, _nf, c in reduced],
+            list(rels),
+            summary,
+            tag=tag,
+            statement=statement,
+        )
         return True, replace(c, extra=legend)
     R0 = parts[0][1].ring
     R = PolyRing(tuple(str(s) for s in R0.symbols) + tuple(tags), QQ, R0.order)
@@ -372,7 +383,11 @@ def decide_stacked(
         nfs, summary + " Normal forms of the parts, stacked with free tags " + ", ".join(tags) + ":"
     )
     gens = tuple(poly_str(r) for r in rels)
-    return False, replace(c, extra=legend, generators=gens, cofactors=tuple(map(poly_str, cof)))
+    c = replace(c, extra=legend, generators=gens, cofactors=tuple(map(poly_str, cof)))
+    if statement is not None:  # residue = Σ e_i·construction_i − Σ cofactor·relation
+        inputs, cons, structure = statement
+        c = cert.bound(c, inputs, " + ".join(f"{t}*({k})" for t, k in zip(tags, cons)), structure)
+    return False, c
 
 
 __all__ = [

@@ -258,9 +258,21 @@ def decide_parts(f: Formula) -> Check:
     """Every entry ``name: expr`` of the formula is an expression that must vanish on the level
     g2p4f15 = {H = h, F3 = x², (M, γ) = 0, |γ| = 1} (after clearing denominators)."""
     atoms = _flow_atoms()
-    parts = [(n, _in_level(f[n], atoms)) for n in f if not isinstance(f[n], str)]
+    names = [n for n in f if not isinstance(f[n], str)]
+    parts = [(n, _in_level(f[n], atoms)) for n in names]
+    pm = dk.printed_map()
+    statement = (
+        [("H", kovalevskaya("x").H)]
+        + [(n, pm[n]) for n in dk.NEW]
+        + [("s1dot", "bracket(s1, H)"), ("s2dot", "bracket(s2, H)"), ("L3dot", "bracket(L3, H)")]
+        + [("s3dd", "bracket(bracket(s3, H), H)")]
+        + [(f"q_{n}", f[n]) for n in names]
+    )
     return level_check(
-        parts, level("g2p4f15"), "Numerators (denominators: powers of M1² + M2² ≠ 0);"
+        parts,
+        level("g2p4f15"),
+        "Numerators (denominators: powers of M1² + M2² ≠ 0);",
+        statement=(statement, [f"numer(q_{n})" for n in names], "e3"),
     )
 
 

@@ -113,13 +113,25 @@ def level(name: str) -> Level:
 
 
 def level_check(
-    parts: Sequence[tuple[str, PolyElement]], lv: Level, summary: str, power: int = 1
+    parts: Sequence[tuple[str, PolyElement]],
+    lv: Level,
+    summary: str,
+    power: int = 1,
+    statement: tuple | None = None,
 ) -> Check:
-    """Each part (a polynomial of ``lv.ring``, raised to ``power``) lies in the level's ideal."""
+    """Each part (a polynomial of ``lv.ring``, raised to ``power``) lies in the level's ideal.
+
+    ``statement``: (inputs, one construction per part, structure), to bind the certificate."""
     red = lv.reduce
     ps = [(n, p**power) for n, p in parts]
+    if statement is not None and power > 1:
+        ins, cons, struct = statement
+        statement = (ins, [f"({k})**{power}" for k in cons], struct)
     ok, ce = decide_stacked(
-        ps, (list(lv.gens), red), summary + f" Ideal of {lv.name}: ({', '.join(lv.names)})."
+        ps,
+        (list(lv.gens), red),
+        summary + f" Ideal of {lv.name}: ({', '.join(lv.names)}).",
+        statement=statement,
     )
     if ok and power > 1:
         ce = replace(
