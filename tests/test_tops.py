@@ -151,3 +151,21 @@ def test_evaluate_in_another_field_and_as_written():
     assert tops.kovalevskaya("x").at({"x": 1}).expr_of("F3") == tops.kovalevskaya(1).expr_of("F3")
     with pytest.raises(ValueError):
         top.evaluate({"M1": 1})
+
+
+def test_commutes_on_any_space_with_a_recomputable_certificate():
+    from symtop.bodies.decide import commutes_on
+
+    top = tops.kovalevskaya_two_fields()
+    ok = commutes_on(top.space, top.H, top.integrals["K"], "two fields")
+    assert ok.holds is True and ok.certificate.recheck()
+    bad = commutes_on(top.space, top.H, top.integrals["K"] + top.phase[4], "perturbed")
+    assert bad.holds is False
+    gc = tops.goryachev_chaplygin()
+    E = gc.space
+    H = "(M1**2 + M2**2 + 4*M3**2)/2 - x*g1"
+    F = "M3*(M1**2 + M2**2) + x*M1*g3"
+    assert commutes_on(E, H, F).holds is False
+    on = commutes_on(E, H, F, level="M1*g1 + M2*g2 + M3*g3")
+    assert on.holds is True and on.certificate.recheck()
+    assert commutes_on(E, H, F + " + M1", level="M1*g1 + M2*g2 + M3*g3").holds is False

@@ -48,3 +48,39 @@ def commutes_modulo(H, F, g, summary: str) -> Check:
         False,
         cert.bound(replace(c, generators=(poly_str(gp),), cofactors=(poly_str(q[0]),)), *statement),
     )
+
+
+def commutes_on(space, H, F, summary: str = "", level=None) -> Check:
+    """{F, H} = 0 on any declared phase space (e(3), so(4), so(3,1), the κ-bundle, e(3) ⊕ R³).
+
+    ``H``, ``F``: formula strings in the space's declared names (read by the restricted
+    parser), SymPy expressions or ring elements.  ``level``: one polynomial g; then F is an
+    integral on g = 0 when {F, H} = q·g (exact division).  The certificate carries F, H and
+    the construction ``bracket(F, H)`` under the space's structure (recomputable)."""
+    from symtop.bodies.spaces import PhaseSpace
+
+    if not isinstance(space, PhaseSpace):
+        raise TypeError("space: a symtop.bodies.spaces.PhaseSpace")
+    R = space.ring()
+
+    def poly(v):
+        if isinstance(v, str):
+            v = space.parse(v)
+        return to_poly(v, R)
+
+    Fp, Hp = poly(F), poly(H)
+    b = space.bracket(Fp, Hp)
+    names = ", ".join(map(str, R.symbols))
+    statement = ([("F", Fp), ("H", Hp)], "bracket(F, H)", space.name)
+    if level is None:
+        c = cert.identity(b, (summary + " " if summary else "") + f"{{F, H}} in Q[{names}].")
+        return Check(b == 0, cert.bound(c, *statement))
+    gp = poly(level)
+    q, r = b.div([gp])
+    if r == 0:
+        return Check(True, cert.bound(cert.membership(b, [gp], [q[0]], summary), *statement))
+    c = cert.nonzero(r, summary + " Remainder of {F, H} on division by the level:")
+    return Check(
+        False,
+        cert.bound(replace(c, generators=(poly_str(gp),), cofactors=(poly_str(q[0]),)), *statement),
+    )
