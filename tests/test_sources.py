@@ -31,6 +31,8 @@ EXPECTED = {
     "euler.lax": "verified",
     "euler.lax.sign": "fails",
     "lagrange.identity": "verified",
+    "kovalevskaya.kappa": "verified",
+    "kovalevskaya.kappa.uncorrected": "fails",
 }
 
 

@@ -471,8 +471,8 @@ def physical_points(
     equations (and ``extra_equations``), where the nonzero and real conditions hold.
 
     Random real starts are projected on the equations by Gauss–Newton (minimum-norm
-    steps); when no equation involves the Casimir γ² (or, for two fields, α² and β²), the
-    field is put on the unit sphere (|γ| = 1: a physical level).
+    steps); when no equation fixes |γ|² (or, for two fields, |α|² and |β|²), the field is
+    put on the unit sphere (|γ| = 1: a physical level).
     """
     R = space.ring()
     names = [str(s) for s in R.symbols]
@@ -480,14 +480,11 @@ def physical_points(
     eqs += [_poly(e, R, "component") for e in hyps.component]
     nz = [_poly(e, R, "nonzero") for e in hyps.nonzero]
     rl = [(_poly(e, R, "real"), op) for e, op in hyps.real]
-    cas = [_poly(c, R, "casimir") for c in space.casimirs]
     unit = []
-    if space.name in ("e3", "e3xr3"):
-        sq = [c for c in cas if all(str(s) not in space.M for s in c.as_expr().free_symbols)]
-        sq = [c for c in sq if c.as_expr().is_Add and all(t.is_Pow for t in c.as_expr().args)]
-        for c in sq:  # γ² (or α², β²): fix to 1 unless the hypotheses fix it
-            if not any(_casimir_fixed(e, c) for e in eqs):
-                unit.append(c - 1)
+    for fld in space.fields:  # |γ|² (or |α|², |β|²): 1 unless the hypotheses fix it
+        sq = sum((R.gens[names.index(v)] ** 2 for v in fld), R.zero)
+        if not any(_casimir_fixed(e, sq) for e in eqs):
+            unit.append(sq - 1)
     system = eqs + unit
     rng = random.Random(seed)
     out = []
