@@ -141,3 +141,14 @@ def test_custom_variable_names_bind_an_explicit_structure():
         assert c.certificate.structure == "table"
         assert ("pi_L1_L2", "-L3") in c.certificate.inputs
     assert st.integral(S, H, F).holds is False
+
+
+def test_trivial_integrals_are_flagged():
+    """F = H² + (M, γ) is conserved but says nothing: the certificate says so."""
+    H = p("(M1**2 + M2**2 + 2*M3**2)/2 - x*g1")
+    c = st.integral(E, H, p("((M1**2 + M2**2 + 2*M3**2)/2 - x*g1)**2 + M1*g1 + M2*g2 + M3*g3"))
+    assert c.holds and dict(c.certificate.extra)["independent"].startswith("no")
+    assert "trivial integral" in c.certificate.summary
+    F3 = p("((M1**2 - M2**2)/2 + x*g1)**2 + (M1*M2 + x*g2)**2")
+    c = st.integral(E, H, F3)
+    assert c.holds and dict(c.certificate.extra)["independent"] == "yes"

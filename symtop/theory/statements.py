@@ -248,10 +248,11 @@ def integral(space: PhaseSpace, H, F, hyps: Hypotheses | None = None, summary: s
     b, text = _derivative(space, Fp, X, Hp)
     d = decide(b, hyps)
     casimir = all(space.bracket(Fp, x) == 0 for x in space.gens(R))
+    indep = independence(space, Fp, Hp)
     s = (summary + " " if summary else "") + (
         f"{{F, H}} on {_space_name(space)} in Q[{', '.join(map(str, R.symbols))}]"
         + (" (F is a Casimir of the space)" if casimir else "")
-        + "."
+        + f". {indep[1]}"
     )
     extra = {
         "statement": "{F, H} = sum_a dF/dx_a * {x_a, H} = 0",
@@ -259,8 +260,37 @@ def integral(space: PhaseSpace, H, F, hyps: Hypotheses | None = None, summary: s
         "F": expr_str(Fp.as_expr()),
         "H": expr_str(Hp.as_expr()),
         "vector_field": _field_text(X),
+        "independent": {True: "yes", False: "no (probably a function of H and the Casimirs)"}[
+            indep[0]
+        ],
     }
     return _certify(d, text, s, extra, (space, [("F", Fp), ("H", Hp)], "bracket(F, H)"))
+
+
+def independence(space: PhaseSpace, F, H, tries: int = 3, seed: int = 1) -> tuple[bool, str]:
+    """Is F functionally independent of H and the Casimirs?  The Jacobian of (H, Casimirs, F)
+    is evaluated exactly at random rational points (parameters too): full rank at one point
+    *proves* independence (the rank can only drop on a proper subvariety); a rank deficit at
+    every point tried says F is (almost certainly) a function of H and the Casimirs — an
+    integral, but a trivial one."""
+    R = F.ring
+    xs = space.gens(R)
+    cas = space.casimirs_in(R)
+    fs = [H, *cas, F]
+    rng = random.Random(seed)
+    for _ in range(tries):
+        pt = [QQ(rng.randint(-97, 97), rng.randint(1, 13)) for _ in R.gens]
+        J = sp.Matrix([[sp.Rational(str(f.diff(x)(*pt))) for x in xs] for f in fs])
+        base = sp.Matrix(J[: len(fs) - 1, :]).rank()
+        if J.rank() > base:
+            return True, (
+                "F is functionally independent of H and the Casimirs (the Jacobian of "
+                f"(H, Casimirs, F) has rank {base + 1} at a rational point)."
+            )
+    return False, (
+        f"F is probably a function of H and the Casimirs (the Jacobian of (H, Casimirs, F) "
+        f"drops rank at {tries} random rational points): a trivial integral."
+    )
 
 
 def invariant(
