@@ -124,6 +124,8 @@ def cmd_check(args) -> int:
         ex = dict(c.extra)
         if "truth" in ex:
             print(f"truth:       {ex['truth']}")
+        if "independent" in ex:
+            print(f"independent of H and the Casimirs: {ex['independent']}")
         ok = c.recheck() if c.kind != "none" else None
         print(f"certificate: {c.kind} — {c.summary}")
         print(f"  re-checked from its strings: {'yes' if ok else 'NO' if ok is False else '-'}")
