@@ -19,16 +19,50 @@ in the ring by name, so they need not be its first generators.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 
 from sympy.polys.rings import PolyElement
 
-from symtop.bodies.spaces import PhaseSpace, space
+__all__ = ["LiePoisson", "structure_constants", "tensor_jacobiator"]
 
-__all__ = ["LiePoisson", "tensor_jacobiator"]
+# ε_ijk for i < j: the k and the sign
+_EPS = {(0, 1): (2, 1), (1, 2): (0, 1), (0, 2): (1, -1)}
 
-# The legacy engine: e(3) with the κ-entries scaled by the ``kappa`` argument.
-_LEGACY = space("kappa")
+
+def structure_constants(n: int, kappa=0) -> tuple[tuple[int, int, Fraction, str | None, int], ...]:
+    """The Lie–Poisson tensor of e(3) (n = 6, with the κ-bundle's {γ_i, γ_j} = −κ ε_ijk M_k)
+    or of e(3) ⊕ R³ (n = 9, κ = 0): entries ``(a, b, c, p, k)``, a < b, meaning that
+    {x_a, x_b} contains c·p·x_k (``p`` a parameter name or None; a numeric κ is in c)."""
+    out = []
+    for (i, j), (k, s) in _EPS.items():
+        out.append((i, j, Fraction(-s), None, k))  # {M_i, M_j} = −ε_ijk M_k
+    for off in range(3, n, 3):  # each field: {M_i, F_j} = −ε_ijk F_k
+        for i in range(3):
+            for j in range(3):
+                if i != j:
+                    s = 1 if (i, j) in ((0, 1), (1, 2), (2, 0)) else -1
+                    out.append((i, off + j, Fraction(-s), None, off + 3 - i - j))
+    if n == 6 and kappa != 0:
+        for (i, j), (k, s) in _EPS.items():
+            if isinstance(kappa, str):
+                out.append((3 + i, 3 + j, Fraction(-s), kappa, k))
+            else:
+                out.append((3 + i, 3 + j, Fraction(-s) * Fraction(kappa), None, k))
+    return tuple(sorted(out))
+
+
+@dataclass(frozen=True)
+class _Legacy:
+    """e(3) with the κ-entries scaled by LiePoisson's ``kappa`` argument (the original API)."""
+
+    name: str = "kappa"
+    variables: tuple[str, ...] = ("M1", "M2", "M3", "g1", "g2", "g3")
+    kappa: str = "kappa"
+    structure: tuple = structure_constants(6, "kappa")
+
+
+_LEGACY = _Legacy()
 
 
 def _diff(p, i, gens):
@@ -60,7 +94,7 @@ class LiePoisson:
 
     ring: object
     kappa: object = 0
-    space: PhaseSpace | None = None
+    space: object = None  # a symtop.bodies.spaces.PhaseSpace
 
     @cached_property
     def gens(self) -> tuple:
@@ -75,7 +109,7 @@ class LiePoisson:
         return gens
 
     @cached_property
-    def _space(self) -> PhaseSpace:
+    def _space(self):
         return _LEGACY if self.space is None else self.space
 
     @cached_property

@@ -43,6 +43,8 @@ import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyRing
 
+from symtop.bodies.brackets import LiePoisson, structure_constants
+
 __all__ = [
     "ALGEBRAS",
     "E3",
@@ -58,9 +60,6 @@ _DEFAULT_VARIABLES = {
     "e3": ("M1", "M2", "M3", "g1", "g2", "g3"),
     "e3xr3": ("M1", "M2", "M3", "al1", "al2", "al3", "be1", "be2", "be3"),
 }
-
-# ε_ijk for i ≠ j, as (j, k, sign) per i; only (i, j) with i < j is needed for a tensor.
-_EPS = {(0, 1): (2, 1), (1, 2): (0, 1), (0, 2): (1, -1)}
 
 _GREEK = {
     "g": r"\gamma",
@@ -201,25 +200,8 @@ class PhaseSpace:
         """Structure constants: entries ``(a, b, c, p, k)`` with a < b, meaning that
         ``{x_a, x_b}`` contains ``c · p · x_k`` (``p`` a parameter name, or None for 1).
         Indices are positions in :attr:`variables`."""
-        out = []
-        for (i, j), (k, s) in _EPS.items():
-            out.append((i, j, Fraction(-s), None, k))  # {M_i, M_j} = -ε M_k
-        for off in range(3, len(self.variables), 3):
-            for i in range(3):
-                for j in range(3):
-                    if i == j:
-                        continue
-                    k = 3 - i - j
-                    s = 1 if (i, j) in ((0, 1), (1, 2), (2, 0)) else -1
-                    out.append((i, off + j, Fraction(-s), None, off + k))  # {M_i, F_j}
-        kap = self.kappa
-        if self.name != "e3xr3" and kap != 0:
-            for (i, j), (k, s) in _EPS.items():
-                if isinstance(kap, str):
-                    out.append((3 + i, 3 + j, Fraction(-s), kap, k))
-                else:
-                    out.append((3 + i, 3 + j, Fraction(-s) * kap, None, k))
-        return tuple(sorted(out))
+        kap = 0 if self.name == "e3xr3" else self.kappa
+        return structure_constants(len(self.variables), kap)
 
     @cached_property
     def casimirs(self) -> tuple[sp.Expr, ...]:
@@ -303,10 +285,8 @@ class PhaseSpace:
 
 
 @lru_cache(maxsize=256)
-def _engine(S: PhaseSpace, R):
+def _engine(S: PhaseSpace, R) -> LiePoisson:
     """One bracket engine per (space, ring): its grouped structure is built once."""
-    from symtop.bodies.brackets import LiePoisson
-
     return LiePoisson(R, space=S)
 
 
