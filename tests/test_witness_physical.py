@@ -174,3 +174,30 @@ def test_most_witnesses_are_visible_to_the_check():
     """Enough claims route their points through numeric for the registry test to mean something."""
     seen = sum(bool(_recorded(c)) for c in WITNESSED)
     assert seen >= 20, seen
+
+
+@pytest.mark.parametrize(
+    "top, values",
+    [
+        (tops.kovalevskaya("x"), {"x": "3/2"}),
+        (tops.goryachev_chaplygin(1), {}),
+        (tops.bobylev_steklov(), {"a": "5/3"}),
+        (tops.lagrange(), {"a1": "1/2", "a3": 3, "mu": 1, "r3": "2/3"}),
+    ],
+    ids=["kovalevskaya", "gc", "bs", "lagrange"],
+)
+def test_def1_data_of_a_body_match_its_bracket_flow(top, values):
+    """top.def1() feeds the independent Def1 coding with the body's own data; it agrees with
+    the bracket-derived field of the same body."""
+    def1 = numeric.euler_poisson_rhs(*top.def1(values))
+    derived = numeric.flow_rhs(top.space, top.H, values)
+    rng = random.Random(9)
+    with mp.workdps(numeric.DIGITS):
+        for _ in range(numeric.MIN_POINTS):
+            y = numeric.random_state(rng)
+            assert max(abs(a - b) for a, b in zip(derived(0, y), def1(0, y))) < TOL
+
+
+def test_def1_refuses_a_gyrostat():
+    with pytest.raises(ValueError, match="gyrostatic"):
+        tops.gyrostat().def1()

@@ -126,6 +126,31 @@ class Top:
     levels: dict[str, tuple[PolyElement, ...]] = field(default_factory=dict)
     quantities: dict[str, PolyElement] = field(default_factory=dict)
     builder: Callable[[Mapping[str, object]], dict[str, object]] | None = None
+    #: a rigid body's data (A, r, μ, λ) as numbers or parameter names (None for other tops)
+    body: tuple | None = None
+
+    def def1(self, values: Mapping[str, object] | None = None) -> tuple[list, list, object]:
+        """(A, r, μ) with the parameters given ``values``, for the independent Def1 coding
+        :func:`symtop.bodies.numeric.euler_poisson_rhs` (the equations stay independent of
+        the bracket; the body's data are not retyped).
+
+        >>> kovalevskaya(1).def1()
+        ([1, 1, 2], [1, 0, 0], 1)
+        """
+        if self.body is None:
+            raise ValueError(f"{self.name} is not a rigid body with (A, r, μ)")
+        a, r, mu, lam = self.body
+        if any(v != 0 for v in lam):
+            raise ValueError("Def1 has no gyrostatic moment: use numeric.flow_rhs")
+        values = dict(values or {})
+        missing = sorted({v for v in (*a, *r, mu) if isinstance(v, str)} - set(values))
+        if missing:
+            raise ValueError(f"no value for {missing}")
+
+        def val(v):
+            return values[v] if isinstance(v, str) else v
+
+        return [val(v) for v in a], [val(v) for v in r], val(mu)
 
     # -- the formulas at any point: ring elements, field elements, SymPy symbols, numbers --
     def evaluate(self, point: Mapping[str, object] | Sequence) -> dict[str, object]:
@@ -206,6 +231,7 @@ class Top:
             {k: tuple(_set_ring(v, R) for v in vs) for k, vs in self.levels.items()},
             {k: _set_ring(v, R) for k, v in self.quantities.items()},
             self.builder,
+            self.body,
         )
 
     def at(self, values: Mapping[str, object]) -> Top:
@@ -244,6 +270,7 @@ class Top:
             {k: tuple(ev(v) for v in vs) for k, vs in self.levels.items()},
             {k: ev(v) for k, v in self.quantities.items()},
             None if self.builder is None else _fixed(self.builder, dict(values)),
+            None if self.body is None else _fixed_body(self.body, dict(values)),
         )
 
     # -- the original API -----------------------------------------------------------------
@@ -301,6 +328,15 @@ def _fixed(builder, values: dict):
         return builder({**v, **{k: _num(x, like) for k, x in values.items()}})
 
     return b
+
+
+def _fixed_body(body: tuple, values: dict) -> tuple:
+    a, r, mu, lam = body
+
+    def f(v):
+        return values.get(v, v) if isinstance(v, str) else v
+
+    return tuple(map(f, a)), tuple(map(f, r)), f(mu), tuple(map(f, lam))
 
 
 # -- builders: each top's formulas written once, as arithmetic on any kind of element --------
@@ -361,7 +397,9 @@ def _kovalevskaya_k(v: Mapping, x):
     return (M1**2 - M2**2) / 2 + X * g1, M1 * M2 + X * g2
 
 
-def _make(name, S, builder, conventions=(), integrals=(), quantities=(), levels=None) -> Top:
+def _make(
+    name, S, builder, conventions=(), integrals=(), quantities=(), levels=None, body=None
+) -> Top:
     R = S.ring()
     out = builder(dict(zip(S.names, R.gens)))
     lev = {}
@@ -376,6 +414,7 @@ def _make(name, S, builder, conventions=(), integrals=(), quantities=(), levels=
         lev,
         {k: out[k] for k in quantities},
         builder,
+        body,
     )
 
 
@@ -394,7 +433,7 @@ def _rigid_top(name, a, r, mu=1, lam=(0, 0, 0), kappa=False, params=None, extra=
             out.update(extra(v))
         return out
 
-    return _make(name, S, builder, **kw)
+    return _make(name, S, builder, body=(tuple(a), tuple(r), mu, tuple(lam)), **kw)
 
 
 def general_top(kappa: bool = False) -> Top:
