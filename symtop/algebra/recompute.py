@@ -28,7 +28,8 @@ The construction language (every name is a declared variable or an input):
   (``e3``, ``kappa`` with the parameter ``kappa``, ``so4``, ``so31``, ``e3xr3``, or
   ``table``: Π_ab taken from the inputs ``pi_a_b``, or ``derivations``: a canonical chart,
   pairs ``pair__q__p`` and derivations D_u = Σ_v der__u__v ∂/∂v from the inputs);
-  ``jacobi(f, g, h)``;
+  ``so3``: the M-part of e(3); ``jacobi(f, g, h)``; inputs ``chain__u__v`` = ∂u/∂v declare
+  a dependent variable u (a radical such as ρ = √(M1² + M2²)) the bracket differentiates through;
 * ``dt(f)``: Σ_v ∂f/∂v · dot_v over the inputs ``dot_v`` (a stated vector field);
 * ``diff(f, x)``, ``numer(f)``, ``denom(f)``, ``subs(f, x1, v1, x2, v2, …)`` (simultaneous);
   each of these maps over a Tuple.
@@ -89,6 +90,13 @@ def _structure(name: str, gen: dict, values: dict) -> dict:
                 if a not in gen or b not in gen:
                     raise RecheckError(f"structure table entry {key!r}: unknown variable")
                 put(a, b, v)
+        return pi
+    if name == "so3":  # the M-part of Def3: {M_i, M_j} = −ε_ijk M_k
+        M = ("M1", "M2", "M3")
+        if not set(M) <= set(gen):
+            raise RecheckError("structure 'so3' needs the variables M1 M2 M3")
+        for i, j, k in _EPS:
+            put(M[i], M[j], -gen[M[k]])
         return pi
     if name not in ("e3", "kappa", "so4", "so31", "e3xr3"):
         raise RecheckError(f"unknown structure {name!r}")
@@ -401,7 +409,18 @@ class Reader:
         return f.diff(self.K.gens[i] if isinstance(f, FracElement) else self.R.gens[i])
 
     def _grad(self, f) -> dict:
-        return {n: self._d(f, n) for n in self.gen}
+        """∂f/∂v for every variable, through the dependent variables the inputs declare:
+        ``chain__u__v`` = ∂u/∂v (e.g. u = ρ = √(M1² + M2²), ∂ρ/∂M1 = M1/ρ)."""
+        out = {n: self._d(f, n) for n in self.gen}
+        for k, v in self.values.items():
+            if k.startswith("chain__"):
+                u, w = k.split("__")[1:]
+                if u not in self.gen or w not in self.gen:
+                    raise RecheckError(f"chain entry {k!r}: unknown variable")
+                du = self._d(f, u)
+                if du != 0:
+                    out[w] = self._add(out[w], self._mul(du, v))
+        return out
 
     def _derivations(self, f, g):
         """{f, g} = Σ_(q,p) D_q f·D_p g − D_p f·D_q g, with the pairs ``pair__q__p`` and the

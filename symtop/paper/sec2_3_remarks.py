@@ -116,10 +116,29 @@ def decide_K(f: Formula) -> Check:
         b = _so3(Ks[i], Ks[j], K) + Ks[kk]
         parts.append((f"{{K{i + 1}, K{j + 1}}} + K{kk + 1}", R(b.numer.as_expr())))
     tw = Tower.of(R, {"rho": R.gens[0] ** 2 + R.gens[1] ** 2})
+    rho_ = sp.Symbol("rho")
+
+    def radical(e):  # (M1² + M2²)^(k/2) → ρ^k, as the decider reads it
+        return (
+            e.is_Pow
+            and e.exp.is_Rational
+            and e.exp.q == 2
+            and sp.expand(e.base - M1**2 - M2**2) == 0
+        )
+
+    statement = [("chain__rho__M1", "M1/rho"), ("chain__rho__M2", "M2/rho")] + [
+        (n, sp.sympify(f[n]).replace(radical, lambda e: rho_ ** int(2 * e.exp)))
+        for n in ("K1", "K2", "K3")
+    ]
+    cons = [
+        f"numer(bracket(K{i + 1}, K{j + 1}) + K{k + 1})"
+        for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1))
+    ]
     ok, ce = decide_stacked(
         parts,
         tw,
         "Brackets {K_i, K_j} + ε_ijk K_k (chain rule through ρ), numerators modulo ρ² = M1² + M2²;",
+        statement=(statement, cons, "so3"),
     )
     return Check(ok, ce)
 
