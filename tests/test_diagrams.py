@@ -24,16 +24,17 @@ def _ok(path, fmt):
 
 def test_diagram_commands_all_formats(tmp_path, capsys):
     k1 = tmp_path / "k1.pdf"
-    assert main(["diagram", "kovalevskaya", "--c", "0", "0.5", "1.15", "2", "-o", str(k1)]) == 0
+    argv = ["diagram", "kovalevskaya", "--c", "0", "0.5", "1.15", "2", "-o", str(k1), "--no-tori"]
+    assert main(argv) == 0
     assert _ok(k1, "pdf")
     out = capsys.readouterr().out
     assert "c = 1.15 (= 23/20)" in out and "c = 0:" in out
     assert "c⋅" not in out and "⋅c" not in out  # the polynomials are specialised to each c
     gb = tmp_path / "gb1.svg"
-    assert main(["diagram", "goryachev-chaplygin", "-o", str(gb)]) == 0
+    assert main(["diagram", "goryachev-chaplygin", "-o", str(gb)]) == 0  # with the tori count
     assert _ok(gb, "svg")
     png = tmp_path / "k1c.png"
-    assert main(["diagram", "kovalevskaya", "--c", "1.15", "-o", str(png)]) == 0
+    assert main(["diagram", "kovalevskaya", "--c", "1.15", "-o", str(png), "--no-tori"]) == 0
     assert _ok(png, "png")
     assert sorted(os.listdir(tmp_path)) == ["gb1.svg", "k1.pdf", "k1c.png"]  # no temporaries
 
@@ -145,3 +146,14 @@ def test_gc_letters_on_their_branches():
         ["A_1", "B_1", "C_1", "A_2", "B_2", "C_2", "D_2", "F_2"]
     )
     assert sorted(y for y, _ in p.levels) == [0.3, 1.3]
+
+
+def test_tori_counts():
+    """Numerical tori counts at points well inside regions (a witness, from physical states)."""
+    from symtop.render.tori import count_tori
+
+    assert count_tori("kovalevskaya", 0.5, 0.0, 0.5) == 1  # between II and III, c = 0
+    assert count_tori("kovalevskaya", 2.0, 0.0, 0.5) == 2  # above III
+    assert count_tori("kovalevskaya", 0.5, 0.0, 1.5) == 0  # below h² = k² − 1: no motion
+    assert count_tori("goryachev-chaplygin", 2.0, 0.0, 1.0) == 1  # outside II
+    assert count_tori("goryachev-chaplygin", 2.5, 0.0, 0.3) == 2  # inside II

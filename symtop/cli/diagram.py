@@ -88,7 +88,10 @@ def cmd_diagram(args) -> int:
     check_output(out, "-o")  # before any work
     fmt = _format(out)
     cs = _c_values(args)
-    fig = D.kovalevskaya_figure(cs) if args.top == "kovalevskaya" else D.chaplygin_figure()
+    tori = not args.no_tori
+    fig = (
+        D.kovalevskaya_figure(cs, tori) if args.top == "kovalevskaya" else D.chaplygin_figure(tori)
+    )
     write_bytes_atomic(out, D.render(fig, fmt))  # own mkstemp temporary, atomic rename
     print(f"wrote {out}")
     _print_polynomials(args.top, cs)
@@ -105,4 +108,9 @@ def register(sub) -> None:
         help="area constant(s) (M, γ): one panel each (Kovalevskaya)",
     )
     p.add_argument("-o", "--output", required=True, help="file to write: .png, .pdf or .svg")
+    p.add_argument(
+        "--no-tori",
+        action="store_true",
+        help="skip the numerical count of Liouville tori per region (faster)",
+    )
     p.set_defaults(fn=cmd_diagram)

@@ -105,27 +105,59 @@ def _components(sig, mask) -> list[list[tuple[int, int]]]:
     return out
 
 
-def _region_labels(ax, panel: Panel, avoid: list[float] | None = None) -> None:
-    """Label each region of the complement of the branches (sign pattern of k², the parabola and
-    the class-IV polynomial, on a grid) with the exact number of real roots of P(s)."""
+def _grid(panel: Panel, nx: int = 150, ny: int = 120):
+    import numpy as np
+
+    X = np.linspace(panel.xlim[0], panel.xlim[1], nx)
+    Y = np.linspace(panel.ylim[0], panel.ylim[1], ny)
+    return X, Y, *np.meshgrid(X, Y)
+
+
+def _kovalevskaya_regions(panel: Panel):
+    """Grid, sign pattern (k², the parabola, the class-IV polynomial) and the motion mask."""
     import numpy as np
 
     from symtop.theory import bifurcation as B
 
-    cq = panel.c
-    iv = sp.lambdify((B.h, B.k2), B.iv_implicit().as_expr().subs(B.c, cq), "numpy")
-    nx, ny = 150, 120
-    X = np.linspace(panel.xlim[0], panel.xlim[1], nx)
-    Y = np.linspace(panel.ylim[0], panel.ylim[1], ny)
-    KK, HH = np.meshgrid(X, Y)
-    c2 = float(cq) ** 2
+    iv = sp.lambdify((B.h, B.k2), B.iv_implicit().as_expr().subs(B.c, panel.c), "numpy")
+    X, Y, KK, HH = _grid(panel)
+    c2 = float(panel.c) ** 2
     xs, env = _envelope(panel)
     motion = (KK > 0) & (HH > np.interp(KK, xs, env))
-    sig = (
-        np.sign(iv(HH, KK)).astype(int) * 3
-        + np.sign((HH - c2) ** 2 - KK).astype(int)
-        + 10 * motion.astype(int)
-    )
+    sig = np.sign(iv(HH, KK)).astype(int) * 3 + np.sign((HH - c2) ** 2 - KK).astype(int)
+    return X, Y, sig + 10 * motion.astype(int), motion
+
+
+def _chaplygin_regions(panel: Panel):
+    import numpy as np
+
+    X, Y, FF, HH = _grid(panel)
+    gII = 8 * (HH - 1) ** 3 - 27 * FF**2
+    gIII = 8 * (HH + 1) ** 3 - 27 * FF**2
+    motion = HH > 1.5 * np.abs(FF) ** (2 / 3) - 1
+    sig = np.sign(gII).astype(int) * 9 + np.sign(gIII).astype(int) * 3 + np.sign(FF).astype(int)
+    return X, Y, sig + 30 * motion.astype(int), motion
+
+
+def _label_text(panel: Panel, xq, yq, tori: bool) -> str:
+    """'tori [roots of P]' for Kovalevskaya, 'tori' for Goryachev–Chaplygin."""
+    from symtop.render.tori import count_tori
+
+    if panel.c is None:
+        return str(count_tori("goryachev-chaplygin", float(yq), 0.0, float(xq))) if tori else ""
+    n = root_count(yq, sp.nsimplify(panel.c), xq)
+    if not tori:
+        return f"[{n}]"
+    return f"{count_tori('kovalevskaya', float(yq), float(panel.c), float(xq))} [{n}]"
+
+
+def _region_labels(ax, panel: Panel, avoid: list[float] | None = None, tori: bool = True) -> None:
+    """Label each region of the complement of the branches (constant sign pattern of the branch
+    polynomials on a grid, connected) with the number of Liouville tori (numerical count,
+    :func:`symtop.render.tori.count_tori`) and, for Kovalevskaya, in brackets the number of
+    distinct real roots of P(s) (exact, at a rational point of the region)."""
+    regions = _kovalevskaya_regions if panel.c is not None else _chaplygin_regions
+    X, Y, sig, motion = regions(panel)
     for comp in _components(sig, motion):
         if len(comp) < 60:
             continue
@@ -147,16 +179,18 @@ def _region_labels(ax, panel: Panel, avoid: list[float] | None = None) -> None:
         jm, i_m = cand[0]
         kq = sp.Rational(round(X[i_m] * 1000), 1000)
         hq = sp.Rational(round(Y[jm] * 1000), 1000)
-        n = root_count(hq, sp.nsimplify(cq), kq)
+        text = _label_text(panel, kq, hq, tori)
+        if not text:
+            continue
         ax.text(
             float(kq),
             float(hq),
-            str(n),
+            text,
             ha="center",
             va="center",
             fontsize=10,
             color="0.25",
-            bbox={"boxstyle": "circle,pad=0.2", "fc": "white", "ec": "0.6", "lw": 0.6},
+            bbox={"boxstyle": "round,pad=0.25", "fc": "white", "ec": "0.6", "lw": 0.6},
             zorder=5,
         )
 
@@ -271,7 +305,7 @@ def _legend(fig, handles: dict, ncol: int, y: float, x: float = 0.5, loc: str = 
     fig.legend(hs, labs, loc=loc, bbox_to_anchor=(x, y), ncol=ncol, fontsize=10, frameon=False)
 
 
-def _draw_panels(fig, axes, panels: Sequence[Panel]) -> dict:
+def _draw_panels(fig, axes, panels: Sequence[Panel], tori: bool = True) -> dict:
     """Shade, draw, mark, inset and label every panel; the legend handles (first of each key)."""
     handles: dict = {}
     for ax, p in zip(axes, panels):
@@ -285,11 +319,11 @@ def _draw_panels(fig, axes, panels: Sequence[Panel]) -> dict:
         ax.set_title(f"Kovalevskaya, $c = {p.title}$")
         near = _crowded(ax, p, fig)
         rect = _inset(ax, p, near) if len(near) >= 2 else None
-        _region_labels(ax, p, rect)
+        _region_labels(ax, p, rect, tori)
     return handles
 
 
-def kovalevskaya_figure(cs: Sequence[sp.Rational]):
+def kovalevskaya_figure(cs: Sequence[sp.Rational], tori: bool = True):
     """Fig. k1: a panel for each c (c ≥ 0), a shared legend and the caption table."""
     plt = _plt()
     panels = [kovalevskaya_panel(sp.nsimplify(abs(cq))) for cq in cs]
@@ -311,11 +345,10 @@ def kovalevskaya_figure(cs: Sequence[sp.Rational]):
         bottom=1 - (0.45 + Hp) / FH,
         wspace=0.25,
     )
-    handles = _draw_panels(fig, axes, panels)
+    handles = _draw_panels(fig, axes, panels, tori)
     note = (
-        "Circled numbers: distinct real roots of the proven P(s)\nin the region (exact count at a "
-        "rational point).\nSpecial points, exact:"
-    )
+        "Boxed: Liouville tori of the level (numerical count)\n" if tori else "Boxed: "
+    ) + "[distinct real roots of the proven P(s), exact]\nSpecial points, exact:"
     if side:
         x0 = (Wp + 0.1) / W
         _legend(fig, handles, 1, 1 - 0.4 / FH, x0, "upper left")
@@ -369,7 +402,7 @@ def _gc_axes(ax, p: Panel, xlim, ylim, fontsize: int = 12) -> dict:
     return handles
 
 
-def chaplygin_figure():
+def chaplygin_figure(tori: bool = True):
     """Fig. gb1 with the energy levels and letters of Figs. gb2, gb3; an inset at f ≈ 0, h ≈ 1.3
     where D_2, B_2, F_2 and the start of II lie within a few pixels."""
     plt = _plt()
@@ -377,6 +410,7 @@ def chaplygin_figure():
     fig, ax = plt.subplots(figsize=(7.6, 7.0))
     fig.subplots_adjust(left=0.1, right=0.97, top=0.94, bottom=0.3)
     handles = _gc_axes(ax, p, p.xlim, p.ylim)
+    _region_labels(ax, p, [0.03, 0.04, 0.30, 0.34], tori)
     for y, lab in p.levels:
         ax.text(p.xlim[1] - 0.05, y + 0.04, f"${lab}$", ha="right", va="bottom", fontsize=10)
     ax.set_xlabel(r"$f$")
@@ -392,7 +426,7 @@ def chaplygin_figure():
         0.065,
         "O: h = −1 (the minimum; I meets III).  P: h = 1 (I changes type, II begins).\n"
         "Letters: the periodic solutions of the phase portraits, Figs. gb2 (h = 0.3) and gb3 "
-        "(h = 1.3).",
+        "(h = 1.3).\n" + ("Boxed: Liouville tori of the level (numerical count)." if tori else ""),
         fontsize=9,
         va="top",
     )

@@ -1,0 +1,101 @@
+"""The number of Liouville tori of a regular common level, counted numerically (a witness for the
+figures; it decides nothing).
+
+The level {H = h, F1 = c, F2 = 1, F = f} of a top is sampled by Gauss–Newton projection of random
+states (each sample a physical state: |γ| = 1 to 10⁻¹⁰); every sample is carried along the flow of
+K = H + αF (α irrational-looking, so the flow winds densely on its torus; RK4, double precision);
+two samples lie on the same torus when the trajectory of one passes within ε of the other
+(union–find over all pairs).  The count is the number of classes.  Used at one point well inside
+each region of the diagram, where the tori are far apart compared with ε.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+__all__ = ["count_tori"]
+
+
+@cache
+def _top(name: str):
+    """Numeric integrals, their Jacobian and the gradient of K for the named top (x = 1)."""
+    from symtop.bodies.tops import goryachev_chaplygin, kovalevskaya
+    from symtop.theory.bifurcation import X6
+
+    top = kovalevskaya(1) if name == "kovalevskaya" else goryachev_chaplygin(1)
+    H = top.H.as_expr()
+    F = top.integrals["F3" if name == "kovalevskaya" else "F"].as_expr()
+    F1 = X6[0] * X6[3] + X6[1] * X6[4] + X6[2] * X6[5]
+    F2 = X6[3] ** 2 + X6[4] ** 2 + X6[5] ** 2
+    ints = [H, F1, F2, F]
+    G = sp.lambdify(X6, ints, "numpy")
+    J = sp.lambdify(X6, sp.Matrix(ints).jacobian(X6), "numpy")
+    K = H + sp.Rational(37, 100) * F
+    grad = [sp.lambdify(X6, sp.diff(K, x_), "numpy") for x_ in X6]
+    return G, J, grad
+
+
+def _field(grad, Y):
+    """ẋ = {x, K} for the e(3) bracket, vectorised over the columns of Y."""
+    import numpy as np
+
+    d = [np.broadcast_to(np.asarray(g(*Y), float), Y[0].shape) for g in grad]
+    M, g, dM, dg = Y[:3], Y[3:], np.array(d[:3]), np.array(d[3:])
+    return np.concatenate(
+        [np.cross(M, dM, axis=0) + np.cross(g, dg, axis=0), np.cross(g, dM, axis=0)]
+    )
+
+
+def _level_points(G, J, target, rng, n: int):
+    import numpy as np
+
+    pts = []
+    for _ in range(n):
+        x = rng.uniform(-1.6, 1.6, 6)
+        for _it in range(40):
+            r = np.array(G(*x), float) - target
+            if np.abs(r).max() < 1e-12 or np.abs(x).max() > 50:
+                break
+            x = x - np.linalg.pinv(np.array(J(*x), float)) @ r
+        if np.abs(np.array(G(*x), float) - target).max() < 1e-10:
+            pts.append(x)
+    return np.array(pts)
+
+
+def count_tori(
+    name: str, h: float, c: float, f: float, n: int = 50, T: float = 50.0, eps: float = 0.15
+) -> int:
+    """The number of tori of the level (h, c, f) of the named top ("kovalevskaya": f = k² = F3;
+    "goryachev-chaplygin": f = F); 0 when no real state was found on the level."""
+    import numpy as np
+
+    G, J, grad = _top(name)
+    rng = np.random.default_rng(1)
+    P = _level_points(G, J, np.array([h, c, 1.0, f]), rng, n)
+    if len(P) == 0:
+        return 0
+    Y, dt, traj = P.T.copy(), 0.04, []
+    for i in range(int(T / dt)):
+        k1 = _field(grad, Y)
+        k2 = _field(grad, Y + dt / 2 * k1)
+        k3 = _field(grad, Y + dt / 2 * k2)
+        k4 = _field(grad, Y + dt * k3)
+        Y = Y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if i % 2 == 0:
+            traj.append(Y.T.copy())
+    traj = np.array(traj)
+    parent = list(range(len(P)))
+
+    def find(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for j in range(len(P)):
+        d = np.sqrt(((traj - P[j][None, None, :]) ** 2).sum(-1)).min(0)
+        for i in np.nonzero(d < eps)[0]:
+            parent[find(int(i))] = find(j)
+    return len({find(i) for i in range(len(P))})
