@@ -757,6 +757,9 @@ def decide_g2p4f7_component(f: Formula) -> Check:
     targets = [q * time_derivative(to_poly(r, R), field) for r in comp]
     targets.append(q * to_poly(sp.expand(kovalevskaya_F3(1) - (c**2 - h) ** 2), R))
     targets.append(q * to_poly(rel, R))
+    F3 = sp.expand(kovalevskaya_F3(1) - (c**2 - h) ** 2)
+    inputs = [("H", _H), ("q", q), ("c1", comp[0]), ("c2", comp[1]), ("F3k", F3), ("rel", rel)]
+    cons = ["q*bracket(c1, H)", "q*bracket(c2, H)", "q*F3k", "q*rel"]
     return decide_targets(
         targets,
         gens,
@@ -768,6 +771,7 @@ def decide_g2p4f7_component(f: Formula) -> Check:
         ),
         prefer=("h",),
         labels=["q·d/dt(M3 − cγ3)", "q·d/dt(cM2γ1 − (1 + cM1)γ2)", "q·(F3 − k²)", "q·(relation)"],
+        statement=(inputs, cons, "e3"),
     )
 
 

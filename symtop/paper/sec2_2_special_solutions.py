@@ -675,11 +675,13 @@ def decide_staude_quadrature(f: Formula) -> Check:
     top = kovalevskaya("x")
     m1dot = R(top.vector_field()[0].as_expr())
     rhs = evaluate(f["rhs"], sym, R)
+    statement = ([("H", top.H), ("rhs", f["rhs"])], ["bracket(M1, H)**2 - rhs"], "e3")
     return level_check(
         [("M1'^2 - rhs", m1dot**2 - rhs)],
         lv,
         "Ṁ1 from the flow (x symbolic);",
         power=int(f["power"]),
+        statement=statement,
     )
 
 
@@ -789,7 +791,7 @@ def _class3_point(seed: int, dps: int = 40, cval=0):
 
 def _class3_trajectory_witness(residual: Callable, what: str, cval=0) -> Witness:
     y0, hv = _class3_point(3, cval=cval)
-    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    rhs = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
     with mp.workdps(numeric.DIGITS):
         ys = numeric.trajectory(rhs, y0, [mp.mpf(1) / 4, mp.mpf(1) / 2])
         worst = max(abs(residual(yv, hv, rhs(0, yv))) for yv in [y0] + ys)
@@ -834,7 +836,7 @@ def _witness_f10(f: Formula) -> Witness:
 def _witness_f11(f: Formula) -> Witness:
     """lhs − rhs of g2p4f11 along a trajectory; φ̈ by mpmath.diff of φ̇(state) along the field."""
     fn = numeric.mp_function(f["lhs"] - f["rhs"], ["phidd", "phid", "cosphi", "sinphi", "h"])
-    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    rhs = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
 
     def phid_at(yv):
         return _phi_parts(yv, rhs(0, yv))[0]
@@ -925,7 +927,7 @@ def _witness_staude_q(f: Formula) -> Witness:
         G2 = -m1 * m2
         G3 = (s2 + m1 * z) / m3  # from x c = −M1 z + x M3 γ3
         y0 = [m1, m2, m3, G1, G2, G3]
-        rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+        rhs = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
         ys = numeric.trajectory(rhs, y0, [mp.mpf(1) / 4])
         worst = mp.mpf(0)
         for yv in [y0] + ys:
