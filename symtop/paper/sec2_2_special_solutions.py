@@ -703,8 +703,16 @@ def decide_f6(f: Formula) -> Check:
         eps = -1  # c = +√(2x)
         res = K(QQ(sig2.p, sig2.q)) * d(yv) ** 2 - 2 * yv * (1 - yv**2) * (eps - yv)
         parts.append((key, R(res.numer.as_expr())))
+    inputs = [("sig2", sig2), ("dot_sh", "ch"), ("dot_ch", "sh")]
+    inputs += [(key, f[key]) for key in ("y_plus", "y_minus")]
+    cons = [
+        f"numer(sig2*dt({y})**2 - 2*{y}*(1 - {y}**2)*(-1 - {y}))" for y in ("y_plus", "y_minus")
+    ]
     ok, ce = decide_stacked(
-        parts, tw, "σ² y_u² − 2y(1 − y²)(−1 − y) for both signs, modulo ch² = 1 + sh²;"
+        parts,
+        tw,
+        "σ² y_u² − 2y(1 − y²)(−1 − y) for both signs, modulo ch² = 1 + sh²; d/du sh = ch, ch = sh;",
+        statement=(inputs, cons, ""),
     )
     return Check(ok, ce)
 
