@@ -330,11 +330,12 @@ def stacked(
     )
     if statement is None:
         return c
-    inputs, constructions, structure = statement
+    inputs, constructions, structure, *more = statement  # more: extra variables the inputs use
     if len(constructions) != len(memberships):
         raise ValueError("stacked: one construction per membership")
     text = " + ".join(f"{t}*({k})**{m[2]}" for t, k, m in zip(tags, constructions, memberships))
-    return bound(c, inputs, text, structure, variables=tuple(names) + tuple(tags))
+    extra = tuple(v for v in (more[0] if more else ()) if v not in names)
+    return bound(c, inputs, text, structure, variables=tuple(names) + extra + tuple(tags))
 
 
 # --- builders over SymPy expressions (rational functions, points, signs) ------------------------

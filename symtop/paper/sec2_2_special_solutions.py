@@ -758,11 +758,33 @@ def decide_f6_full(f: Formula) -> Check:
         ("F3", evaluate(top.integrals["F3"].as_expr(), at, K)),
     ]
     parts += [(n, R(e.numer.as_expr())) for n, e in extra]
+    # the statement: the printed y₋ (ch u = 1 + 2sh²v), the completed state, H and F3 of the body
+    st = {
+        "M1": "r*s*y",
+        "M2": "-2*s*sh/(ch**2 + 1)",
+        "M3": "2*r*s*ch/(ch**2 + 1)",
+        "g1": "-y - 2*y**2",
+        "g2": "-st_M1*st_M2/s**2",
+        "g3": "r*s*(1 - y**2)/st_M3",
+    }
+    at = ", ".join(f"{n}, st_{n}" for n in PHASE) + ", x, s**2"
+    inputs = [("y", sp.sympify(f["y_minus"]).subs(ch, 1 + 2 * sh**2))]
+    inputs += [("dot_sh", f"{sg}*s*ch/2"), ("dot_ch", f"{sg}*s*sh/2")]
+    inputs += [(f"st_{n}", v) for n, v in st.items()]
+    inputs += [("H", top.H), ("F3", top.integrals["F3"])]
+    cons = [f"numer(dt(st_{n}) - subs(bracket({n}, H), {at}))" for n in PHASE]
+    cons += [
+        "numer(st_M1*st_g1 + st_M2*st_g2 + st_M3*st_g3 - r*s)",
+        "numer(st_g1**2 + st_g2**2 + st_g3**2 - 1)",
+        f"numer(subs(H, {at}) - 2*s**2)",
+        f"numer(subs(F3, {at}))",
+    ]
     ok, ce = decide_stacked(
         parts,
         tw,
         "The completed state substituted into the six equations of motion and the "
         "levels, numerators modulo √2² = 2, ch² = 1 + sh² (half-angle v = u/2);",
+        statement=(inputs, cons, "e3", (*PHASE, "x")),
     )
     return Check(ok, ce)
 
