@@ -261,3 +261,12 @@ def test_gc_branch_I_floquet_physical_and_parabolic():
     s_lo, back, _ = _pendulum_trace(4, sp.Rational(3, 10))
     s_hi, back2, _ = _pendulum_trace(4, sp.Rational(13, 10))
     assert abs(s_lo + 2) < 1e-20 and abs(s_hi) < 1e-20 and back < 1e-20 and back2 < 1e-20
+
+
+def test_special_energies_complete_by_projection():
+    """The projection onto h of the branch polynomials has exactly the special energies as real
+    roots (so the interval counts of diagram.c0, diagram.c115 miss no energy)."""
+    for cv in (0, sp.Rational(1, 2), sp.Rational(23, 20), sp.Integer(2)):
+        pe = B.projection_energies(cv)
+        assert pe["not_special"] == [] and pe["not_projected"] == [], cv
+        assert all(cer.kind == "identity" and cer.recheck() for cer in pe["certificates"])

@@ -223,7 +223,10 @@ def _energy_certificates(cv, X):
 def decide_intervals(fm: Formula) -> Check:
     """The number of energy intervals = the number of distinct special energies (each an exact
     algebraic number: its minimal polynomial and isolating interval are recorded; distinct
-    numbers have disjoint isolating intervals or different minimal polynomials)."""
+    numbers have disjoint isolating intervals or different minimal polynomials).  The list is
+    complete: the real roots of the projection onto h of the branch polynomials (discriminants and
+    resultants in k², Sturm-certified) are exactly the special energies, so no other energy changes
+    the section h = const of the diagram."""
     from symtop.theory.bifurcation import special_energies
 
     cv = sp.nsimplify(fm["c"])
@@ -244,7 +247,21 @@ def decide_intervals(fm: Formula) -> Check:
         + ([cert.vanishing(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else [])
         + locs
     )
-    ok = n == fm["n"] and exact and bool(subs) and cert.proves(*subs)
+    pe = B.projection_energies(cv)
+    complete = not pe["not_special"] and not pe["not_projected"]
+    summary += (
+        f" Completeness: the projection onto h of the branch polynomials at c = {cv} has the "
+        f"factors {[str(q) for q in pe['factors']]}, whose real roots (Sturm-certified counts) are "
+        f"exactly the special energies"
+        + (
+            "."
+            if complete
+            else f" — FAILS: not special {pe['not_special']}, "
+            f"not on the projection {pe['not_projected']}."
+        )
+    )
+    subs += pe["certificates"]
+    ok = n == fm["n"] and exact and complete and bool(subs) and cert.proves(*subs)
     if n != fm["n"]:
         return Check(False, cert.undecided(summary + f" FAILS: {n} ≠ {fm['n']}."))
     if "ends" in fm:  # the printed endpoints of the intervals must be the special energies

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from symtop.theory.bifurcation.common import IV_H, IV_K2, c, h, k2, prim, t
+from symtop.theory.bifurcation.common import IV_H, IV_K2, c, h, irreducible_factors, k2, prim, t
 
 # --- special values, ranges, energy intervals ------------------------------------------------------
 
@@ -177,6 +177,41 @@ def condition_polys(b) -> list[sp.Expr]:
     return [sp.expand(r.lhs - r.rhs) for r in b.atoms(sp.core.relational.Relational)]
 
 
+def projection_energies(cval) -> dict:
+    """The energies where the horizontal line h = const meets the diagram non-generically, from
+    the projection onto h of the branch polynomials at c = cval (discriminants in k², pairwise
+    resultants, leading coefficients of the irreducible factors of IV(h, c, k²), of the parabola
+    and of k²): its irreducible factors, their real roots (exact), a Sturm certificate of each
+    count, and which listed special energies they are."""
+    from symtop.theory.bifurcation import cad
+
+    cv = sp.nsimplify(cval)
+    polys = [q.as_expr() for q in irreducible_factors(iv_implicit().as_expr().subs(c, cv), (h, k2))]
+    polys += [sp.expand((h - cv**2) ** 2 - k2), k2]
+    proj = cad.projection(polys, h, k2)
+    specials = [v for v, _w in special_energies(cv)]
+    roots, certs, missing = [], [], []
+    for P in proj:
+        B_ = cad.cauchy_bound(P)
+        n, cer = cad.sturm_count(P, -B_, B_)
+        certs.append(cer)
+        rs = list(dict.fromkeys(sp.real_roots(P)))
+        if len(rs) != n:
+            raise ArithmeticError("Sturm count and root isolation disagree")
+        for r in rs:
+            roots.append(r)
+            if not any(cad.sign_of(r - v) == 0 for v in specials):
+                missing.append(r)
+    unmatched = [v for v in specials if not any(cad.sign_of(r - v) == 0 for r in roots)]
+    return {
+        "factors": [P.as_expr() for P in proj],
+        "roots": roots,
+        "certificates": certs,
+        "not_special": missing,
+        "not_projected": unmatched,
+    }
+
+
 __all__ = [
     "IV_DISC",
     "IV_POLYS",
@@ -186,5 +221,6 @@ __all__ = [
     "iv_implicit",
     "iv_physical",
     "iv_physical_signs",
+    "projection_energies",
     "special_energies",
 ]
