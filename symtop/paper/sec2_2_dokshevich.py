@@ -318,8 +318,19 @@ def decide_bs(f: Formula) -> Check:
     ]
     R = PolyRing(K.symbols, QQ, "lex")
     parts = [(n, R(e.numer.as_expr())) for n, e in eqs]
+    inputs = [("dot_sh", "w*ch"), ("dot_ch", "w*sh")] + [(n, f[n]) for n in ("s1", "s2", "L3")]
+    cons = [
+        "numer(dt(L3) - w**2/2*s2)",
+        "numer(dt(s1) - 2*L3*s2)",
+        "numer(dt(s2) + 2*L3*s1)",
+        "numer(s1**2 + s2**2 - 1)",
+        "numer(L3**2 - w**2/2 - w**2/2*s1)",
+    ]
     ok, ce = decide_stacked(
-        parts, hyperbolic_tower(R), "Residuals of the five equations, modulo ch² = 1 + sh²;"
+        parts,
+        hyperbolic_tower(R),
+        "Residuals of the five equations, modulo ch² = 1 + sh²; x = w²/2, d/dt sh = w ch, ch = w sh;",
+        statement=(inputs, cons, ""),
     )
     return Check(ok, ce)
 
