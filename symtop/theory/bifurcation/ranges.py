@@ -182,7 +182,9 @@ def projection_energies(cval) -> dict:
     the projection onto h of the branch polynomials at c = cval (discriminants in k², pairwise
     resultants, leading coefficients of the irreducible factors of IV(h, c, k²), of the parabola
     and of k²): its irreducible factors, their real roots (exact), a Sturm certificate of each
-    count, and which listed special energies they are."""
+    count, and which listed special energies they are.  A root that is not a special energy is an
+    event of an unrealised part of the complexified curves (e.g. for c = 2 the cusp, where k² < 0,
+    and IV ∩ {k² = 0} at t ∈ (−c, −√2)); the projection alone does not decide those."""
     from symtop.theory.bifurcation import cad
 
     cv = sp.nsimplify(cval)
