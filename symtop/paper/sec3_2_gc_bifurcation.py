@@ -1,7 +1,16 @@
 """Section 3.2 (Figure gb1): the Goryachev–Chaplygin bifurcation diagram on the plane (f, h).
 
 Conventions: x = 1, |γ| = 1, (M, γ) = 0, h = H, f = F.  Route 1: multiple roots of the proven
-P1(u), P2(v) (symtop.theory.chaplygin_variables); route 2: rank drop of (H, F, F1, F2) on S = {M2 = γ2 = 0}.
+P1(u), P2(v) (symtop.theory.chaplygin_variables); route 2: rank drop of (H, F, F1, F2) on
+S = {M2 = γ2 = 0}.
+
+Branch I (f = 0, diagram.gc.stabilityI, witness-only): its critical periodic solutions are the
+equatorial pendulum M = (0, 0, m), γ = (a, b, 0), where dF = 0 (K = F); the singularity of the
+momentum map has β² = tr(J²)/2 = 1 − h² exactly (hyperbolic type for −1 < h < 1, elliptic for
+h > 1), but the Floquet multipliers of the orbits are −1 (double) for h < 1 and ±i for h > 1
+(30-digit witness at eight energies): the separatrix set at B_1 is the Goryachev torus, filled
+with periodic solutions, so there are no asymptotic motions — consistent with the paper's
+portraits, which add unstable solutions with separatrices only at h = 1.3 (D_2, F_2 on II).
 """
 
 from __future__ import annotations
