@@ -21,6 +21,7 @@ import sympy as sp
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import poly_str, ring_of, to_poly
 from symtop.bodies import numeric
+from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Claim, Formula, Witness
 from symtop.theory import kovalevskaya_ansatz as ka
 from symtop.theory import kovalevskaya_variables as kov
@@ -216,7 +217,7 @@ def abel_jacobi_witness(f: Formula, dps: int = numeric.DIGITS) -> Witness:
     (ṡ_i (s1 − s2))² = τ²P(s_i) at sample times, ṡ_i by numerical differentiation of s_i along the
     Def1 vector field; (b) the Abel–Jacobi quadrature Σ_i ε_i ∫ s ds/√P(s) between the first and
     last sample equals τ·(t_b − t_a)."""
-    rhs = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    rhs = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
     with mp.workdps(dps):
         y0 = [numeric.mpf(v, dps) for v in Y0]
         hv, cv, kv = kov.kovalevskaya_integrals(y0)

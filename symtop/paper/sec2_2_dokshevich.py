@@ -120,7 +120,7 @@ def _witness_line(f: Formula) -> Witness:
     F3 = kovalevskaya().expr_of("F3")
     rhs = numeric.mp_function(f["rhs"], list(dk.NEW) + ["k2", "c", "x"])
     F3f = numeric.mp_function(F3, list(PHASE) + ["x"])
-    ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    ep = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
 
     def res(*y):
         y = list(y)
@@ -372,7 +372,7 @@ def _witness_level(f: Formula) -> Witness:
         for n in names
     }
     comp = [numeric.mp_function(dk.printed_map()[n], list(PHASE) + ["x"]) for n in dk.NEW]
-    ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    ep = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
     rng = random.Random(11)
     worst = mp.mpf(0)
     with mp.workdps(numeric.DIGITS):
@@ -460,7 +460,7 @@ def decide_bs_c0(f: Formula) -> Check:
 def _witness_bs_c0(f: Formula) -> Witness:
     """Def1 trajectory (x = 1) from M = (0, 0, 7/10), γ = (3/5, −4/5, 0)."""
     rhs_f = numeric.mp_function(f["M3dot_sq"], ["M3", "h"])
-    ep = numeric.euler_poisson_rhs([1, 1, 2], [1, 0, 0], 1)
+    ep = numeric.euler_poisson_rhs(*kovalevskaya(1).def1())
     with mp.workdps(numeric.DIGITS):
         y0 = [mp.mpf(0), mp.mpf(0), mp.mpf(7) / 10, mp.mpf(3) / 5, -mp.mpf(4) / 5, mp.mpf(0)]
         hv = y0[2] ** 2 - y0[3]

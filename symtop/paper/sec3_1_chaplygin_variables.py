@@ -17,6 +17,7 @@ import sympy as sp
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import PHASE, poly_str, ring_of, to_poly
 from symtop.bodies import numeric
+from symtop.bodies.tops import goryachev_chaplygin
 from symtop.claims import Check, Claim, Formula, Witness
 from symtop.theory import chaplygin_variables as cv
 
@@ -158,7 +159,7 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
     X, Y solved from the Formula's g2p5f2 (derivatives by numerical differentiation along the Def1
     vector field); (b) the time from the quadrature (a2 ∫du/√P1 + b2 ∫dv/√P2)/c2 between the first
     and last samples equals the integration time."""
-    rhs = numeric.euler_poisson_rhs([1, 1, 4], [X_WIT, 0, 0], 1)
+    rhs = numeric.euler_poisson_rhs(*goryachev_chaplygin("x").def1({"x": X_WIT}))
     D, ue, ve = cv.chaplygin_uv_exact(fm)
     Wd = sp.Symbol("W")
     st = sp.symbols(PHASE)
