@@ -258,10 +258,48 @@ class PhaseSpace:
 
     # -- reading formulas -----------------------------------------------------------------
     def parse(self, text: str) -> sp.Expr:
-        """Read ``text`` with the restricted parser against the declared names only."""
-        from symtop.algebra.parse import parse_formula
+        """Read ``text`` with the restricted parser against the declared names only.
 
-        return parse_formula(text, symbols=self.names)
+        An undeclared name (``M_1``, ``G2``, a Cyrillic ``М1``, a Python keyword, a letter
+        that NFKC would fold into a declared one) raises ``FormulaError`` naming the declared
+        names and the closest one.
+
+        >>> space("e3").parse("M_1*g2")
+        Traceback (most recent call last):
+        ...
+        symtop.algebra.parse.FormulaError: 'M_1' in 'M_1*g2' is undeclared; closest declared name: M1; declared names: M1, M2, M3, g1, g2, g3
+        """
+        from symtop.algebra.parse import FormulaError, parse_formula
+
+        if isinstance(text, str) and self.undeclared(text):
+            raise FormulaError(self.explain(text))
+        try:
+            return parse_formula(text, symbols=self.names)
+        except FormulaError as exc:
+            raise FormulaError(self.explain(text, str(exc))) from None
+
+    def undeclared(self, text: str) -> list[str]:
+        """The identifiers of ``text`` (as written, before any Unicode folding) that are not
+        declared here, nor functions or constants the parser knows."""
+        from symtop.algebra.parse import ALIASES, CONSTANTS, FUNCTIONS
+
+        known = set(self.names) | set(FUNCTIONS) | set(CONSTANTS) | {"Symbol"}
+        return [
+            n for n in _IDENT.findall(text) if n not in known and ALIASES.get(n) not in self.names
+        ]
+
+    def explain(self, text: str, message: str = "") -> str:
+        """An error message for ``text``: the first undeclared name, the closest declared one
+        and the declared names (or ``message`` with the declared names)."""
+        declared = ", ".join(self.names)
+        bad = self.undeclared(text) if isinstance(text, str) else []
+        if not bad:
+            return f"{message} (declared names: {declared})"
+        name = bad[0]
+        near = self.closest(name)
+        hint = f"; closest declared name: {near}" if near else ""
+        what = "a Python keyword, not a declared name" if keyword.iskeyword(name) else "undeclared"
+        return f"{name!r} in {text!r} is {what}{hint}; declared names: {declared}"
 
     def closest(self, name: str) -> str | None:
         """The declared name closest to ``name`` (for error messages)."""
@@ -282,6 +320,9 @@ class PhaseSpace:
 
     def __str__(self) -> str:
         return f"{self.name}[{', '.join(self.variables)}; {', '.join(self.parameters)}]"
+
+
+_IDENT = re.compile(r"(?<![\w.])[^\W\d]\w*")
 
 
 @lru_cache(maxsize=256)

@@ -10,8 +10,6 @@ default on that algebra).
 
 from __future__ import annotations
 
-import keyword
-import re
 from fractions import Fraction
 
 from symtop.cli.io import UsageError
@@ -19,7 +17,6 @@ from symtop.cli.io import UsageError
 __all__ = ["cmd_bracket", "register"]
 
 MAX_BRACKET_WORK = 10**6  # terms of F times terms of G
-_IDENT = re.compile(r"(?<![\w.])[^\W\d]\w*")
 
 
 def register(sub) -> None:
@@ -72,30 +69,6 @@ def _space(args):
     return space("kappa", parameters=params, kappa=kap)
 
 
-def _undeclared(text: str, S) -> list[str]:
-    from symtop.algebra.parse import ALIASES, CONSTANTS, FUNCTIONS
-
-    known = set(S.names) | set(FUNCTIONS) | set(CONSTANTS) | {"Symbol"}
-    out = []
-    for name in _IDENT.findall(text):
-        if name in known or (ALIASES.get(name) in S.names):
-            continue
-        out.append(name)
-    return out
-
-
-def _explain(text: str, S, message: str) -> str:
-    bad = _undeclared(text, S)
-    declared = ", ".join(S.names)
-    if not bad:
-        return f"{message} (declared names: {declared})"
-    name = bad[0]
-    near = S.closest(name)
-    hint = f"; closest declared name: {near}" if near else ""
-    what = "a Python keyword, not a declared name" if keyword.iskeyword(name) else "undeclared"
-    return f"{name!r} in {text!r} is {what}{hint}; declared names: {declared}"
-
-
 def cmd_bracket(args) -> int:
     from symtop.algebra.parse import FormulaError
     from symtop.algebra.rings import to_poly
@@ -107,13 +80,11 @@ def cmd_bracket(args) -> int:
     R = S.ring()
     polys = []
     for text in (args.f, args.g):
-        # a name the parser would not see as written (NFKC folds 𝑀1 into M1) is refused first
-        if _undeclared(text, S):
-            raise UsageError(_explain(text, S, ""))
+        # every name declared: S.parse refuses the rest, naming the closest declared one
         try:
             polys.append(to_poly(S.parse(text), R))
         except (FormulaError, ValueError) as exc:
-            raise UsageError(_explain(text, S, str(exc))) from None
+            raise UsageError(str(exc)) from None
     # bounded work: the bracket multiplies every term of ∂F by every term of ∂G
     work = len(polys[0]) * len(polys[1])
     if work > MAX_BRACKET_WORK:
