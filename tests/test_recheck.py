@@ -32,6 +32,13 @@ SUBSET = (
     "g2p4f11.integral",
     "sec2.2.III.u",
     "g2p4f13",
+    "g2p4f13.row1",
+    "g2p4f13.row3",
+    "g2p4f6",
+    "g2p4f6.full",
+    "g2p4f15",
+    "g2p4f3",
+    "sec2.3.K",
     "g2p4f16",
     "g2p4f17.L1",
     "g2p4f17.s2",
@@ -89,7 +96,8 @@ def test_subset_rechecks_and_is_bound(subset):
     ids = {cl["id"] for cl in doc["claims"]}
     assert {"Def3", "Def8", "g2p4f16", "diagram.c0"} <= ids
     for cid, d in _all(doc):
-        if d["kind"] in ("identity", "nonzero") and not cid.startswith("g2p4f13.row"):
+        # (the diagram's identities store their unexpanded rational functions, not bound yet)
+        if d["kind"] in ("identity", "ideal", "nonzero") and not cid.startswith("diagram."):
             assert d.get("construction"), (cid, d["summary"][:80])
     out = subprocess.run(
         [sys.executable, "-m", "symtop.recheck", str(path)],

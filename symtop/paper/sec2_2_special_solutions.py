@@ -639,13 +639,34 @@ def decide_row(f: Formula) -> Check:
     params = {A: K.gens[0]} if kind == "cosh" else {A: K.gens[0], Mm: K.gens[1]}
     X, Kk = evaluate(sol[x], params, K), evaluate(sol[k], params, K)
     res = _zeta_ode(zv, d(zv), X, Kk, int(f["ode_power"]))
+    # the statement: the row's ζ written in the tower's variables, x and k solved from its scale
+    # and modulus, the derivation of sh, ch (or sn, cn, dn); the residual as construction
+    if kind == "cosh":
+        zt = z.xreplace({sp.cosh(a_expr * t): sp.Symbol("ch")})
+        inputs = [("dot_sh", "A_scale*ch"), ("dot_ch", "A_scale*sh")]
+    else:
+        at_t = {
+            sn(a_expr * t, m_expr): "S",
+            cn(a_expr * t, m_expr): "C",
+            dn(a_expr * t, m_expr): "D",
+        }
+        zt = z.xreplace({k_: sp.Symbol(v_) for k_, v_ in at_t.items()})
+        inputs = [
+            ("dot_S", "A_scale*C*D"),
+            ("dot_C", "-A_scale*S*D"),
+            ("dot_D", "-A_scale*m_par*S*C"),
+        ]
+    ren = {A: sp.Symbol("A_scale"), Mm: sp.Symbol("m_par")}
+    inputs += [("zeta", zt), ("x_", sol[x].xreplace(ren)), ("k_", sol[k].xreplace(ren))]
+    p_ = int(f["ode_power"])
+    construction = f"numer(2*dt(zeta)**{p_} - (1 - zeta**2)*(x_ - k_ + (x_ + k_)*zeta**2))"
     ok, ce = tower.certificate(
         res,
         f"2ζ̇^{f['ode_power']} − (1 − ζ²)(x − k + (x + k)ζ²) for ζ = {sp.sstr(z)}, "
         f"with x = {sp.sstr(sol[x])}, k = {sp.sstr(sol[k])} in terms of "
         f"A_scale (the time scale) and m_par (the parameter k0²);",
     )
-    return Check(ok, ce)
+    return Check(ok, cert.bound(ce, inputs, construction))
 
 
 def row_ansatz(kind: str) -> dict:
