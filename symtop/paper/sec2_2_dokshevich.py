@@ -448,11 +448,15 @@ def decide_bs_c0(f: Formula) -> Check:
         ("F3 - 1", F3 - 1),
         ("M3'^2 - rhs", V[2] ** 2 - evaluate(f["M3dot_sq"], sym, R)),
     ]
+    inputs = [("H", H), ("F3", F3), ("rhs", f["M3dot_sq"])]
+    cons = ["bracket(M1, H)", "bracket(M2, H)", "bracket(g3, H)", "F3 - 1"]
+    cons.append("bracket(M3, H)**2 - rhs")
     ok, ce = decide_stacked(
         parts,
         (gens, red),
         "Ideal (M1, M2, γ3, H − h, |γ|² − 1) at x = 1 (M2 = 0 is the "
         "Bobylev–Steklov relation that always holds);",
+        statement=(inputs, cons, "e3"),
     )
     return Check(ok, ce)
 
