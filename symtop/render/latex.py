@@ -294,8 +294,11 @@ _SPECIAL = {
 
 
 def text(s: str, unknown: list[str] | None = None) -> str:
-    """Plain text → compile-safe LaTeX (specials escaped, Unicode mapped)."""
+    """Plain text → compile-safe LaTeX (specials escaped, Unicode mapped); dotted and
+    snake-case names (``symtop.theory.bifurcation``, ``find_line_correction``) may break."""
     s = "".join(_SPECIAL.get(ch, ch) for ch in s)
+    s = re.sub(r"(?<=[A-Za-z0-9])\.(?=[A-Za-z])", r".\\allowbreak{}", s)
+    s = re.sub(r"\\_(?=[A-Za-z0-9])", r"\\_\\allowbreak{}", s)
     return unicode_to_latex(s, math=False, unknown=unknown)
 
 

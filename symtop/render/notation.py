@@ -78,6 +78,7 @@ SYMBOLS: dict[str, str] = {
     "energy_lhs": "h",  # sec2.2.III.theta: h = M₁² + M₃² − k₁
     "rho2_rhs": r"\rho^2",  # and ρ² = 2k cos²θ
     "arc_ends": r"\text{ends of the stable arc}",
+    "ends": r"\text{ends}",
     "gap_pos": r"\text{gap } (t > 0)",
     "gap_neg": r"\text{gap } (t < 0)",
     "range_pos": r"\text{range } (t > 0)",

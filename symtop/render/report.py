@@ -221,6 +221,7 @@ def plain(s: str) -> str:
     s = s.replace("**", "^")
     s = re.sub(r"(?<=\S)\*(?=\S)", "·", s)
     s = re.sub(r"\bg([123])\b", lambda m: "γ" + m.group(1).translate(_SUBDIGITS), s)
+    s = re.sub(r"\bgamma\b", "γ", s)
     return s
 
 
@@ -517,7 +518,8 @@ def _md_claim(e: dict) -> list[str]:
     out.append(f"- __Printed__ ({where}): {_md_code(e['printed_latex'])}")
     out.append(f"- __Transcription:__ {_md_math(e.get('printed_rows') or [])}")
     if e["corrected"] is not None:
-        out.append(f"- __Corrected:__ {_md_math(e.get('corrected_rows') or [])}")
+        head = "Corrected" if not e.get("convention_note") else "For the general case (proven)"
+        out.append(f"- __{head}:__ {_md_math(e.get('corrected_rows') or [])}")
         out += _md_difference(e)
         if e["correction_note"]:
             out.append(f"- __Change__ (the claim's note): {L.note_markdown(e['correction_note'])}")
@@ -684,7 +686,8 @@ def _tex_claim(e: dict) -> list[str]:
         e["printed_tex"] or "",
     ]
     if e["corrected"] is not None:
-        out += [r"\noindent\textbf{Corrected:}", e["corrected_tex"] or ""]
+        head = "Corrected" if not e.get("convention_note") else "For the general case (proven)"
+        out += [r"\noindent\textbf{" + head + ":}", e["corrected_tex"] or ""]
         for d in e.get("difference", []):
             out += [r"\noindent\textbf{Difference} (the changed terms boxed):", ""]
             out += _tex_rows(d["printed"], "printed")
@@ -925,7 +928,7 @@ def _md_math(rows: list[str]) -> str:
     """Equations for Markdown/MathJax: ``$$ … $$`` (rows joined by a quad)."""
     if not rows:
         return ""
-    return "$$" + r",\quad ".join(rows) + "$$"
+    return "$$" + r",\quad ".join(r.replace(r"\allowbreak", "") for r in rows) + "$$"
 
 
 def _witness_words(w: dict) -> str:

@@ -37,6 +37,7 @@ CONSTANTS = ("c", "k2", "k", "h", "x", "f", "mu")
 """The constants of the paper's conventions (area constant, Kovalevskaya's k², energy, x, …)."""
 TIME_KEYS = ("tau", "c1", "c2")
 """Keys of a transcription that carry the time scale (dt-coefficients of g2p4f2, g2p5f2)."""
+_NAMES = {"k2": "k²", "t": "time t"}
 MAX_DECIDES = 4  # at most this many calls of a claim's decide per classification
 
 
@@ -329,7 +330,7 @@ def normalization(claim: Claim, max_decides: int = MAX_DECIDES) -> Classificatio
                 "normalization",
                 f"the printed formula holds exactly with {text} (the claim's decision proves it: "
                 f"{check.certificate.kind} certificate; {searched} rescalings of "
-                f"{', '.join(map(str, axes))} searched)",
+                f"{', '.join(_NAMES.get(str(a), str(a)) for a in axes)} searched)",
                 mapping,
             )
     return None
@@ -344,7 +345,7 @@ def classify(claim: Claim, result: Result | None = None) -> Classification | Non
         return norm
     kind, detail = tree_kind(claim.printed, claim.corrected)
     consts = _constants(claim.printed)
-    axes = ", ".join(map(str, consts)) or "none"
+    axes = ", ".join(_NAMES.get(str(a), str(a)) for a in consts) or "none"
     if kind == "substantive":
         detail += (
             f"; no rescaling of the constants ({axes}) by {sorted(set(FACTORS))} makes it hold"
