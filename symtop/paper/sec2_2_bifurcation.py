@@ -43,6 +43,7 @@ from symtop.claims import Check, Claim, Formula, replace
 from symtop.paper.sec2_2_bifurcation_ranges import (
     decide_class2,
     decide_classI,
+    decide_delone_contact,
     decide_f8,
     decide_intervals,
     decide_sqrt2,
@@ -188,22 +189,6 @@ def decide_meet(fm: Formula) -> Check:
 # --- special values of c ---------------------------------------------------------------------------
 
 
-def decide_delone_contact(fm: Formula) -> Check:
-    """c⁴ = the printed value is a zero of disc_h IV(h, c, 0) (tangency of the class-IV curve with
-    the Delone line k² = 0): c⁴ − value divides the discriminant."""
-    iv = B.iv_implicit().as_expr()
-    disc = sp.expand(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
-    dv = sp.expand(c**4 - fm["c4"])
-    qs, r = sp.div(disc, dv, c)
-    cer = cert.vanishing(
-        [disc - qs * dv if r == 0 else r],
-        f"disc_h IV(h, c, 0) = {sp.factor(disc)} (sympy's discriminant, degree 4 in h) is divisible "
-        f"by c⁴ − ({fm['c4']}): disc − (c⁴ − value)·q = 0 (nonzero: the remainder).",
-        names=("c",),
-    )
-    return Check(cer.kind == "identity", cer)
-
-
 def decide_merge(fm: Formula) -> Check:
     """All branch polynomials (even in c; C = c²) vanish at (h, C, k²) = printed; at the vertex
     h = c², k² = 0 IV = (C − C0)·q(C) with ±q > 0 for C ≥ 0: no other c² > 0."""
@@ -342,7 +327,10 @@ def _claims():
             decide=decide_delone_contact,
             perturb=lambda fm: fm.replace(c4=fm["c4"] * 2),
             conventions=CONV,
-            statement="The class-IV curve touches k² = 0 (at its cusp t = −c^{1/3}) iff 27c⁴ = 64.",
+            statement="The class-IV curve touches k² = 0 (at its cusp t = −c^{1/3}) iff 27c⁴ = 64, and "
+            "for every c > 0 its realised part meets the Delone line iff 27c⁴ ≥ 64.",
+            method="discriminant identity; cylindrical decomposition of the (c, t)-plane (realised t "
+            "of diagram.g2p4f*.t), exact signs on every cell",
             expected="misprint",
             correction_note=r"(3/4)^{3/4} \to (4/3)^{3/4}",
         ),
@@ -384,7 +372,9 @@ def _claims():
             decide=decide_delone_contact,
             perturb=lambda fm: fm.replace(c4=fm["c4"] * 2),
             conventions=CONV,
-            statement="At 27c⁴ = 64 the class-IV cusp reaches k² = 0 (the diagram changes type).",
+            statement="At 27c⁴ = 64 the class-IV cusp reaches k² = 0 (the diagram changes type); "
+            "for every c > 0 the realised class-IV curve meets k² = 0 iff 27c⁴ ≥ 64.",
+            method="discriminant identity; cylindrical decomposition of the (c, t)-plane",
         ),
         Claim(
             id="diagram.c0",

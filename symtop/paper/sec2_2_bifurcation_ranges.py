@@ -406,3 +406,55 @@ def decide_sqrt2(fm: Formula) -> Check:
         main = dc_replace(idc, summary=summary + " " + idc.summary)
         return Check(True, main.with_parts(base.certificate))
     return Check(False, base.certificate if not base.holds else idc)
+
+
+# --- "c = (4/3)^{3/4}: branch IV runs into the Delone line", for every c -----------------------
+
+
+def _delone_discriminant(fm: Formula) -> Check:
+    """c⁴ = the printed value is a zero of disc_h IV(h, c, 0) (tangency of the class-IV curve with
+    the Delone line k² = 0): c⁴ − value divides the discriminant."""
+    iv = B.iv_implicit().as_expr()
+    disc = sp.expand(sp.discriminant(sp.expand(iv.subs(k2, 0)), h))
+    dv = sp.expand(c**4 - fm["c4"])
+    qs, r = sp.div(disc, dv, c)
+    cer = cert.vanishing(
+        [disc - qs * dv if r == 0 else r],
+        f"disc_h IV(h, c, 0) = {sp.factor(disc)} (sympy's discriminant, degree 4 in h) is divisible "
+        f"by c⁴ − ({fm['c4']}): disc − (c⁴ − value)·q = 0 (nonzero: the remainder).",
+        names=("c",),
+    )
+    return Check(cer.kind == "identity", cer)
+
+
+@cache
+def _delone_cells(c4) -> dict:
+    """Per c-cell of the CAD adapted to the class-IV polynomials and c⁴ − c4: does the realised
+    class-IV curve meet k² = 0 (a realised t with t⁴ + 4ct + 4 = 0)?"""
+    dec = cad.decompose(list(B.IV_POLYS), c, t, (sp.Integer(0), None), x_polys=[c**4 - c4])
+    meets = cad.nonempty_fibres(dec, lambda sg: B.iv_physical_signs(sg) and sg(B.IV_DISC) == 0)
+    return {"dec": dec, "meets": meets}
+
+
+def decide_delone_contact(fm: Formula) -> Check:
+    """c⁴ = value is where the class-IV curve touches the Delone line: (1) c⁴ − value divides
+    disc_h IV(h, c, 0) (identity); (2) for every c > 0, the realised class-IV curve meets k² = 0
+    iff c⁴ ≥ value — decided on every c-cell of a cylindrical decomposition of the (c, t)-plane
+    (realised t: diagram.g2p4f*.t), with exact signs at every sample."""
+    base = _delone_discriminant(fm)
+    if not base.holds:
+        return base
+    cells = _delone_cells(sp.nsimplify(fm["c4"]))
+    dec, meets = cells["dec"], cells["meets"]
+    stated = {key: cad.sign_of(key[1] ** 4 - fm["c4"]) >= 0 for key in meets}
+    wrong = [key for key in meets if meets[key] != stated[key]]
+    rows = "; ".join(f"{k_} c = {v_}: {'meets' if meets[(k_, v_)] else 'no'}" for k_, v_ in meets)
+    summary = (
+        f"{dec.describe()}. The realised class-IV curve meets k² = 0, per c-cell: {rows}; stated: "
+        f"iff c⁴ ≥ {fm['c4']}: "
+        + ("agrees on every cell." if not wrong else f"differs on {wrong}.")
+    )
+    if wrong:
+        return Check(False, cert.undecided(summary))
+    main = dc_replace(dec.certificate, summary=summary + " " + dec.certificate.summary)
+    return Check(True, main.with_parts(base.certificate))
