@@ -277,7 +277,7 @@ def claim_entry(c: Claim, r: Result, recheck: bool = True, times: bool = True) -
         "ok": r.ok,
         "misprint_kind": getattr(r, "misprint_kind", None),
         "misprint_detail": plain(getattr(r, "misprint_detail", "") or ""),
-        "convention_note": getattr(r, "convention_note", ""),
+        "convention_note": plain(getattr(r, "convention_note", "") or ""),
         "certificate": describe_certificate(cert, recheck, times),
         "corrected_certificate": describe_certificate(ccert, recheck, times),
         "witness": w,
