@@ -34,7 +34,8 @@ def main() -> None:
         f"(agree: {B.agreement(r1s.polys(), B.route2_locus(r2['components']))['agree']})"
     )
     print(
-        f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} {'png [s]':>8} {'total':>7}"
+        f"{'c':>8} {'route1 [s]':>11} {'route2 [s]':>11} {'intervals':>10} {'n':>3} "
+        f"{'png [s]':>8} {'+tori [s]':>9} {'total':>7}"
     )
     for cv in ("0", "1/2", "23/20", "13/10", "3/2", "2"):
         cq = sp.Rational(cv)
@@ -43,13 +44,38 @@ def main() -> None:
         B.kovalevskaya_route2.cache_clear()
         _, t2 = timed(B.kovalevskaya_route2)
         (n, _pts), ti = timed(B.count_intervals, cq)
-        _, tp = timed(lambda q: D.render(D.kovalevskaya_figure([q]), "png"), cq)
-        print(f"{cv:>8} {t1:11.3f} {t2:11.3f} {ti:10.3f} {n:3d} {tp:8.3f} {t1 + t2 + ti + tp:7.2f}")
+        _, tp = timed(lambda q: D.render(D.kovalevskaya_figure([q], tori=False), "png"), cq)
+        _, tt = timed(lambda q: D.render(D.kovalevskaya_figure([q]), "png"), cq)
+        total = t1 + t2 + ti + tp
+        print(f"{cv:>8} {t1:11.3f} {t2:11.3f} {ti:10.3f} {n:3d} {tp:8.3f} {tt:9.3f} {total:7.2f}")
     B.chaplygin_route2.cache_clear()
     _, g1 = timed(B.chaplygin_route1)
     _, g2 = timed(B.chaplygin_route2)
-    _, gp = timed(lambda: D.render(D.chaplygin_figure(), "png"))
-    print(f"Goryachev–Chaplygin: route 1 {g1:.3f} s, route 2 {g2:.3f} s, png {gp:.3f} s")
+    _, gp = timed(lambda: D.render(D.chaplygin_figure(tori=False), "png"))
+    _, gt = timed(lambda: D.render(D.chaplygin_figure(), "png"))
+    print(
+        f"Goryachev–Chaplygin: route 1 {g1:.3f} s, route 2 {g2:.3f} s, png {gp:.3f} s, "
+        f"with tori {gt:.3f} s"
+    )
+    cad_table()
+
+
+def cad_table() -> None:
+    """The real-point decisions: cylindrical decompositions of the (c, t)-plane (cold, then warm
+    from the cache, and the ratio)."""
+    from symtop.paper import sec2_2_bifurcation_ranges as R
+
+    t = B.t
+    print(f"{'decomposition':>34} {'cold [s]':>9} {'warm [s]':>9} {'cold/warm':>10}")
+    for name, fn in (
+        ("t-range, c > 0", lambda: R._compare_range(sp.Or(t < 0, t > B.c), False)),
+        ("t-range, c < 0", lambda: R._compare_range(sp.Ne(t, 0), True)),
+        ("Delone contact (27c⁴ = 64)", lambda: R._delone_cells(sp.Rational(64, 27))),
+        ("special energies, c = 23/20", lambda: B.projection_energies(sp.Rational(23, 20))),
+    ):
+        _, cold = timed(fn)
+        _, warm = timed(fn)
+        print(f"{name:>34} {cold:9.3f} {warm:9.3f} {cold / max(warm, 1e-9):10.1f}")
 
 
 if __name__ == "__main__":
