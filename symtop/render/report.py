@@ -212,6 +212,7 @@ def plain(s: str) -> str:
         return s
     s = re.sub(r"Formula\(([^()]*)\)", lambda m: "(" + m.group(1).replace("=", " = ") + ")", s)
     s = re.sub(r"(?:Tuple|Eq|Symbol)\(", "(", s)
+    s = re.sub(r"\bg([123])(?![A-Za-z0-9_])", lambda m: "γ" + m.group(1).translate(_SUBDIGITS), s)
     s = re.sub(
         r"\*\*\((-?\d+)\)|\*\*(\d+)(?![\d/.])",
         lambda m: (m.group(1) or m.group(2)).translate(_SUPDIGITS),
@@ -220,7 +221,6 @@ def plain(s: str) -> str:
     s = s.replace("EmptySet", "∅")
     s = s.replace("**", "^")
     s = re.sub(r"(?<=\S)\*(?=\S)", "·", s)
-    s = re.sub(r"\bg([123])\b", lambda m: "γ" + m.group(1).translate(_SUBDIGITS), s)
     s = re.sub(r"\bgamma\b", "γ", s)
     return s
 
