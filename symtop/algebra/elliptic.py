@@ -385,8 +385,11 @@ def decide_stacked(
     gens = tuple(poly_str(r) for r in rels)
     c = replace(c, extra=legend, generators=gens, cofactors=tuple(map(poly_str, cof)))
     if statement is not None:  # residue = Σ e_i·construction_i − Σ cofactor·relation
-        inputs, cons, structure = statement
-        c = cert.bound(c, inputs, " + ".join(f"{t}*({k})" for t, k in zip(tags, cons)), structure)
+        inputs, cons, structure, *more = statement
+        text = " + ".join(f"{t}*({k})" for t, k in zip(tags, cons))
+        names = tuple(str(s) for s in R.symbols)
+        extra = tuple(v for v in (more[0] if more else ()) if v not in names)
+        c = cert.bound(c, inputs, text, structure, variables=names + extra)
     return False, c
 
 

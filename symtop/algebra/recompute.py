@@ -31,7 +31,8 @@ The construction language (every name is a declared variable or an input):
   ``so3``: the M-part of e(3); ``jacobi(f, g, h)``; inputs ``chain__u__v`` = ∂u/∂v declare
   a dependent variable u (a radical such as ρ = √(M1² + M2²)) the bracket differentiates through;
 * ``dt(f)``: Σ_v ∂f/∂v · dot_v over the inputs ``dot_v`` (a stated vector field);
-* ``diff(f, x)``, ``numer(f)``, ``denom(f)``, ``subs(f, x1, v1, x2, v2, …)`` (simultaneous);
+* ``diff(f, x)``, ``numer(f)``, ``denom(f)``, ``subs(f, x1, v1, x2, v2, …)`` (simultaneous),
+  ``rem(f, x, x**d - q)`` (a tower rule x^d = q applied to a polynomial), ``coeff(f, x, k)``;
   each of these maps over a Tuple.
 """
 
@@ -368,6 +369,17 @@ class Reader:
             ):
                 raise FormulaRefused("Symbol takes one string")
             return self._name(args[0].value)
+        if fn in ("rem", "coeff"):
+            if len(args) != 3:
+                raise FormulaRefused(f"{fn}(f, x, …) takes three arguments")
+            f, x = self._visit(args[0]), self._var(args[1])
+            if fn == "coeff":
+                k = self.poly(self._visit(args[2]))
+                if not k.is_ground or k.LC.denominator != 1 or k.LC < 0:
+                    raise RecheckError("coeff(f, x, k): k must be a natural number")
+                return self._map(lambda p: self._coeff(self.poly(p), x, int(k.LC)), f)
+            g = self.poly(self._visit(args[2]))
+            return self._map(lambda p: self._rem(self.poly(p), x, g), f)
         if fn in ("diff", "subs"):
             f = self._visit(args[0])
             if fn == "diff":
@@ -475,6 +487,33 @@ class Reader:
             d = self._d(f, n)
             if d != 0:
                 out = self._add(out, self._mul(d, v))
+        return out
+
+    def _coeff(self, f, x: str, k: int):
+        """The coefficient of x^k in the polynomial f (a polynomial free of x)."""
+        i = self.names.index(x)
+        out = {}
+        for mon, c in f.terms():
+            if mon[i] == k:
+                out[tuple(0 if j == i else e for j, e in enumerate(mon))] = c
+        return self.R(out) if out else self.R.zero
+
+    def _rem(self, f, x: str, g):
+        """f modulo g = x^d − q (q free of x): every x^(ad + b) becomes x^b·q^a."""
+        i = self.names.index(x)
+        d = max((mm[i] for mm, _ in g.terms()), default=0)
+        lead = self._coeff(g, x, d)
+        if d == 0 or lead != self.R.one or any(m[i] not in (0, d) for m, _ in g.terms()):
+            raise RecheckError("rem(f, x, g): g must be x^d − q with q free of x")
+        q = -self._coeff(g, x, 0)
+        xg = self.gen[x]
+        out, powers = self.R.zero, {0: self.R.one}
+        for mon, c in f.terms():
+            a, b = divmod(mon[i], d)
+            if a not in powers:
+                powers[a] = q**a
+            base = self.R({tuple(0 if j == i else e for j, e in enumerate(mon)): c})
+            out += base * xg**b * powers[a]
         return out
 
     def _subs(self, f, pairs):

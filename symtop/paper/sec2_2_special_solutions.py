@@ -125,8 +125,8 @@ def level_check(
     red = lv.reduce
     ps = [(n, p**power) for n, p in parts]
     if statement is not None and power > 1:
-        ins, cons, struct = statement
-        statement = (ins, [f"({k})**{power}" for k in cons], struct)
+        ins, cons, *rest = statement
+        statement = (ins, [f"({k})**{power}" for k in cons], *rest)
     ok, ce = decide_stacked(
         ps,
         (list(lv.gens), red),
@@ -196,16 +196,29 @@ def _numerator_rho(expr) -> PolyElement:
     return Rr(e.numer.as_expr())
 
 
-def _decide_in_class3(expr, summary: str) -> Check:
-    """expr (in φ̇, φ̈, cos φ, sin φ, h, x) vanishes on I_III: numerator → A + ρB, A, B ∈ I_III."""
+def _decide_in_class3(expr, summary: str, stated=None) -> Check:
+    """expr (in φ̇, φ̈, cos φ, sin φ, h, x) vanishes on I_III: numerator → A + ρB, A, B ∈ I_III.
+
+    ``stated``: (inputs, construction of expr from them) to bind the certificate to."""
     _, Rr, _ = _rho_field()
     N = _numerator_rho(expr)
     nf, _ = _rho_tower(Rr).reduce(N)
     A, B = _split_rho(nf, level("class3"))
+    statement = None
+    if stated is not None:
+        dots = [(f"dot_{n}", f"bracket({n}, H)") for n in PHASE]
+        inputs = [("H", kovalevskaya("x").H), *dots, ("dot_rho", "(M1*dot_M1 + M3*dot_M3)/rho")]
+        inputs += [("phid", "(dot_M1*M3 - M1*dot_M3)/(M1**2 + M3**2)"), ("phidd", "dt(phid)")]
+        inputs += [("cosphi", "M3/rho"), ("sinphi", "M1/rho"), ("k", "h"), *stated[0]]
+        inputs += [("N", f"numer({stated[1]})")]
+        nf_text = "rem(N, rho, rho**2 - M1**2 - M3**2)"
+        cons = [f"coeff({nf_text}, rho, 0)", f"coeff({nf_text}, rho, 1)"]
+        statement = (inputs, cons, "e3", ("rho",))
     return level_check(
         [("A (rho^0 part)", A), ("B (rho^1 part)", B)],
         level("class3"),
         summary + " The numerator was reduced modulo ρ² = M1² + M3² to A + ρB;",
+        statement=statement,
     )
 
 
@@ -244,7 +257,11 @@ def decide_f10(f: Formula) -> Check:
 
 
 def decide_f11(f: Formula) -> Check:
-    return _decide_in_class3(f["lhs"] - f["rhs"], "g2p4f11 on the class III set (c = 0, h = k).")
+    return _decide_in_class3(
+        f["lhs"] - f["rhs"],
+        "g2p4f11 on the class III set (c = 0, h = k).",
+        stated=([("lhs", f["lhs"]), ("rhs", f["rhs"])], "lhs - rhs"),
+    )
 
 
 def decide_first_integral(f: Formula) -> Check:
