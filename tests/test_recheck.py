@@ -209,6 +209,19 @@ def test_kernel_reads_the_construction_language():
     assert rd.equal(rd.read("dt(M1**2)"), rd.read("2*M1*M2*M3"))
     assert rd.equal(rd.read("subs(H, x, 1, M3, 0)"), rd.read("(M1**2 + M2**2)/2 - g1"))
     assert rd.equal(rd.read("numer(1/M1 - 1/M2)"), rd.read("M2 - M1"))
+    t = rd.read("rem(M1**3 + M1**2*g1, M1, M1**2 - g2)")  # the tower rule M1² = g2
+    assert rd.equal(t, rd.read("M1*g2 + g2*g1"))
+    assert rd.equal(rd.read("coeff(M1**3*g1 + M1*g2 + 5, M1, 1)"), rd.read("g2"))
+    # a canonical pair (q, p) with {q, p} = 1 through stated derivations, and a radical ρ
+    cp = recompute.Reader(("q", "p"), [("der__q__q", "1"), ("der__p__p", "1"), ("pair__q__p", "1")])
+    cp.structure_name = "derivations"
+    assert cp.equal(cp.read("bracket(q**2, p)"), cp.read("2*q"))
+    so3 = recompute.Reader(
+        ("M1", "M2", "M3", "rho"),
+        [("chain__rho__M1", "M1/rho"), ("chain__rho__M2", "M2/rho")],
+        "so3",
+    )
+    assert so3.zero(so3.read("bracket(rho, M3)"))  # ρ = |(M1, M2)| commutes with M3
     for bad in ("eval('1')", "M1.real", "M1 ^ 2", "0.5*M1", "[M1]", "lambda: 1", "Q1"):
         with pytest.raises(recompute.FormulaRefused):
             rd.read(bad)
