@@ -246,7 +246,7 @@ def decide_time_factor(fm: Formula) -> Check:
         ok,
         cert.bound(cert.identity(p, summary), statement, "g - (T**2 - c2**2)")
         if ok
-        else cert.nonzero(p, summary)
+        else cert.bound(cert.nonzero(p, summary), statement, "g - (T**2 - c2**2)")
         if p != 0
         else cert.Certificate("none", summary),
     )
