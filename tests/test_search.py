@@ -66,6 +66,25 @@ def test_rank_certificate_rejects_a_wrong_rank():
     assert not replace(d, gcd=("1", "-3", "1")).recheck()
 
 
+def test_rank_over_a_number_field():
+    """B(a) = [[a, 2], [1, a]] drops rank exactly at a² = 2: rank 1 over Q(√2), 2 elsewhere."""
+    from fractions import Fraction
+
+    import flint
+
+    blk = S.Block(
+        (1,),
+        [(1,), (2,)],
+        [(1,), (2,)],
+        {(0, 1): Fraction(2), (1, 0): Fraction(1)},
+        {(0, 0): Fraction(1), (1, 1): Fraction(1)},
+    )
+    assert S.rank_over_number_field(blk, flint.fmpq_poly([-2, 0, 1])) == 1
+    assert S.rank_over_number_field(blk, flint.fmpq_poly([-3, 0, 1])) == 2
+    g, _Ds = S.drop_polynomials(blk, 2, 1)
+    assert g == flint.fmpq_poly([-2, 0, 1])
+
+
 def test_integral_certificate_refuses_a_non_integral():
     fam = S.family("kovalevskaya-family")
     R = fam.ring

@@ -954,9 +954,11 @@ class SpecialValue:
     certificates: list[Certificate] = field(default_factory=list)
     rank_certificates: list[RankCertificate] = field(default_factory=list)
 
+    drops_irrational: bool = False  # an irrational root where some block's rank drops
+
     @property
     def has_new(self) -> bool:
-        return any(self.new.values())
+        return any(self.new.values()) or self.drops_irrational
 
 
 @dataclass
@@ -976,8 +978,12 @@ class SearchResult:
 
     @property
     def values(self) -> list[str]:
-        """The rational values of a with a new integral."""
-        return [s.value for s in self.special if s.has_new and s.value is not None]
+        """The values of a with a new integral (an irrational one as ``root of p(a)``)."""
+        return [
+            s.value if s.value is not None else f"root of {s.factor}"
+            for s in self.special
+            if s.has_new
+        ]
 
     def to_dict(self) -> dict:
         return {
@@ -1001,6 +1007,7 @@ class SearchResult:
                     "known_dims": {str(k): v for k, v in s.known_dims.items()},
                     "new": {str(k): [poly_str(p) for p in v] for k, v in s.new.items()},
                     "has_new": s.has_new,
+                    "drops_irrational": s.drops_irrational,
                     "certificates": [c.to_dict() for c in s.certificates],
                     "rank_certificates": [c.to_dict() for c in s.rank_certificates],
                 }
@@ -1158,7 +1165,7 @@ def search(
     special = []
     for key in sorted(factors, key=lambda k: (factors[k].degree(), str(factors[k]))):
         f = factors[key]
-        special.append(_decide_special(fam, level, lev, red, blocks, f, homog, wsets))
+        special.append(_decide_special(fam, level, lev, red, blocks, f, homog, reports))
     return SearchResult(
         fam.name,
         degree,
@@ -1203,12 +1210,16 @@ def _generic_certificate(fam: Family, Fa: PolyElement, level: Level | None) -> C
     return membership(b, [lev], [q[0]], f"{{F, H}} = q·({level.text}) ({fam.name}, a symbolic).")
 
 
-def _decide_special(fam, level, lev, red, blocks, f, homog, wsets) -> SpecialValue:
+def _decide_special(fam, level, lev, red, blocks, f, homog, reports) -> SpecialValue:
     R = fam.ring
     sv = SpecialValue(_pstr(f, fam.param), None)
     if f.degree() != 1:
-        for blk in blocks:
-            sv.ranks[blk.weights[0] if homog else 0] = rank_over_number_field(blk, f)
+        # an irrational root: the ranks over Q[a]/(f); a drop below the generic rank means
+        # more integrals there than for generic a (reported, never silently dropped)
+        for blk, rep in zip(blocks, reports):
+            r = rank_over_number_field(blk, f)
+            sv.ranks[blk.weights[0] if homog else 0] = r
+            sv.drops_irrational = sv.drops_irrational or r < rep.generic_rank
         return sv
     a0 = -Fraction(int(f[0].p), int(f[0].q)) / Fraction(int(f[1].p), int(f[1].q))
     sv.value = str(a0)
