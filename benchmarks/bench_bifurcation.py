@@ -69,7 +69,7 @@ def cad_table() -> None:
     print(f"{'decomposition':>34} {'cold [s]':>9} {'warm [s]':>9} {'cold/warm':>10}")
     for name, fn in (
         ("t-range, c > 0", lambda: R._compare_range(sp.Or(t < 0, t > B.c), False)),
-        ("t-range, c < 0", lambda: R._compare_range(sp.Ne(t, 0), True)),
+        ("t-range, c < 0", lambda: R._compare_range(sp.Or(t < 0, t > 0), True)),
         ("Delone contact (27c⁴ = 64)", lambda: R._delone_cells(sp.Rational(64, 27))),
         ("special energies, c = 23/20", lambda: B.projection_energies(sp.Rational(23, 20))),
     ):

@@ -242,7 +242,7 @@ def test_t_range_decided_for_every_c():
     assert bad_c and all(cad.less(crit[0], x_) for x_ in bad_c)
     good = {(cl.x_kind, cl.x) for cl in dec.cells} - {(cl.x_kind, cl.x) for cl in bad}
     assert ("section", crit[0]) in good  # at the Delone contact the printed range is still exact
-    _, bad_neg = _compare_range(sp.Ne(t, 0), True)
+    _, bad_neg = _compare_range(sp.Or(t < 0, t > 0), True)
     assert bad_neg  # the gap (c, 0) for c < 0
 
 

@@ -478,7 +478,7 @@ CLAIMS += [
         title="Class IV: the t-ranges",
         printed_latex=r"t\in (-\infty,\,0) \cup (c,\,+\infty), \t{for} c>0,\quad "
         r"t\in (-\infty,\,+\infty) \setminus \{0 \}, \t{for} c < 0",
-        printed=Formula(range_pos=sp.Or(t < 0, t > c), range_neg=sp.Ne(t, 0)),
+        printed=Formula(range_pos=sp.Or(t < 0, t > c), range_neg=sp.Or(t < 0, t > 0)),
         corrected=Formula(range_pos=IV_RANGE_POS, range_neg=IV_RANGE_NEG),
         decide=decide_t_ranges,
         perturb=lambda fm: fm.replace(
