@@ -12,10 +12,14 @@ from __future__ import annotations
 
 import math
 import os
+from fractions import Fraction
 
 __all__ = ["cmd_diagram", "register"]
 
 MAX_PANELS = 6
+
+
+MIN_C = 1e-3  # smallest nonzero |c| drawn
 
 
 def _c_values(args) -> list:
@@ -40,7 +44,12 @@ def _c_values(args) -> list:
             raise UsageError(f"--c must be a number, got {text!r}") from None
         if not math.isfinite(v) or abs(v) > 10:
             raise UsageError(f"--c must be a finite number with |c| ≤ 10, got {text!r}")
-        out.append(sp.nsimplify(text.strip(), rational=True))
+        if v != 0 and abs(v) < MIN_C:
+            # 1/c² sets the scale of branch III: a tiny c is drawn as c = 0 at any resolution,
+            # and its exact special points have numbers of hundreds of digits
+            raise UsageError(f"--c must be 0 or have {MIN_C:g} ≤ |c| ≤ 10, got {text!r}")
+        q = Fraction(text.strip())  # exact, never sympify on user text
+        out.append(sp.Rational(q.numerator, q.denominator))
     return out
 
 
