@@ -72,10 +72,23 @@ def decide_polar(f: Formula) -> Check:
     Fp = evaluate(f["F"], sym, K)
     Fk = evaluate(F3, sym, K)
     num = R((Fp - Fk).numer.as_expr())
+    s2l = sp.Symbol("sinlambda2")
+    inputs = [
+        ("S1", "M1*g1 + M2*g2"),
+        ("S2", "M1*g2 - M2*g1"),
+        ("coslambda", "(M1*S1 + M2*S2)/(rho*rho*sigma)"),
+        ("sinlambda2", "1 - coslambda**2"),
+        ("sintheta", "sigma"),
+        ("G2", f["G2"]),
+        ("F", sp.sympify(f["F"]).subs(sinlam**2, s2l)),
+        ("F3", F3),
+    ]
+    cons = ["S1**2 + S2**2 - rho**2*sigma**2", "numer(F - F3)"]
     ok, ce = decide_stacked(
         [("|S|^2 - rho^2 sigma^2", normS), ("F_polar - F3", num)],
         tw,
         "Numerators modulo ρ² = M1² + M2², σ² = γ1² + γ2² (ρ, σ > 0, sin θ = σ);",
+        statement=(inputs, cons, ""),
     )
     return Check(ok, ce)
 
