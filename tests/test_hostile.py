@@ -122,6 +122,7 @@ REFUSED = [
     ("--c ''", ["diagram", "kovalevskaya", "--c", "", "-o", "{d}/a.png"]),
     ("--c abc", ["diagram", "kovalevskaya", "--c", "abc", "-o", "{d}/a.png"]),
     ("--c 11 (out of range)", ["diagram", "kovalevskaya", "--c", "11", "-o", "{d}/a.png"]),
+    ("--c 1e-200 (c·c underflows)", ["diagram", "kovalevskaya", "--c", "1e-200", "-o", "{d}/a.png"]),
     ("--timeout abc", ["--timeout", "abc", "list"]),
     ("--timeout -1", ["--timeout", "-1", "list"]),
     ("--timeout inf", ["--timeout", "inf", "list"]),
@@ -226,19 +227,13 @@ def test_negative_kappa_is_a_number():
     assert read_formula(out.strip()) == sp.Symbol("M3") / 2
 
 
-def test_tiny_c_draws(box):
-    out = box / "tiny.png"
-    code, _, err, secs = run_main(["diagram", "kovalevskaya", "--c", "1e-200", "-o", str(out)])
-    TABLE.append(("diagram --c 1e-200 (c·c underflows)", f"exit {code}, a PNG", secs))
-    assert code == 0, err
-    assert is_png(out) and no_temporaries(box)
-
-
 def test_odd_file_name_and_umask(box):
     odd = box / "odd name ü\u00a0(1)\n.png"
     old = os.umask(0o027)
     try:
-        code, _, err, secs = run_main(["diagram", "goryachev-chaplygin", "-o", str(odd)])
+        code, _, err, secs = run_main(
+            ["diagram", "goryachev-chaplygin", "--no-tori", "-o", str(odd)]
+        )
     finally:
         os.umask(old)
     TABLE.append(("odd file name, umask 027", f"exit {code}, mode 0640", secs))
@@ -254,11 +249,13 @@ def test_symlinks_never_followed(box, monkeypatch):
     victim = box / "victim"
     victim.write_text("precious\n")
     (box / ".symtop-diagram-out.png").symlink_to(victim)
-    code, _, err, secs = run_main(["diagram", "goryachev-chaplygin", "-o", "out.png"])
+    code, _, err, secs = run_main(["diagram", "goryachev-chaplygin", "--no-tori", "-o", "out.png"])
     assert code == 0, err
     link = box / "link.png"
     link.symlink_to(victim)
-    code2, _, err2, secs2 = run_main(["diagram", "goryachev-chaplygin", "-o", str(link)])
+    code2, _, err2, secs2 = run_main(
+        ["diagram", "goryachev-chaplygin", "--no-tori", "-o", str(link)]
+    )
     TABLE.append(
         ("symlink at the old temporary name / at the output", "victim untouched", secs + secs2)
     )
@@ -381,6 +378,7 @@ def test_concurrent_diagram_writers_leave_one_complete_png(box):
                 "symtop.cli",
                 "diagram",
                 "kovalevskaya",
+                "--no-tori",
                 "--c",
                 c,
                 "-o",
