@@ -543,10 +543,27 @@ def decide_theta(f: Formula) -> Check:
         ("(b) energy", Rk(b.as_expr())),
         ("(c) rho^2 - 2k cos^2 theta (numerator)", cpart),
     ]
+    c2 = sp.Symbol("costheta2")
+    inputs = [
+        ("H", top.H),
+        ("k1", K1),
+        ("k2", K2),
+        ("thetad", f["thetad"]),
+        ("energy_lhs", f["energy_lhs"]),
+        ("costheta2", "(k1/k + 1)/2"),
+        ("rho2", sp.sympify(f["rho2"]).subs(costh**2, c2)),
+        ("rho2_rhs", sp.sympify(f["rho2_rhs"]).subs(costh**2, c2)),
+    ]
+    cons = [
+        "2*thetad*(k1**2 + k2**2) - (k1*bracket(k2, H) - k2*bracket(k1, H))",
+        "energy_lhs - H",
+        "numer(rho2 - rho2_rhs)",
+    ]
     ok, ce = decide_stacked(
         parts,
         ([Hk], red),
         "(a), (b) in Q[M, γ, x] and (c) on H = k, modulo H − k (exact division by one generator);",
+        statement=(inputs, cons, "e3"),
     )
     return Check(ok, ce)
 
