@@ -79,5 +79,5 @@ def test_lift_finds_the_energy_level():
     assert ys
     for y in ys:
         assert abs(H(y) - 0.5) < 1e-12
-        L, G, l, g, c = cn.state_to_andoyer(y)
+        L, G, _l, g, c = cn.state_to_andoyer(y)
         assert abs(L / G - 0.2) < 1e-12 and abs(g - math.pi / 2) < 1e-12 and abs(c) < 1e-12

@@ -46,8 +46,7 @@ from sympy.polys.rings import PolyElement, PolyRing
 
 from symtop.algebra.certificates import Certificate, bound
 from symtop.algebra.ideals import Reducer
-from symtop.algebra.rings import ring_of
-from symtop.algebra.rings import phase_ring, poly_str
+from symtop.algebra.rings import phase_ring, poly_str, ring_of
 from symtop.bodies.brackets import LiePoisson
 
 # --- the charts as data -------------------------------------------------------------------------
@@ -309,7 +308,7 @@ def darboux(images: Mapping[str, sp.Expr], chart: Chart) -> Darboux:
         summary = (
             f"{chart.name}: {what} — the canonical bracket (pairs "
             + ", ".join(f"{{{q}, {p}}} = 1" for q, p in chart.pairs)
-            + f") of the images minus the e(3) bracket, modulo the chart relations."
+            + ") of the images minus the e(3) bracket, modulo the chart relations."
         )
         if not m.holds:
             failures.append(what)
