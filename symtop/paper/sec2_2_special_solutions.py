@@ -196,6 +196,19 @@ def _numerator_rho(expr) -> PolyElement:
     return Rr(e.numer.as_expr())
 
 
+_NF_RHO = "rem(N, rho, rho**2 - M1**2 - M3**2)"  # the numerator N reduced to A + ρB
+
+
+def _class3_inputs(stated) -> list:
+    """The statement on the class III set: H, the flow through ρ, φ̇, φ̈, cos φ, sin φ (g2p4f9),
+    the stated inputs and N = numer(construction) (``stated`` = (inputs, construction))."""
+    dots = [(f"dot_{n}", f"bracket({n}, H)") for n in PHASE]
+    inputs = [("H", kovalevskaya("x").H), *dots, ("dot_rho", "(M1*dot_M1 + M3*dot_M3)/rho")]
+    inputs += [("phid", "(dot_M1*M3 - M1*dot_M3)/(M1**2 + M3**2)"), ("phidd", "dt(phid)")]
+    inputs += [("cosphi", "M3/rho"), ("sinphi", "M1/rho"), ("k", "h"), *stated[0]]
+    return inputs + [("N", f"numer({stated[1]})")]
+
+
 def _decide_in_class3(expr, summary: str, stated=None) -> Check:
     """expr (in φ̇, φ̈, cos φ, sin φ, h, x) vanishes on I_III: numerator → A + ρB, A, B ∈ I_III.
 
@@ -206,14 +219,8 @@ def _decide_in_class3(expr, summary: str, stated=None) -> Check:
     A, B = _split_rho(nf, level("class3"))
     statement = None
     if stated is not None:
-        dots = [(f"dot_{n}", f"bracket({n}, H)") for n in PHASE]
-        inputs = [("H", kovalevskaya("x").H), *dots, ("dot_rho", "(M1*dot_M1 + M3*dot_M3)/rho")]
-        inputs += [("phid", "(dot_M1*M3 - M1*dot_M3)/(M1**2 + M3**2)"), ("phidd", "dt(phid)")]
-        inputs += [("cosphi", "M3/rho"), ("sinphi", "M1/rho"), ("k", "h"), *stated[0]]
-        inputs += [("N", f"numer({stated[1]})")]
-        nf_text = "rem(N, rho, rho**2 - M1**2 - M3**2)"
-        cons = [f"coeff({nf_text}, rho, 0)", f"coeff({nf_text}, rho, 1)"]
-        statement = (inputs, cons, "e3", ("rho",))
+        cons = [f"coeff({_NF_RHO}, rho, 0)", f"coeff({_NF_RHO}, rho, 1)"]
+        statement = (_class3_inputs(stated), cons, "e3", ("rho",))
     return level_check(
         [("A (rho^0 part)", A), ("B (rho^1 part)", B)],
         level("class3"),
@@ -325,10 +332,14 @@ def decide_f12(f: Formula) -> Check:
     r2 = lv.ring.gens[0] ** 2 + lv.ring.gens[2] ** 2
     A, B, j = _cancel_r2(A, B, r2)
     norm = A**2 - r2 * B**2
+    ins = _class3_inputs(([("phid2", f["phid2"]), ("rhs", f["rhs"])], "phid2 - rhs"))
+    ins += [("r2", "M1**2 + M3**2"), ("A", f"coeff({_NF_RHO}, rho, 0)/r2**{j}")]
+    ins += [("B", f"coeff({_NF_RHO}, rho, 1)/r2**{j}")]
     chk = level_check(
         [("norm A^2 - rho^2 B^2", norm)],
         lv,
         f"φ̇² − rhs has numerator (M1² + M3²)^{j}·(A + ρB) (ρ² = M1² + M3² > 0);",
+        statement=(ins, ["A**2 - r2*B**2"], "e3", ("rho",)),
     )
     if not chk.holds:
         return chk
