@@ -32,6 +32,10 @@ TABLE: list[tuple[str, str, float]] = []  # (case, outcome, seconds), printed at
 
 
 def run_main(argv: list[str]) -> tuple[int, str, str, float]:
+    """``symtop.cli.main`` in-process, bounded by ``--timeout 300`` (a runaway fails the test
+    instead of hanging the suite) unless the case sets its own."""
+    if "--timeout" not in argv:
+        argv = ["--timeout", "300", *argv]
     out, err = io.StringIO(), io.StringIO()
     t = time.perf_counter()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
