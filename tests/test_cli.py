@@ -14,7 +14,7 @@ from symtop.algebra.parse import read_formula
 
 def run_cli(*args):
     return subprocess.run(
-        [sys.executable, "-m", "symtop.cli", *args], capture_output=True, text=True
+        [sys.executable, "-m", "symtop.cli", *args], capture_output=True, text=True, check=False
     )
 
 
