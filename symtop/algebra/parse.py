@@ -121,7 +121,7 @@ FUNCTIONS: Mapping[str, Callable] = {
     "tanh": sp.tanh,
     "exp": sp.exp,
 }
-ARITY = {name: (1, 1) for name in FUNCTIONS}
+ARITY = {name: (1, 1) for name in FUNCTIONS} | {"sn": (2, 2), "cn": (2, 2), "dn": (2, 2)}
 CONSTANTS: Mapping[str, sp.Expr] = {"I": sp.I, "pi": sp.pi, "E": sp.E}
 _MAGNITUDE = {"I": 1.0, "pi": math.pi, "E": math.e}
 STRUCTURE = (
@@ -795,7 +795,7 @@ class _Walker:
                 node,
                 f"function {name!r} is not allowed; allowed: {', '.join(sorted(self.funcs))}",
             )
-        lo, hi = ARITY.get(name, (2, 2))
+        lo, hi = ARITY.get(name, (1, 8))
         if not lo <= len(node.args) <= hi:
             self.fail(node, f"{name} takes {lo if lo == hi else f'{lo} to {hi}'} argument(s)")
         args = [self.expr(a) for a in node.args]
@@ -970,7 +970,8 @@ def parse_formula(
 
     ``symbols``: the declared names; any other name is a FormulaError naming the declared names
     and the closest match.  Without a list, any ASCII identifier that is not a function or
-    constant becomes a symbol.  ``functions``: extra functions of one argument (by name).
+    constant becomes a symbol.  ``functions``: extra functions by name (1 to 8 arguments; the
+    application is an atom, its arguments bounded like any part).
     """
     allowed = None if symbols is None else {ALIASES.get(s, s) for s in symbols}
     funcs = dict(FUNCTIONS)
@@ -991,10 +992,7 @@ def read_formula(text: str, symbols: Iterable[str] | None = None) -> sp.Basic:
 
     ``symbols``: the declared names (optional), as in :func:`parse_formula`.
     """
-    ell = _elliptic()
-    for k in ell:
-        ARITY.setdefault(k, (2, 2))
-    return parse_formula(text, symbols, functions=ell, read=True)
+    return parse_formula(text, symbols, functions=_elliptic(), read=True)
 
 
 def parse_in_ring(text: str, ring, max_length: int | None = None, limits: Limits = RING_LIMITS):
