@@ -175,6 +175,12 @@ def _same(a: Formula, b: Formula) -> bool:
             if x != y:
                 return False
             continue
+        if isinstance(x, sp.MatrixBase) or isinstance(y, sp.MatrixBase):
+            if not (isinstance(x, sp.MatrixBase) and isinstance(y, sp.MatrixBase)):
+                return False
+            if x.shape != y.shape or not sp.expand(x - y).is_zero_matrix:
+                return False
+            continue
         if isinstance(x, sp.Equality) and isinstance(y, sp.Equality):
             if sp.expand(x.lhs - y.lhs) != 0 or sp.expand(x.rhs - y.rhs) != 0:
                 return False
@@ -345,7 +351,8 @@ def equivalence_of(claim: Claim, base: Formula, other: Formula) -> str:
     exact checks (same statement, still an integral, still an involution); "" when none applies."""
     if _same(base, other):
         return "same statement: every entry expands to the original one"
-    if _still_integral(claim, other):
+    changed = {k for k in base if not _same(Formula([(k, base[k])]), Formula([(k, other[k])]))}
+    if changed <= {"H", "F"} and _still_integral(claim, other):
         return "still an integral: {F', H} = 0 exactly"
     if _is_involution(other):
         return "still an involution: D∘D = id composed exactly"
@@ -363,7 +370,7 @@ def equivalence(claim: Claim, m: Mutant) -> str:
         return f"the mutated entry is the statement's entry {other!r} (a ± pair, both claimed)"
     if m.key == "power" and m.operator == "number+1":
         return "a weaker statement the original implies: t^p ∈ I ⇒ t^(p+1) ∈ I"
-    if _still_integral(claim, m.formula):
+    if m.key in ("H", "F") and _still_integral(claim, m.formula):
         return "still an integral: {F', H} = 0 exactly (the mutant is itself true)"
     if _is_involution(m.formula):
         return "still an involution: D∘D = id composed exactly (the mutant is itself true)"
