@@ -1,12 +1,11 @@
-"""Separating variables: Kovalevskaya (g2p4f1, g2p4f2) and Chaplygin (g2p5f1, g2p5f2).
+"""Kovalevskaya's separating variables (g2p4f1, g2p4f2), proven; Chaplygin's are in
+:mod:`symtop.theory.chaplygin_variables`, the ansätze in :mod:`symtop.theory.kovalevskaya_ansatz`.
 
-Normalization (stated once, here).  Kovalevskaya: Def8 with x = 1, μ = 1,
-|γ| = 1, h = H, c = F1 = (M, γ), k² = F3 (the Def8 integral, *not* 4F3), time t
-of Def1.  z1 = M1 + iM2, z2 = M1 − iM2.  The corrected statement needs **no**
-affine change of s and **no** rescaling of t: the printed s-formula of
-g2p4f1 is kept, R is changed in two coefficients and P in two (see
-:data:`KOVALEVSKAYA`).  Goryachev–Chaplygin: Section 3's H (with −xγ1)
-and F, on the level (M, γ) = 0, |γ| = 1, x symbolic.
+Normalization (stated once, here): Def8 with x = 1, μ = 1, |γ| = 1, h = H, c = F1 = (M, γ),
+k² = F3 (the Def8 integral, *not* 4F3), time t of Def1; z1 = M1 + iM2, z2 = M1 − iM2.  The proven
+statement :data:`KOVALEVSKAYA` needs **no** affine change of s and **no** rescaling of t: the
+printed s-formula of g2p4f1 is kept, R differs from the printed one in two coefficients and P in
+two (the printed statement is :data:`symtop.paper.sec2_1_kovalevskaya_variables.KOVALEVSKAYA_PRINTED`).
 
 How the radical and the complex variables are handled (no floating point decides anything):
 
