@@ -26,7 +26,7 @@ from math import comb
 BASELINE = r"""
 import sys, time
 import sympy as sp
-from symtop.theory.search import monomials
+from symtop.theory.search_families import monomials
 d = int(sys.argv[1])
 M1, M2, M3, g1, g2, g3 = X = sp.symbols("M1 M2 M3 g1 g2 g3")
 aa = sp.Symbol("a") if sys.argv[2] == "param" else 2
@@ -74,11 +74,13 @@ def main(argv=None) -> int:
     from fractions import Fraction
 
     from symtop.theory import search as S
+    from symtop.theory import search_families as SF
+    from symtop.theory import search_pencil as SP
 
     fam = S.family("kovalevskaya-family")
     rows = []
     for d in args.degrees:
-        nmon = sum(len(S.monomials(fam.weights, w)) for w in range(1, d + 1))
+        nmon = sum(len(SF.monomials(fam.weights, w)) for w in range(1, d + 1))
         t0 = time.perf_counter()
         res = S.search(fam, d)
         cold = time.perf_counter() - t0
@@ -87,10 +89,10 @@ def main(argv=None) -> int:
         warm = time.perf_counter() - t0
         t0 = time.perf_counter()
         dim = 0
-        red = S._Reducer(None)
+        red = SF._Reducer(None)
         for w in range(1, d + 1):
-            blk = S.build_block(fam, red, (w,))
-            dim += len(S.nullspace(blk.at(Fraction(2))))
+            blk = SP.build_block(fam, red, (w,))
+            dim += len(SP.nullspace(blk.at(Fraction(2))))
         kern = time.perf_counter() - t0
         base, bdim = baseline(d, args.limit)
         pbase, _pdim = baseline(d, args.limit, "param")

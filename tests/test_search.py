@@ -9,6 +9,8 @@ import sympy as sp
 
 from symtop.claims import perturbed, run
 from symtop.theory import search as S
+from symtop.theory import search_families as SF
+from symtop.theory import search_pencil as SP
 from symtop.theory.search_claims import CLAIMS, recheck_search
 
 M1, M2, M3, g1, g2, g3, a = sp.symbols("M1 M2 M3 g1 g2 g3 a")
@@ -27,7 +29,7 @@ def test_kovalevskaya_family_values():
 
 
 def test_area_level_values():
-    res = S.search(S.family("kovalevskaya-family"), 3, S.AREA)
+    res = S.search(S.family("kovalevskaya-family"), 3, SF.AREA)
     assert res.values == ["1", "4"]
     gc = next(s for s in res.special if s.value == "4")
     (F,) = gc.new[3]
@@ -45,11 +47,11 @@ def test_lagrange_every_a():
 
 def test_perturbed_family_changes_the_values():
     """A1 ≠ A2 (A = diag(1, 3/2, a)) destroys Kovalevskaya: a = 2 must disappear."""
-    fam = S.Family("p", "p", S.E3, (M1**2 + sp.Rational(3, 2) * M2**2 + a * M3**2) / 2 - g1)
+    fam = S.Family("p", "p", SF.E3, (M1**2 + sp.Rational(3, 2) * M2**2 + a * M3**2) / 2 - g1)
     res = S.search(fam, 4)
     assert "2" not in res.values
     # and an axis-symmetric Lagrange body (r on the axis) has M3 for every a, not M1 at a = 1
-    fam2 = S.Family("q", "q", S.E3, (M1**2 + M2**2 + a * M3**2) / 2 - g3)
+    fam2 = S.Family("q", "q", SF.E3, (M1**2 + M2**2 + a * M3**2) / 2 - g3)
     assert S.search(fam2, 2).values == []
 
 
@@ -72,16 +74,16 @@ def test_rank_over_a_number_field():
 
     import flint
 
-    blk = S.Block(
+    blk = SP.Block(
         (1,),
         [(1,), (2,)],
         [(1,), (2,)],
         {(0, 1): Fraction(2), (1, 0): Fraction(1)},
         {(0, 0): Fraction(1), (1, 1): Fraction(1)},
     )
-    assert S.rank_over_number_field(blk, flint.fmpq_poly([-2, 0, 1])) == 1
-    assert S.rank_over_number_field(blk, flint.fmpq_poly([-3, 0, 1])) == 2
-    g, _Ds = S.drop_polynomials(blk, 2, 1)
+    assert SP.rank_over_number_field(blk, flint.fmpq_poly([-2, 0, 1])) == 1
+    assert SP.rank_over_number_field(blk, flint.fmpq_poly([-3, 0, 1])) == 2
+    g, _Ds = SP.drop_polynomials(blk, 2, 1)
     assert g == flint.fmpq_poly([-2, 0, 1])
 
 
@@ -151,5 +153,5 @@ def test_cli_json(capsys):
 def test_weight_six_same_values():
     res = S.search(S.family("kovalevskaya-family"), 6)
     assert res.values == ["1", "2"]
-    res = S.search(S.family("kovalevskaya-family"), 5, S.AREA)
+    res = S.search(S.family("kovalevskaya-family"), 5, SF.AREA)
     assert res.values == ["1", "2", "4"]  # F3 restricted to the level appears at weight 4

@@ -32,13 +32,15 @@ import sympy as sp
 from symtop.algebra.certificates import Certificate
 from symtop.claims import Check, Claim, Formula
 from symtop.theory import search as S
+from symtop.theory import search_families as SF
+from symtop.theory.search_certificates import _span_rank, _vector
 
 M1, M2, M3, g1, g2, g3 = sp.symbols("M1 M2 M3 g1 g2 g3")
 a, lam, kappa, x = sp.symbols("a lam kappa x")
 T = (M1**2 + M2**2 + a * M3**2) / 2
 
 _SPACE_CODE = {"e3": 0, "kappa": 1}
-_SPACE_OF = {0: S.E3, 1: S.KAPPA, 2: S.E3XR3}
+_SPACE_OF = {0: SF.E3, 1: SF.KAPPA, 2: SF.E3XR3}
 _CENTRAL = {0: (), 1: (("kappa", 2),), 2: ()}
 
 
@@ -58,7 +60,7 @@ def _family(f: Formula) -> S.Family:
 
 
 def _level(f: Formula):
-    return S.AREA if int(f["on_area"]) else None
+    return SF.AREA if int(f["on_area"]) else None
 
 
 def _values(expr) -> set[str]:
@@ -70,7 +72,8 @@ def _in_span(res: S.SearchResult, fam: S.Family, F: sp.Expr, a0: str) -> bool:
     found at a = a0 (its weight block)."""
     from fractions import Fraction
 
-    from symtop.theory.search import _known_generators, _Reducer, _weight, known_products
+    from symtop.theory.search_certificates import _known_generators, _weight, known_products
+    from symtop.theory.search_families import _Reducer
 
     R = fam.ring
     sv = next(s for s in res.special if s.value == a0)
@@ -85,13 +88,13 @@ def _in_span(res: S.SearchResult, fam: S.Family, F: sp.Expr, a0: str) -> bool:
     prods = [p for _n, p in known_products(gens, (w,), red)]
     mons = sorted({m for p in prods + [Fp] for m in p.monoms()})
     idx = {m: j for j, m in enumerate(mons)}
-    vec = [S._vector(p, idx) for p in prods]
-    r0 = S._span_rank(vec, len(mons))
-    return S._span_rank(vec + [S._vector(Fp, idx)], len(mons)) == r0
+    vec = [_vector(p, idx) for p in prods]
+    r0 = _span_rank(vec, len(mons))
+    return _span_rank(vec + [_vector(Fp, idx)], len(mons)) == r0
 
 
 def _level_f(res, R):
-    return S.AREA.poly(R) if res.level else None
+    return SF.AREA.poly(R) if res.level else None
 
 
 def recheck_search(extra: dict) -> bool:
