@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from symtop.bodies import flows
+from symtop.bodies import extended, flows, sections
 from symtop.cli import main
 from symtop.paper import sec2_3_andoyer as sa
 from symtop.render import portraits as pr
@@ -56,7 +56,7 @@ def test_a_non_periodic_point_is_not_fixed():
     _fam, y, _vals = sa.gc_family_points(1.3)[0]
     integ = flows.integrator(S, g0=G0)
     y0 = integ.section(y, 1, 200.0).states[0]
-    l0, u0 = flows.cylinder(y0)
+    l0, u0 = sections.cylinder(y0)
     from symtop.bodies import canonical as cn
 
     cands = cn.lift_to_level(lambda s: S.integral_values(s)[0], 1.3, 0.0, l0 + 0.3, u0, G0)
@@ -139,7 +139,7 @@ def test_attitude_frame_stays_orthonormal():
     from symtop.render import motion as mo
 
     curves, _ = mo.compute(mo.Spec("gc-III", 0.0, (2.0,), t_end=10.0, samples=500))
-    A = flows.apexes(curves[0].states)  # rows: body axes in the fixed frame
+    A = extended.apexes(curves[0].states)  # rows: body axes in the fixed frame
     err = np.max(np.abs(np.einsum("nij,nkj->nik", A, A) - np.eye(3)))
     assert err < 1e-10
 

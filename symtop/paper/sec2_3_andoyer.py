@@ -432,7 +432,7 @@ def periodic_points(
 ) -> list[PeriodicPoint]:
     """The Appelrot periodic solutions at (h, c) that cross g = g0, each checked as a fixed
     point of the k-th return map (k ≤ max_k) with its section stability."""
-    from symtop.bodies import flows, tops
+    from symtop.bodies import flows, sections, tops
 
     if top_name == "kovalevskaya":
         top, fam_pts = tops.kovalevskaya(x=1), kovalevskaya_family_points(h, c)
@@ -468,7 +468,7 @@ def periodic_points(
                 break
         states = [y0] + [ret.states[i] for i in range((pp.k or 1) - 1)]
         pp.section_states = [list(map(float, s)) for s in states]
-        pp.points = [flows.cylinder(s) for s in states]
+        pp.points = [sections.cylinder(s) for s in states]
         # the section's Jacobian is formed for k = 1 only: for k ≥ 2 the central differences
         # through the lift were found unreliable (the perturbed points change sheets)
         if pp.k == 1:
@@ -506,7 +506,7 @@ def _same_orbit(y, p: PeriodicPoint) -> bool:
 
 
 def _return_jacobian(integ, y0, lift, k: int, eps: float = 1e-6):
-    from symtop.bodies import flows
+    from symtop.bodies import sections
 
     def T(y):
         s = integ.section(y, k, 4000.0)
@@ -514,7 +514,7 @@ def _return_jacobian(integ, y0, lift, k: int, eps: float = 1e-6):
             raise RuntimeError("no k-th return")
         return s.points[k - 1]
 
-    p0 = flows.cylinder(y0)
+    p0 = sections.cylinder(y0)
     cols = []
     for j in range(2):
         img = []

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symtop.bodies import absolute as ab
-from symtop.bodies import flows, tops
+from symtop.bodies import extended, tops
 from symtop.paper import sec2_3_andoyer as sa
 
 SOLUTIONS = ("delone", "bobylev-steklov", "goryachev", "gc-II", "gc-III")
@@ -124,12 +124,12 @@ def compute(spec: Spec) -> tuple[list[Curve], float]:
     t0 = time.perf_counter()
     top = tops.kovalevskaya(x=1) if TOP_OF[spec.solution] == "kovalevskaya" else None
     top = top or tops.goryachev_chaplygin(x=1)
-    att = flows.attitude(top)
+    att = extended.attitude(top)
     ts = np.linspace(0.0, spec.t_end, spec.samples)
     curves = []
     for h, m3, phi, label in runs(spec):
         y0 = start_state(spec.solution, h, spec.c, m3, phi)
-        Y = flows.attitude_trajectory(att, y0, ts, spec.method)
+        Y = extended.attitude_trajectory(att, y0, ts, spec.method)
         i0 = np.array(att.system.integral_values(Y[0]))
         d = np.max(np.abs(np.array([att.system.integral_values(y) for y in Y]) - i0), axis=0)
         curves.append(Curve(label, h, list(y0), ts, Y, dict(zip(att.system.integral_names, d))))
@@ -183,7 +183,7 @@ def figure_bytes(spec: Spec, curves: list[Curve], fmt: str) -> bytes:
     for k, cv in enumerate(curves):
         col = colors(k % 10)
         _curve(a1, cv.states[:, 3:6], elev, azim, col, cv.label)
-        A = flows.apexes(cv.states)
+        A = extended.apexes(cv.states)
         for i in spec.axes:
             lab = f"{cv.label}, e{i}" if k == 0 or len(spec.axes) > 1 else None
             _curve(a2, A[:, i - 1, :], elev, azim, col, lab if k == 0 else None, styles[i])

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from symtop.bodies import canonical as cn
-from symtop.bodies import flows, tops
+from symtop.bodies import extended, flows, tops
 from symtop.paper import sec2_3_andoyer as sa
 
 TOPS = ("kovalevskaya", "goryachev-chaplygin")
@@ -49,7 +49,7 @@ class Spec:
 @dataclass
 class Portrait:
     spec: Spec
-    sections: list = field(default_factory=list)  # flows.Section per orbit
+    sections: list = field(default_factory=list)  # symtop.bodies.sections.Section per orbit
     starts: list = field(default_factory=list)  # (l, L/G) of each orbit's start
     physical: np.ndarray | None = None  # bool grid (nu, nl): some state of energy h there
     periodic: list = field(default_factory=list)  # sec2_3_andoyer.PeriodicPoint
@@ -295,7 +295,7 @@ def layer_sample(top: str, h: float, c: float, replicate: int, grid=(16, 8), T: 
                 ys.append(r[0])
     if not ys:
         return nl * nu, 0, 0
-    lam = flows.ftle(S, ys, T)
+    lam = extended.ftle(S, ys, T)
     return nl * nu, len(ys), int(sum(v > layer_threshold(T) for v in lam))
 
 
