@@ -158,7 +158,7 @@ _MATH = {
     "″": r"''",
     "−": "-",
 }
-_SUP = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ", "0123456789+-=()ni"))
+_SUP = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱᵀ", "0123456789+-=()niT"))
 _SUB = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₖₗₘₙₚₛₜ", "0123456789+-=()aeoxklmnpst"))
 _TEXT = {
     "–": "--",
@@ -484,8 +484,8 @@ def _prose_groups(latex: str) -> str | None:
         len(words) >= 5
         and not re.search(r"[\\^_=<>{}$]", s)
         and sum(len(w) for w in words) > 0.6 * len(s.replace(" ", ""))
-    ):
-        return s
+    ):  # plain words, not LaTeX: the few specials such text may hold are escaped
+        return s.replace("&", r"\&").replace("%", r"\%").replace("#", r"\#")
     return None
 
 
@@ -561,7 +561,8 @@ def printed(latex: str) -> str:
                 + "\n\\end{quote}"
             )
         prose = latex
-    if prose is not None:
+    if prose is not None:  # an alignment tab or comment sign means nothing in prose: escaped
+        prose = re.sub(r"(?<!\\)([&%#])", r"\\\1", prose)
         return "\\begin{quote}\\itshape " + unicode_to_latex(prose) + "\n\\end{quote}"
     body = unicode_to_latex(latex.strip(), math=True)
     if len(body) > 150 and "\\\\" not in _top_level(body):

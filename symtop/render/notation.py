@@ -53,7 +53,13 @@ GREEK = {
     "Phi": r"\Phi",
     "Psi": r"\Psi",
 }
-LETTER = {"g": r"\gamma", "w": r"\omega"}  # g1 → γ₁ (Poisson vector), w1 → ω₁ (Def1)
+LETTER = {
+    "g": r"\gamma",
+    "w": r"\omega",
+    "al": r"\alpha",
+    "be": r"\beta",
+    "lam": r"\lambda",
+}  # g1 → γ₁ (Poisson vector), w1 → ω₁ (Def1)
 
 # names whose LaTeX no rule gives (helper names of the transcriptions get the paper's object)
 SYMBOLS: dict[str, str] = {
@@ -79,6 +85,7 @@ SYMBOLS: dict[str, str] = {
     "rho2_rhs": r"\rho^2",  # and ρ² = 2k cos²θ
     "arc_ends": r"\text{ends of the stable arc}",
     "ends": r"\text{ends}",
+    "lam": r"\lambda",  # the spectral parameter of a Lax pair
     "gap_pos": r"\text{gap } (t > 0)",
     "gap_neg": r"\text{gap } (t < 0)",
     "range_pos": r"\text{range } (t > 0)",
@@ -188,6 +195,8 @@ def _rule(name: str) -> str:
         if b and name[1:] not in GREEK:
             head, _, idx = b.partition("_")
             return rf"\dot{{{head}}}" + (f"_{idx}" if idx else "")
+    if re.fullmatch(r"[a-z]{4,}", name) and name not in GREEK:  # curve, shift: a word as text
+        return r"\text{" + name + "}"
     if re.fullmatch(r"[a-z]{2,}(?:_[a-z]{2,})+", name):  # elliptic_sign → "elliptic sign"
         return r"\text{" + name.replace("_", " ") + "}"
     m = re.match(r"^([A-Z]\d+)_([a-z])$", name)  # B1_h → h(B₁): a quantity at a named point
