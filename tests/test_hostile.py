@@ -493,7 +493,8 @@ def test_real_memory_limit_and_watchdog():
     assert p.returncode == 2 and "memory limit (1G" in p.stderr and "claim Def3" in p.stderr
     stuck = (
         "import sys, symtop.cli as c, symtop.cli.claims as k; c.GRACE = 1; "
-        "k.cmd_list = lambda a: sum(range(10**13)); sys.exit(c.main(['--timeout', '1', 'list']))"
+        "k.cmd_list = lambda a: sum(range(10**13)); "
+        "sys.exit(c.main(['--timeout', '1', 'list'], watchdog=True))"
     )
     t = time.perf_counter()
     p = subprocess.run(

@@ -16,7 +16,7 @@ Exit codes: 0 when every claim has its expected status, 1 otherwise; 2 for bad i
 that cannot be written, a refused formula or a time or memory limit hit (the message says what
 was being computed); 3 for an internal error (a bug: set SYMTOP_TRACEBACK=1 to see where);
 130 / 143 when interrupted (SIGINT / SIGTERM); 141 when the output pipe was closed; 137 when
-a process stuck in C code past the timeout (plus 10 s) is killed by its watcher process.
+a process stuck in C code past the timeout (plus 30 s) is killed by its watcher process.
 Nothing is written when a command fails, and no temporary file is left behind.
 """
 
@@ -42,7 +42,7 @@ COMMANDS = (claims, bracket, report, diagram, check, integrals, portrait, motion
 
 DEFAULT_TIMEOUT = 3600.0  # seconds of wall clock
 DEFAULT_MAX_MEMORY = "4G"  # address space (RLIMIT_AS)
-GRACE = 10.0  # seconds after the timeout before the watcher kills a process stuck in C code
+GRACE = 30.0  # seconds after the timeout before the watcher kills a process stuck in C code
 
 
 # options that name a file to write, in any sub-command: checked before any work is done
@@ -161,8 +161,8 @@ class _Guard:
 
     Everything is restored on exit (``main`` may be called in-process, by tests)."""
 
-    def __init__(self, memory: int | None, timeout: float | None):
-        self.memory, self.timeout = memory, timeout
+    def __init__(self, memory: int | None, timeout: float | None, watchdog: bool = False):
+        self.memory, self.timeout, self.watchdog = memory, timeout, watchdog
         self.saved: list = []
 
     def __enter__(self):
@@ -190,7 +190,7 @@ class _Guard:
                 signal.setitimer(signal.ITIMER_REAL, self.timeout)
                 self.saved.append(lambda: signal.signal(signal.SIGALRM, old_alarm))
                 self.saved.append(lambda: signal.setitimer(signal.ITIMER_REAL, 0))
-            watcher = _spawn_watcher(self.timeout)
+            watcher = _spawn_watcher(self.timeout) if self.watchdog else None
             if watcher is not None:
                 self.saved.append(lambda: _reap(watcher))
         return self
@@ -280,8 +280,14 @@ def _err(msg: str) -> None:
         pass
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run one ``symtop`` command; the exit code (see the module docstring)."""
+def main(argv: list[str] | None = None, *, watchdog: bool | None = None) -> int:
+    """Run one ``symtop`` command; the exit code (see the module docstring).
+
+    ``watchdog``: fork the watcher process that kills this process when it is stuck in C code
+    past the timeout.  By default only for the program itself (``argv`` None: the ``symtop``
+    command, ``python -m symtop.cli``) — never for a caller's process (a test, a notebook),
+    which gets the interval timer only.
+    """
     from symtop.algebra.parse import FormulaError
 
     parser = build_parser()
@@ -294,7 +300,7 @@ def main(argv: list[str] | None = None) -> int:
         memory = parse_size(args.max_memory)
         timeout = parse_timeout(args.timeout)
         check_output_options(args)
-        with _Guard(memory, timeout):
+        with _Guard(memory, timeout, argv is None if watchdog is None else watchdog):
             code = args.fn(args)
             sys.stdout.flush()  # a closed pipe is reported here, not at interpreter exit
             return code
