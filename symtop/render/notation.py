@@ -27,6 +27,7 @@ from sympy.printing.latex import LatexPrinter
 from sympy.printing.pretty.pretty import PrettyPrinter
 
 from symtop.claims import Formula
+from symtop.render.tex import text
 
 # --- symbols ----------------------------------------------------------------------------------
 
@@ -390,8 +391,6 @@ class UnicodePrinter(PrettyPrinter):
 def expr_latex(v, claim: str | None = None) -> str:
     """One value of a Formula (an expression, an equation, a set, a number, a string) as LaTeX."""
     if isinstance(v, str):
-        from symtop.render.latex import text
-
         return r"\text{" + text(v) + "}"
     return NotationPrinter(claim).doprint(v)
 
