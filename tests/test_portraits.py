@@ -9,8 +9,8 @@ import pytest
 
 from symtop.bodies import extended, flows, sections
 from symtop.cli import main
-from symtop.paper import sec2_3_andoyer as sa
 from symtop.render import portraits as pr
+from symtop.theory import periodic as po
 
 G0 = math.pi / 2
 
@@ -44,7 +44,7 @@ def test_periodic_points_are_fixed_and_stability_agrees(k2b):
 
 
 def test_gc_branches_II_hyperbolic_III_elliptic():
-    pts = sa.periodic_points("goryachev-chaplygin", 1.3, 0.0, G0)
+    pts = po.periodic_points("goryachev-chaplygin", 1.3, 0.0, G0)
     by = {(p.family, p.section_kind) for p in pts if p.k is not None}
     assert ("II", "hyperbolic") in by and ("III", "elliptic") in by
     assert all(p.agrees is not False for p in pts)
@@ -53,7 +53,7 @@ def test_gc_branches_II_hyperbolic_III_elliptic():
 def test_a_non_periodic_point_is_not_fixed():
     """Move a family point off its periodic orbit (on the same level): no closing within 6."""
     S = pr.system_for("goryachev-chaplygin", 0.0)
-    _fam, y, _vals = sa.gc_family_points(1.3)[0]
+    _fam, y, _vals = po.gc_family_points(1.3)[0]
     integ = flows.integrator(S, g0=G0)
     y0 = integ.section(y, 1, 200.0).states[0]
     l0, u0 = sections.cylinder(y0)
@@ -65,7 +65,7 @@ def test_a_non_periodic_point_is_not_fixed():
 
 
 def test_stability_disagreement_is_reported():
-    p = sa.PeriodicPoint("II", [0.0] * 6, 12.0, "hyperbolic", section_kind="elliptic", k=1)
+    p = po.PeriodicPoint("II", [0.0] * 6, 12.0, "hyperbolic", section_kind="elliptic", k=1)
     assert p.agrees is False
     p.section_kind = "parabolic"
     assert p.agrees is None

@@ -12,7 +12,7 @@ The solutions (x = 1):
   :func:`symtop.bodies.absolute.goryachev_start` (h, M3) — the curves run over M3 (the torus
   parameter b = m^{4/3}, m = √(2(h − M3²)));
 * ``gc-II``, ``gc-III``: Goryachev–Chaplygin, c = 0, the periodic solutions of branches II, III
-  (the exact critical families, :func:`symtop.paper.sec2_3_andoyer.gc_family_points`).
+  (the exact critical families, :func:`symtop.theory.periodic.gc_family_points`).
 
 The fixed frame: α(0) ⊥ γ(0) horizontal, β = γ × α; the apex of body axis e_i is (α_i, β_i, γ_i).
 The fixed axes OXYZ are viewed from a chosen direction ("arbitrarily rotated to show the best
@@ -30,7 +30,7 @@ import numpy as np
 
 from symtop.bodies import absolute as ab
 from symtop.bodies import extended, tops
-from symtop.paper import sec2_3_andoyer as sa
+from symtop.theory import periodic as po
 
 SOLUTIONS = ("delone", "bobylev-steklov", "goryachev", "gc-II", "gc-III")
 TOP_OF = {
@@ -73,7 +73,7 @@ def start_state(
     if solution == "delone":
         cands = [
             st
-            for fam, st, _ in sa.kovalevskaya_family_points(h, c)
+            for fam, st, _ in po.kovalevskaya_family_points(h, c)
             if fam == "I (Delone)" and st[0] > 0 and st[5] > 0
         ]
         if not cands:
@@ -104,7 +104,7 @@ def start_state(
         if abs(c) > 1e-14:
             raise ValueError("the branches II, III are computed on c = 0")
         br = solution.split("-")[1]
-        cands = [st for fam, st, _ in sa.gc_family_points(h) if fam == br and st[0] > 0]
+        cands = [st for fam, st, _ in po.gc_family_points(h) if fam == br and st[0] > 0]
         if not cands:
             raise ValueError(f"no point of branch {br} at h = {h:g}")
         return cands[0]

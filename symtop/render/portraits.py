@@ -10,7 +10,7 @@ so far.  Grey is the non-physical part of the section (no state of energy h ther
 periodic solutions of the Appelrot classes at (h, c) (exact families of
 :mod:`symtop.theory.bifurcation.stability`) are marked: a circle when the section finds them
 elliptic, a cross when hyperbolic, each checked to be a fixed point of the k-th return map
-(:func:`symtop.paper.sec2_3_andoyer.periodic_points`).  Floating point draws; it never decides.
+(:func:`symtop.theory.periodic.periodic_points`).  Floating point draws; it never decides.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import numpy as np
 
 from symtop.bodies import canonical as cn
 from symtop.bodies import extended, flows, tops
-from symtop.paper import sec2_3_andoyer as sa
+from symtop.theory import periodic as po
 
 TOPS = ("kovalevskaya", "goryachev-chaplygin")
 FORMATS = ("png", "pdf", "svg")
@@ -52,7 +52,7 @@ class Portrait:
     sections: list = field(default_factory=list)  # symtop.bodies.sections.Section per orbit
     starts: list = field(default_factory=list)  # (l, L/G) of each orbit's start
     physical: np.ndarray | None = None  # bool grid (nu, nl): some state of energy h there
-    periodic: list = field(default_factory=list)  # sec2_3_andoyer.PeriodicPoint
+    periodic: list = field(default_factory=list)  # symtop.theory.periodic.PeriodicPoint
     seconds: float = 0.0
     method: str = ""
 
@@ -129,7 +129,7 @@ def compute(spec: Spec) -> Portrait:
                     dmin = np.minimum(dmin, _cyl_dist(pts, s.points[::step]))
     if spec.periodic:
         try:
-            P.periodic = sa.periodic_points(spec.top, spec.h, spec.c, spec.g0, method)
+            P.periodic = po.periodic_points(spec.top, spec.h, spec.c, spec.g0, method)
         except ValueError:
             P.periodic = []
     P.seconds = time.perf_counter() - t0
