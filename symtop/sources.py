@@ -50,6 +50,7 @@ from symtop.algebra.rings import expr_str, to_poly
 from symtop.bodies.spaces import ALGEBRAS, PhaseSpace, space
 from symtop.claims import STATUSES, Claim, Formula, Witness
 from symtop.hypotheses import Hypotheses, HypothesisError, read, read_equation
+from symtop.theory import statement_witnesses as sw
 from symtop.theory import statements as st
 
 __all__ = [
@@ -301,7 +302,7 @@ def _flow(*args) -> Witness | None:
     """The trajectory witness (flow derived from the bracket), or None when the numeric
     module cannot give one — then the pointwise witness is used instead."""
     try:
-        return st.flow_witness(*args)
+        return sw.flow_witness(*args)
     except (ArithmeticError, AttributeError, TypeError, ValueError, ZeroDivisionError):
         return None
 
@@ -315,17 +316,17 @@ def _witness(kind: str, sp_: PhaseSpace, hyps_of):
         poly = lambda e: to_poly(sp.expand(e), R)
         if kind == "identity":
             num, _den = sp.fraction(sp.together(f["lhs"] - f["rhs"]))
-            return st.witness(sp_, [poly(num)], h, "lhs − rhs")
+            return sw.witness(sp_, [poly(num)], h, "lhs − rhs")
         H = poly(f["H"])
         if kind == "integral":
             F = poly(f["F"])
             w = _flow(sp_, H, [F], h, "F")
-            return w or st.witness(sp_, [sp_.bracket(F, H)], h, "{F, H}")
+            return w or sw.witness(sp_, [sp_.bracket(F, H)], h, "{F, H}")
         if kind == "invariant":
             rels = [poly(f[k]) for k in f if k.startswith("relation")]
             eqs = [r.as_expr() for r in rels]
             w = _flow(sp_, H, rels, h, "the relations", False, eqs)
-            return w or st.witness(
+            return w or sw.witness(
                 sp_,
                 [sp_.bracket(r, H) for r in rels],
                 h,
@@ -340,7 +341,7 @@ def _witness(kind: str, sp_: PhaseSpace, hyps_of):
             for i in range(n)
             for j in range(n)
         ]
-        return st.witness(sp_, res, h, "dL/dt − [L, A]")
+        return sw.witness(sp_, res, h, "dL/dt − [L, A]")
 
     return wit
 

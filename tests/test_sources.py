@@ -200,7 +200,7 @@ def test_levels_of_named_quantities_and_real_conditions(tmp_path):
     assert c.hypotheses == ("H = h", "x > 0", "h < 1")
     r = run(c)
     assert r.status == "verified" and r.witness.agrees
-    from symtop.theory.statements import physical_points
+    from symtop.theory.statement_witnesses import physical_points
 
     s = load_source(write(tmp_path, text)).space
     assert "on1" in c.printed  # the hypotheses live in the Formula the decider reads

@@ -9,6 +9,7 @@ from symtop.algebra.parse import parse_formula as p
 from symtop.algebra.parse import parse_in_ring
 from symtop.bodies.spaces import space
 from symtop.hypotheses import Hypotheses
+from symtop.theory import statement_witnesses as sw
 from symtop.theory import statements as st
 
 E = space("e3", parameters=["x"])
@@ -117,7 +118,7 @@ def test_degenerate_statements_are_errors():
 
 
 def test_physical_points_lie_on_the_hypotheses():
-    pts = st.physical_points(E, LEVEL0, n=3)
+    pts = sw.physical_points(E, LEVEL0, n=3)
     assert len(pts) == 3
     with mp.workdps(40):
         for q in pts:
@@ -126,8 +127,8 @@ def test_physical_points_lie_on_the_hypotheses():
             assert abs(q["g1"] ** 2 + q["g2"] ** 2 + q["g3"] ** 2 - 1) < mp.mpf(10) ** -30
     R = E.ring()
     b = E.bracket(R.from_expr(GC_F), R.from_expr(GC_H))
-    assert st.witness(E, [b], LEVEL0, "{F, H}").agrees
-    assert not st.witness(E, [b], Hypotheses(), "{F, H}").agrees  # off the level it fails
+    assert sw.witness(E, [b], LEVEL0, "{F, H}").agrees
+    assert not sw.witness(E, [b], Hypotheses(), "{F, H}").agrees  # off the level it fails
 
 
 def test_custom_variable_names_bind_an_explicit_structure():

@@ -21,9 +21,10 @@ recomputes ``target**power == Σ cofactor_i·generator_i``.  A refutation stores
 together with the cofactors of the division (``target == Σ cofactor_i·generator_i +
 residue``).
 
-Numeric witnesses (:func:`witness`) evaluate at *physical* points: real, on the stated
-levels (reached by Newton projection from random real points), with the nonzero and real
-conditions holding, and |γ| = 1 unless a hypothesis fixes that Casimir otherwise.
+Numeric witnesses (:mod:`symtop.theory.statement_witnesses`) evaluate at *physical* points:
+real, on the stated levels (reached by Newton projection from random real points), with the
+nonzero and real conditions holding, and |γ| = 1 unless a hypothesis fixes that Casimir
+otherwise.
 """
 
 from __future__ import annotations
@@ -32,7 +33,6 @@ import random
 from collections.abc import Sequence
 from dataclasses import replace
 
-import mpmath as mp
 import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.rings import PolyElement
@@ -42,7 +42,7 @@ from symtop.algebra.certificates import Certificate
 from symtop.algebra.parse import parse_in_ring
 from symtop.algebra.rings import expr_str, field_of, poly_str, to_poly
 from symtop.bodies.spaces import PhaseSpace
-from symtop.claims import Check, Witness
+from symtop.claims import Check
 from symtop.hypotheses import Decision, Hypotheses, decide
 
 __all__ = [
@@ -53,8 +53,6 @@ __all__ = [
     "integral",
     "invariant",
     "lax",
-    "physical_points",
-    "witness",
 ]
 
 KINDS = ("integral", "invariant", "identity", "lax")
@@ -146,14 +144,7 @@ def _certify(
     if d.generators:
         ex["hypotheses"] = "Tuple(" + ", ".join(poly_str(g) for g in d.generators) + ")"
     ext = tuple((k, str(v)) for k, v in ex.items())
-    # the stored text must be the very target that was decided
-    K = field_of(d.ring.symbols)
-    if (
-        parse_in_ring(text, K) != K(d.target.as_expr())
-        if "/" in text
-        else (parse_in_ring(text, d.ring) != d.target)
-    ):
-        raise ArithmeticError("the built target does not expand to the decided polynomial")
+    _check_target_text(d, text)
     if d.holds is None:
         return Check(None, Certificate("none", summary + " " + d.note, names, target=text))
     if d.inconsistent:
@@ -164,15 +155,39 @@ def _certify(
             summary + " " + d.note + " — nothing is proven on an empty set.",
         )
         return Check(False, replace(c, extra=ext))
+    c = _decided_certificate(d, text, summary, names, ext)
+    if binding is not None:
+        c = _bind(c, *binding)
+    if not c.recheck():
+        raise ArithmeticError("certificate does not re-check; refusing to issue it")
+    return Check(bool(d.holds), c)
+
+
+def _check_target_text(d: Decision, text: str) -> None:
+    """The stored text must be the very target that was decided."""
+    K = field_of(d.ring.symbols)
+    if (
+        parse_in_ring(text, K) != K(d.target.as_expr())
+        if "/" in text
+        else (parse_in_ring(text, d.ring) != d.target)
+    ):
+        raise ArithmeticError("the built target does not expand to the decided polynomial")
+
+
+def _decided_certificate(
+    d: Decision, text: str, summary: str, names: tuple, ext: tuple
+) -> Certificate:
+    """The certificate of a decided (consistent) statement: identity, membership with its
+    cofactors and power, or nonzero with the residue of the division."""
     if d.holds and d.truth.kind == "identically":
-        c = Certificate(
+        return Certificate(
             "identity",
             summary + " " + d.truth.describe() + ": the built target expands to 0.",
             names,
             target=text,
             extra=ext,
         )
-    elif d.holds:
+    if d.holds:
         c = cert.membership(
             d.target,
             list(d.generators),
@@ -180,28 +195,22 @@ def _certify(
             summary + " " + d.truth.describe() + ".",
             power=d.power,
         )
-        c = replace(c, target=text, extra=ext)
-    else:
-        where = (
-            "modulo the hypotheses (normal form; target = Σ cofactor_i·generator_i + residue)"
-            if d.generators
-            else "(no hypotheses: the built target expanded)"
-        )
-        c = Certificate(
-            "nonzero",
-            summary + f" Does not vanish {where}:",
-            names,
-            target=text,
-            generators=tuple(poly_str(g) for g in d.generators),
-            cofactors=tuple(poly_str(q) for q in d.cofactors),
-            residue=poly_str(d.remainder),
-            extra=ext,
-        )
-    if binding is not None:
-        c = _bind(c, *binding)
-    if not c.recheck():
-        raise ArithmeticError("certificate does not re-check; refusing to issue it")
-    return Check(bool(d.holds), c)
+        return replace(c, target=text, extra=ext)
+    where = (
+        "modulo the hypotheses (normal form; target = Σ cofactor_i·generator_i + residue)"
+        if d.generators
+        else "(no hypotheses: the built target expanded)"
+    )
+    return Certificate(
+        "nonzero",
+        summary + f" Does not vanish {where}:",
+        names,
+        target=text,
+        generators=tuple(poly_str(g) for g in d.generators),
+        cofactors=tuple(poly_str(q) for q in d.cofactors),
+        residue=poly_str(d.remainder),
+        extra=ext,
+    )
 
 
 def _ring_and_field(space: PhaseSpace, H, what="H"):
@@ -413,39 +422,7 @@ def lax(space: PhaseSpace, H, L, A, hyps: Hypotheses | None = None, summary: str
     checks = []
     for i in range(n):
         for j in range(n):
-            dL = space.derivative(Lm[i][j], Hp)
-            comm = sum((Lm[i][k] * Am[k][j] - Am[i][k] * Lm[k][j] for k in range(n)), R.zero)
-            target = dL - comm
-            text = (
-                built_derivative(space, Lm[i][j], X)
-                + " - ("
-                + " + ".join(
-                    f"({poly_str(Lm[i][k])})*({poly_str(Am[k][j])}) - "
-                    f"({poly_str(Am[i][k])})*({poly_str(Lm[k][j])})"
-                    for k in range(n)
-                )
-                + ")"
-            )
-            ins = [(f"L{i + 1}{k + 1}", Lm[i][k]) for k in range(n)]
-            ins += [(f"L{k + 1}{j + 1}", Lm[k][j]) for k in range(n) if k != i]
-            ins += [(f"A{i + 1}{k + 1}", Am[i][k]) for k in range(n)]
-            ins += [(f"A{k + 1}{j + 1}", Am[k][j]) for k in range(n) if k != i]
-            ins = list(dict(ins).items()) + [("H", Hp)]
-            cons = (
-                f"bracket(L{i + 1}{j + 1}, H) - ("
-                + " + ".join(
-                    f"L{i + 1}{k + 1}*A{k + 1}{j + 1} - A{i + 1}{k + 1}*L{k + 1}{j + 1}"
-                    for k in range(n)
-                )
-                + ")"
-            )
-            ch = _certify(
-                decide(target, hyps),
-                text,
-                pre + f"entry ({i + 1}, {j + 1}) of dL/dt − (LA − AL).",
-                dict(base, statement="dL/dt - (L*A - A*L) = 0", entry=f"{i + 1},{j + 1}"),
-                (space, ins, cons),
-            )
+            ch = _lax_entry(space, hyps, Lm, Am, Hp, X, (i, j), pre, base)
             if ch.holds is not True:
                 return ch
             checks.append(ch)
@@ -470,181 +447,41 @@ def lax(space: PhaseSpace, H, L, A, hyps: Hypotheses | None = None, summary: str
     return Check(True, checks[0].certificate.with_parts(*[c.certificate for c in checks[1:]]))
 
 
-# --- numeric witnesses at physical points --------------------------------------------------
-
-DIGITS = 36
-
-
-def _mp_eval(p: PolyElement, point: dict) -> mp.mpf:
-    names = [str(s) for s in p.ring.symbols]
-    vals = [point.get(n, mp.mpf(0)) for n in names]
-    acc = mp.mpf(0)
-    for mon, c in p.terms():
-        t = mp.mpf(int(c.numerator)) / int(c.denominator)
-        for v, e in zip(vals, mon):
-            if e:
-                t *= v**e
-        acc += t
-    return acc
-
-
-def physical_points(
-    space: PhaseSpace,
-    hyps: Hypotheses,
-    n: int = 4,
-    seed: int = 20010418,
-    dps: int = DIGITS,
-    extra_equations: Sequence = (),
-    tries: int = 60,
-) -> list[dict]:
-    """Up to ``n`` real points (all declared names given mpf values) on the hypotheses'
-    equations (and ``extra_equations``), where the nonzero and real conditions hold.
-
-    Random real starts are projected on the equations by Gauss–Newton (minimum-norm
-    steps); when no equation fixes |γ|² (or, for two fields, |α|² and |β|²), the field is
-    put on the unit sphere (|γ| = 1: a physical level).
-    """
-    R = space.ring()
-    names = [str(s) for s in R.symbols]
-    eqs = [_poly(e, R, "hypothesis") for e in tuple(hyps.equations) + tuple(extra_equations)]
-    eqs += [_poly(e, R, "component") for e in hyps.component]
-    nz = [_poly(e, R, "nonzero") for e in hyps.nonzero]
-    rl = [(_poly(e, R, "real"), op) for e, op in hyps.real]
-    unit = []
-    for fld in space.fields:  # |γ|² (or |α|², |β|²): 1 unless the hypotheses fix it
-        sq = sum((R.gens[names.index(v)] ** 2 for v in fld), R.zero)
-        if not any(_casimir_fixed(e, sq) for e in eqs):
-            unit.append(sq - 1)
-    system = eqs + unit
-    rng = random.Random(seed)
-    out = []
-    with mp.workdps(dps + 10):
-        jac = [[e.diff(g) for g in R.gens] for e in system]
-        for _ in range(tries):
-            if len(out) >= n:
-                break
-            pt = {nm: mp.mpf(rng.randint(-900, 900)) / 700 + mp.mpf(1) / 7 for nm in names}
-            ok = True
-            for _it in range(60):
-                if not system:
-                    break
-                F = mp.matrix([_mp_eval(e, pt) for e in system])
-                if mp.norm(F) < mp.mpf(10) ** (-dps - 5):
-                    break
-                J = mp.matrix([[_mp_eval(d, pt) for d in row] for row in jac])
-                try:
-                    step = J.T * mp.lu_solve(J * J.T, F)
-                except ZeroDivisionError:
-                    ok = False
-                    break
-                for k, nm in enumerate(names):
-                    pt[nm] -= step[k]
-            else:
-                ok = False
-            if not ok or any(abs(_mp_eval(e, pt)) > mp.mpf(10) ** (-dps) for e in system):
-                continue
-            if any(abs(_mp_eval(q, pt)) < mp.mpf(10) ** -3 for q in nz):
-                continue
-            if not all(_real_holds(_mp_eval(e, pt), op) for e, op in rl):
-                continue
-            out.append(pt)
-    return out
-
-
-def _casimir_fixed(eq: PolyElement, c: PolyElement) -> bool:
-    """Does the equation fix the Casimir c (is it λ·c + constant)?"""
-    zero = (0,) * eq.ring.ngens
-    e0 = eq - eq.ring(dict(eq.terms()).get(zero, 0))
-    return bool(e0) and e0 == (e0.LC / c.LC) * c
-
-
-def _real_holds(v, op) -> bool:
-    return {">": v > 0, "<": v < 0, ">=": v >= 0, "<=": v <= 0}[op]
-
-
-def witness(
-    space: PhaseSpace,
-    targets: Sequence[PolyElement],
-    hyps: Hypotheses,
-    what: str,
-    extra_equations: Sequence = (),
-    n: int = 4,
-    dps: int = DIGITS,
-) -> Witness:
-    """max |target| over physical points on the hypotheses (mpmath, ``dps`` digits).
-
-    ``targets`` are the statement's residual polynomials (``{F, H}``, ``lhs − rhs``, …)
-    evaluated numerically — never reduced: the witness tests the hypotheses' part of the
-    proof (the cofactors) independently of the exact algebra.
-    """
-    pts = physical_points(space, hyps, n, dps=dps, extra_equations=extra_equations)
-    tol = mp.mpf(10) ** (-(dps - 10))
-    if not pts:
-        return Witness("physical points", dps, "nan", mp.nstr(tol, 3), False, "no point found")
-    with mp.workdps(dps):
-        worst = mp.mpf(0)
-        for pt in pts:
-            for t in targets:
-                worst = max(worst, abs(_mp_eval(t, pt)))
-        return Witness(
-            "physical points",
-            dps,
-            mp.nstr(worst, 5),
-            mp.nstr(tol, 3),
-            bool(worst <= tol),
-            f"{what} at {len(pts)} real points on the hypotheses (Newton-projected)",
+def _lax_entry(space, hyps, Lm, Am, Hp, X, ij: tuple[int, int], pre: str, base: dict) -> Check:
+    """Entry (i, j) of dL/dt − (LA − AL), decided, with its built text, inputs and
+    construction."""
+    i, j = ij
+    n = len(Lm)
+    R = Hp.ring
+    dL = space.derivative(Lm[i][j], Hp)
+    comm = sum((Lm[i][k] * Am[k][j] - Am[i][k] * Lm[k][j] for k in range(n)), R.zero)
+    target = dL - comm
+    text = (
+        built_derivative(space, Lm[i][j], X)
+        + " - ("
+        + " + ".join(
+            f"({poly_str(Lm[i][k])})*({poly_str(Am[k][j])}) - "
+            f"({poly_str(Am[i][k])})*({poly_str(Lm[k][j])})"
+            for k in range(n)
         )
-
-
-def flow_witness(
-    space: PhaseSpace,
-    H: PolyElement,
-    quantities: Sequence[PolyElement],
-    hyps: Hypotheses,
-    what: str,
-    conserved: bool = True,
-    extra_equations: Sequence = (),
-    n: int = 2,
-    t_end="1/2",
-    steps: int = 2,
-    dps: int = DIGITS,
-) -> Witness | None:
-    """Along the flow of H derived from the bracket (``symtop.bodies.numeric.flow_rhs``),
-    from physical starts on the hypotheses: max |q(y(t)) − q(y(0))| (``conserved``: an
-    integral) or max |q(y(t))| (the relations of an invariant set).  None when the numeric
-    module has no bracket-derived flow."""
-    from symtop.bodies import numeric
-
-    flow_rhs = getattr(numeric, "flow_rhs", None)
-    if flow_rhs is None:
-        return None
-    pts = physical_points(space, hyps, n, dps=dps, extra_equations=extra_equations)
-    tol = mp.mpf(10) ** (-(dps - 10))
-    if not pts:
-        return Witness("trajectory", dps, "nan", mp.nstr(tol, 3), False, "no physical start found")
-    worst = mp.mpf(0)
-    with mp.workdps(dps):
-        for pt in pts:
-            vals = {k: mp.nstr(pt[k], dps + 8) for k in space.parameters}
-            rhs = flow_rhs(space, H, vals)
-            y0 = [pt[v] for v in space.variables]
-            times = [numeric.mpf(t_end, dps) * (i + 1) / steps for i in range(steps)]
-            ys = numeric.trajectory(rhs, y0, times, dps)
-            for q in quantities:
-                q0 = _mp_eval(q, pt)
-                scale = max(mp.mpf(1), abs(q0))
-                for y in ys:
-                    at = dict(pt)
-                    at.update(zip(space.variables, y))
-                    v = _mp_eval(q, at)
-                    worst = max(worst, abs(v - q0 if conserved else v) / scale)
-        return Witness(
-            "trajectory",
-            dps,
-            mp.nstr(worst, 5),
-            mp.nstr(tol, 3),
-            bool(worst <= tol),
-            f"{what} along the flow of H derived from the bracket of {space.name}, "
-            f"t in [0, {t_end}], {steps} samples, from {len(pts)} physical starts on the "
-            "hypotheses",
+        + ")"
+    )
+    ins = [(f"L{i + 1}{k + 1}", Lm[i][k]) for k in range(n)]
+    ins += [(f"L{k + 1}{j + 1}", Lm[k][j]) for k in range(n) if k != i]
+    ins += [(f"A{i + 1}{k + 1}", Am[i][k]) for k in range(n)]
+    ins += [(f"A{k + 1}{j + 1}", Am[k][j]) for k in range(n) if k != i]
+    ins = list(dict(ins).items()) + [("H", Hp)]
+    cons = (
+        f"bracket(L{i + 1}{j + 1}, H) - ("
+        + " + ".join(
+            f"L{i + 1}{k + 1}*A{k + 1}{j + 1} - A{i + 1}{k + 1}*L{k + 1}{j + 1}" for k in range(n)
         )
+        + ")"
+    )
+    return _certify(
+        decide(target, hyps),
+        text,
+        pre + f"entry ({i + 1}, {j + 1}) of dL/dt − (LA − AL).",
+        dict(base, statement="dL/dt - (L*A - A*L) = 0", entry=f"{i + 1},{j + 1}"),
+        (space, ins, cons),
+    )
