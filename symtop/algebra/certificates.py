@@ -364,48 +364,118 @@ def _tuple_text(parts) -> str:
     return "Tuple(" + ", ".join(expr_str(p) for p in parts) + ")"
 
 
-def vanishing(parts, summary: str, names=None) -> Certificate:
+def _statement_inputs(inputs) -> tuple[tuple[str, str], ...]:
+    """``(name, formula)`` pairs as strings (SymPy objects printed with their plain names)."""
+    out = []
+    for k, v in inputs:
+        if isinstance(v, str):
+            out.append((str(k), v))
+        elif hasattr(v, "ring"):
+            out.append((str(k), poly_str(v)))
+        else:
+            out.append((str(k), expr_str(_plain(v))))
+    return tuple(out)
+
+
+def _statement_names(names, inputs) -> tuple[str, ...]:
+    """``names`` and every other free name of the inputs' formulas that is not an input."""
+    own = {k for k, _ in inputs}
+    more = set()
+    for _k, v in inputs:
+        more |= set(re.findall(r"\b[A-Za-z_][A-Za-z_0-9]*\b", v))
+    funcs = {"Rational", "Tuple", "Symbol", "Eq", "numer", "denom", "subs", "diff", "rem", "coeff"}
+    funcs |= {"bracket", "jacobi", "dt"}
+    extra = sorted(more - own - funcs - set(names) - {"_t"})
+    return tuple(n for n in names if n != "_t" or not extra) + tuple(extra)
+
+
+def _bind_checked(c: Certificate, inputs, construction: str) -> Certificate:
+    """``c`` bound to its statement; the construction must give exactly the stored target."""
+    ins = _statement_inputs(inputs)
+    c = bound(c, ins, construction, variables=_statement_names(c.variables, ins))
+    rd = recompute.Reader(c.variables, c.inputs, c.structure)
+    if not rd.equal(rd.read(construction), rd.read(c.target)):
+        raise ValueError(f"the construction does not give the stored target: {construction[:200]}")
+    return c
+
+
+def vanishing(parts, summary: str, names=None, statement=None) -> Certificate:
     """``identity`` certificate that every rational function in ``parts`` is 0 (stored as a
-    Tuple and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it."""
+    Tuple and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it.
+
+    ``statement``: ``(inputs, constructions)``, the ``(name, formula)`` pairs the parts are
+    built from (the printed formulas, proven polynomials, quotients) and one construction per
+    part in the language of :mod:`symtop.algebra.recompute`; the certificate is bound to it
+    (construction ``Tuple(…)``; the re-checker rebuilds every part from the inputs).  A
+    construction that does not give its part is refused (``ValueError``)."""
     parts = [_plain(p) for p in parts]
     nm = _names(parts, names)
+    ins, cons = statement if statement is not None else ((), ())
+    if statement is not None and len(cons) != len(parts):
+        raise ValueError("vanishing: one construction per part")
     cer = Certificate("identity", summary, nm, target=_tuple_text(parts))
+    if statement is not None:
+        cer = _bind_checked(cer, ins, "Tuple(" + ", ".join(cons) + ")")
     if cer.recheck():
         return cer
     for i, p in enumerate(parts):
         r = sp.cancel(sp.together(p))
         if r != 0:
-            return Certificate(
+            out = Certificate(
                 "nonzero",
                 summary + f" FAILS: part {i + 1} of {len(parts)} is not zero (residue shown).",
                 nm,
                 residue=expr_str(r),
             )
+            if statement is not None:
+                tied = bound(out, cer.inputs, cons[i], variables=cer.variables)
+                out = tied if tied.recheck() else out
+            return out
     return Certificate(
         "none", summary + " (could not be re-checked)", nm, target=_tuple_text(parts)
     )
 
 
-def signed(parts, variables, summary: str, strict: bool = False) -> Certificate:
+def signed(parts, variables, summary: str, strict: bool = False, statement=None) -> Certificate:
     """``sign`` certificate that each of ``parts`` is ≥ 0 (> 0) for ``variables`` ≥ 0.  A part
     whose denominator vanishes at the origin is replaced by numerator·denominator (the same sign
-    wherever the denominator is nonzero; said in the summary).  ``none`` if not one-signed."""
+    wherever the denominator is nonzero; said in the summary).  ``none`` if not one-signed.
+
+    ``statement``: ``(inputs, constructions)`` as for :func:`vanishing`, one construction per
+    part; a swapped part's construction becomes ``numer(k)*denom(k)`` and its stored text the
+    re-checker's own value of that, so the target is what the construction gives."""
     vs = [sp.Symbol(str(x_)) for x_ in variables]
     zero = {x_: 0 for x_ in vs}
-    out, swapped = [], False
+    out, swapped, which = [], False, []
     for p in parts:
         n_, d_ = sp.fraction(sp.cancel(sp.together(_plain(p))))
         if sp.expand(d_).subs(zero) == 0:
             out.append(sp.expand(n_ * d_))
             swapped = True
+            which.append(True)
         else:
             out.append(n_ / d_)
+            which.append(False)
     if swapped:
         summary += (
             " (A part whose denominator vanishes at the origin is stored as numerator·denominator:"
             " the same sign wherever the denominator is nonzero.)"
         )
-    return nonnegative(out, vs, summary, strict=strict)
+    c = nonnegative(out, vs, summary, strict=strict)
+    if statement is None or c.kind != "sign":
+        return c
+    ins, cons = statement
+    if len(cons) != len(parts):
+        raise ValueError("signed: one construction per part")
+    cons = [f"numer({k})*denom({k})" if w else k for k, w in zip(cons, which)]
+    if swapped:  # the stored swapped parts: the re-checker's numer·denom (a positive multiple)
+        sins = _statement_inputs(ins)
+        rd = recompute.Reader(_statement_names(c.variables, sins), sins)
+        texts = [str(rd.read(k)) if w else expr_str(e) for k, w, e in zip(cons, which, out)]
+        c = replace(c, target="Tuple(" + ", ".join(texts) + ")")
+        if not c.recheck():
+            raise ValueError("signed: the re-checker's numer·denom is not one-signed")
+    return _bind_checked(c, ins, "Tuple(" + ", ".join(cons) + ")")
 
 
 def _written_in(exprs, point: dict) -> list[str]:

@@ -183,7 +183,12 @@ def _energy_root_part(v, what, cv, X):
     if what.startswith("cusp"):
         num = sp.expand(sp.numer(sp.together(m.subs(X, B.IV_H.subs(c, cv)))))
         qt, rt = sp.div(num, t**3 + cv, t)
-        return m, ("id", cert.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)) if rt == 0 else rt)
+        if rt != 0:
+            return m, ("id", rt, None)
+        # the statement: m, the class-IV energy h(t) at c = cv, the quotient
+        ins = [("m_X", m), ("h_t", B.IV_H.subs(c, cv)), ("q_t", qt)]
+        cons = f"numer(subs(m_X, {X}, h_t)) - (t**3 + {sp.sstr(cv)})*q_t"
+        return m, ("id", cert.minus(num, sp.Mul(t**3 + cv, qt, evaluate=False)), (ins, cons))
     return m, None
 
 
@@ -216,8 +221,23 @@ def _energy_certificates(cv, X):
         elif part[0] == "point":
             pts_ok.append(cert.vanishing_at([part[1]], {X: v}, f"{v} is a root of {part[1]}", (X,)))
         else:
-            parts.append(part[1])
+            parts.append(part[1:])
     return rows, parts, pts_ok, locs, exact
+
+
+def _cusp_certificate(parts) -> cert.Certificate:
+    """The cusp-energy identities m(h(t)) ≡ 0 mod t³ + c, bound to m, h(t) and the quotients
+    (inputs renamed per part) when every part has its statement."""
+    summary = "cusp energy: m(h(t)) ≡ 0 mod t³ + c"
+    if any(st is None for _e, st in parts):
+        return cert.vanishing([e for e, _st in parts], summary, ("t",))
+    ins, cons = [], []
+    for i, (_e, (pins, pcons)) in enumerate(parts, start=1):
+        ins += [(f"{k}{i}", v) for k, v in pins]
+        for k, _v in pins:
+            pcons = pcons.replace(k, f"{k}{i}")
+        cons.append(pcons)
+    return cert.vanishing([e for e, _st in parts], summary, ("t",), statement=(ins, cons))
 
 
 def decide_intervals(fm: Formula) -> Check:
@@ -242,11 +262,7 @@ def decide_intervals(fm: Formula) -> Check:
         "interval: a sign change); the count itself is sympy's exact "
         "comparison of these algebraic numbers (isolating intervals of width ≤ 10⁻⁶ shown)."
     )
-    subs = (
-        pts_ok
-        + ([cert.vanishing(parts, "cusp energy: m(h(t)) ≡ 0 mod t³ + c", ("t",))] if parts else [])
-        + locs
-    )
+    subs = pts_ok + ([_cusp_certificate(parts)] if parts else []) + locs
     pe = B.projection_energies(cv)
     complete = not pe["not_special"] and not pe["not_projected"]
     summary += (

@@ -72,10 +72,20 @@ def sturm_count(p: sp.Poly, lo: sp.Rational, hi: sp.Rational) -> tuple[int, cert
         )
         for i in range(1, len(ch))
     ]
+    # the statement: p, s0 = p, s1 = p' (rebuilt by the re-checker), the further members and the
+    # quotients as stated
+    ins = [("sturm_p", p.as_expr()), ("st0", "sturm_p"), ("st1", f"diff(sturm_p, {x})")]
+    ins += [(f"st{i}", ch[i].as_expr()) for i in range(2, len(ch))]
+    ins += [(f"qt{i}", ch[i - 1].quo(ch[i]).as_expr()) for i in range(1, len(ch))]
+    cons = [
+        f"st{i - 1} - (qt{i}*st{i} - {f'st{i + 1}' if i + 1 < len(ch) else '0'})"
+        for i in range(1, len(ch))
+    ]
     idc = cert.vanishing(
         rel or [cert.minus(p.as_expr(), p.as_expr())],
         f"Sturm chain of {p.as_expr()}: s_(i-1) = q_i·s_i − s_(i+1) ({len(ch)} members).",
         names=(str(x),),
+        statement=(ins, cons or ["sturm_p - sturm_p"]),
     )
     sv, signs = {}, []
     for end in (lo, hi):
