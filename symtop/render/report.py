@@ -189,6 +189,7 @@ def describe_certificate(
         "parts": len(c.parts),
         "rechecked": None,
         "recheck_seconds": None,
+        "full": c.to_dict(),  # the stored certificate itself: python -m symtop.recheck reads it
     }
     if recheck and c.kind in RECHECKABLE:
         t0 = time.perf_counter()
@@ -320,6 +321,13 @@ def _sec_key(s: str) -> tuple:
     return tuple(int(p) if p.isdigit() else 99 for p in s.split("."))
 
 
+# the claims that go beyond the paper (their section is not one of the paper's)
+BEYOND = {
+    "search": "Beyond the paper: the integrable cases found by the integral search",
+    "lax": "Beyond the paper: Lax pairs and spectral curves",
+}
+
+
 def build(
     claims: Sequence[Claim],
     results: Sequence[Result],
@@ -398,7 +406,7 @@ def build(
 
     sections = [section(n, t) for n, t in heads]
     other = sorted({home(e["section"]) for e in entries} - known, key=_sec_key)
-    sections += [section(n, f"Section {n}") for n in other]
+    sections += [section(n, BEYOND.get(n, f"Section {n}")) for n in other]
     if from_files:
         src = {c.id: c.source for c in claims}
         sections = [
@@ -618,7 +626,8 @@ def to_markdown(report: dict) -> str:
         if sec["number"] not in shown:
             continue
         hashes = "##" if "." not in sec["number"] else "###"
-        out += [f"{hashes} {sec['number']} {sec['title'].replace('--', '–')}", ""]
+        num = "" if sec["number"] in BEYOND else sec["number"] + " "
+        out += [f"{hashes} {num}{sec['title'].replace('--', '–')}", ""]
         for e in sec["claims"]:
             out += _md_claim(e)
         if sec.get("uncovered"):
@@ -866,9 +875,11 @@ def to_latex(report: dict, seed: str | None = None) -> str:
         if sec["number"] not in shown:
             continue
         cmd = "section" if "." not in sec["number"] else "subsection"
+        num = "" if sec["number"] in BEYOND else L.text(sec["number"])
+        sep = "" if not num else "\\quad "
         out += [
-            f"\\{cmd}*{{{L.text(sec['number'])}\\quad {_title_tex(sec['title'])}}}",
-            f"\\addcontentsline{{toc}}{{{cmd}}}{{{L.text(sec['number'])} {_title_tex(sec['title'])}}}",
+            f"\\{cmd}*{{{num}{sep}{_title_tex(sec['title'])}}}",
+            f"\\addcontentsline{{toc}}{{{cmd}}}{{{num} {_title_tex(sec['title'])}}}",
             "",
         ]
         for e in sec["claims"]:
