@@ -364,58 +364,15 @@ def decide(
     set).
     """
     R = target.ring
-    names = [str(s) for s in R.symbols]
     real_unused = bool(hyps.real)
     if target == 0:
         return Decision(True, target, R, truth=Truth("identically", real_unused=real_unused))
-
-    def poly(e, ring):
-        try:
-            return to_poly(sp.expand(e), ring)
-        except ValueError as exc:
-            raise HypothesisError(f"hypothesis {expr_str(e)!r}: {exc}") from None
-
-    strict = hyps.strict()
-    stages: list[tuple[str, list, tuple, tuple]] = []
-    eqs = list(hyps.equations)
-    if eqs:
-        stages.append(("on the variety", eqs, (), ()))
-    if strict:
-        stages.append(("where nonzero", eqs, strict, ()))
-    if hyps.component:
-        stages.append(("on a component", eqs + list(hyps.component), strict, hyps.component))
     prepared = []
-    for kind, equations, nz, comp in stages:
-        if nz:
-            t = _rab_name(names)
-            S = ring_of(names + [t])
-            q = S.one
-            for e in nz:
-                q *= poly(e, S)
-            gens = [poly(e, S) for e in equations] + [S.one - S.gens[-1] * q]
-        else:
-            S = R
-            gens = [poly(e, S) for e in equations]
-        tgt = target.set_ring(S)
-        try:
-            red = Reducer(gens, prefer, True, max_basis)
-            ok1, _p, cof1, _r = _try(red, S.one, 1, 1)
-        except GroebnerTooLarge as exc:
-            return Decision(None, tgt, S, tuple(gens), note=f"undecided: {exc}")
-        if ok1:
-            return Decision(
-                False,
-                tgt,
-                S,
-                tuple(gens),
-                cof1,
-                1,
-                None,
-                None,
-                True,
-                f"the hypotheses ({kind}) are inconsistent: 1 is in their ideal",
-            )
-        prepared.append((kind, nz, comp, S, gens, tgt, red))
+    for stage in _stages(hyps):
+        p = _prepare(stage, target, prefer, max_basis)
+        if isinstance(p, Decision):
+            return p
+        prepared.append(p)
     # ideal membership (power 1) at every stage first, then the radical (powers 2..max)
     last = None
     for lo, hi in ((1, 1), (2, max_power)):
@@ -440,3 +397,64 @@ def decide(
     if last is None:  # no hypothesis at all: the target itself is the residue
         return Decision(False, target, R, (), (), 1, target)
     return last
+
+
+def _hyp_poly(e, ring) -> PolyElement:
+    """A hypothesis as a polynomial of ``ring`` (HypothesisError when it is not one)."""
+    try:
+        return to_poly(sp.expand(e), ring)
+    except ValueError as exc:
+        raise HypothesisError(f"hypothesis {expr_str(e)!r}: {exc}") from None
+
+
+def _stages(hyps: Hypotheses) -> list[tuple[str, list, tuple, tuple]]:
+    """The hypothesis sets tried, weakest statement first: (kind, equations, nonzero, component)."""
+    strict = hyps.strict()
+    stages: list[tuple[str, list, tuple, tuple]] = []
+    eqs = list(hyps.equations)
+    if eqs:
+        stages.append(("on the variety", eqs, (), ()))
+    if strict:
+        stages.append(("where nonzero", eqs, strict, ()))
+    if hyps.component:
+        stages.append(("on a component", eqs + list(hyps.component), strict, hyps.component))
+    return stages
+
+
+def _prepare(stage: tuple, target: PolyElement, prefer: Sequence[str], max_basis: int):
+    """The ring, generators (with ``1 − t·Πq`` for the nonzero conditions), target and reducer
+    of a stage — or the Decision that ends the search: undecided (the basis too large) or
+    inconsistent (1 in the ideal)."""
+    kind, equations, nz, comp = stage
+    R = target.ring
+    names = [str(s) for s in R.symbols]
+    if nz:
+        t = _rab_name(names)
+        S = ring_of(names + [t])
+        q = S.one
+        for e in nz:
+            q *= _hyp_poly(e, S)
+        gens = [_hyp_poly(e, S) for e in equations] + [S.one - S.gens[-1] * q]
+    else:
+        S = R
+        gens = [_hyp_poly(e, S) for e in equations]
+    tgt = target.set_ring(S)
+    try:
+        red = Reducer(gens, prefer, True, max_basis)
+        ok1, _p, cof1, _r = _try(red, S.one, 1, 1)
+    except GroebnerTooLarge as exc:
+        return Decision(None, tgt, S, tuple(gens), note=f"undecided: {exc}")
+    if ok1:
+        return Decision(
+            False,
+            tgt,
+            S,
+            tuple(gens),
+            cof1,
+            1,
+            None,
+            None,
+            True,
+            f"the hypotheses ({kind}) are inconsistent: 1 is in their ideal",
+        )
+    return (kind, nz, comp, S, gens, tgt, red)

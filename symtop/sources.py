@@ -358,25 +358,7 @@ def claim_from_table(
     tbl: Mapping, sp_: PhaseSpace, source: str = "", where: str = "claim", citation: str = ""
 ) -> Claim:
     """One ``[[claim]]`` table → a :class:`Claim` (raises :class:`SourceError`)."""
-    if not isinstance(tbl, Mapping):
-        raise SourceError(f"{where}: a claim must be a table")
-    _unknown_keys(tbl, CLAIM_KEYS, where)
-    if "id" not in tbl:
-        raise SourceError(f"{where}: every claim needs an id")
-    cid = _str(tbl["id"], f"{where} id")
-    if not cid.strip() or any(ch.isspace() for ch in cid):
-        raise SourceError(f"{where}: id {cid!r} must be non-empty and without spaces")
-    where = f"{where} {cid!r}"
-    kind = _str(tbl.get("kind", ""), f"{where} kind")
-    if kind not in KIND_KEYS:
-        close = difflib.get_close_matches(kind, list(KIND_KEYS), n=1, cutoff=0.3)
-        raise SourceError(
-            f"{where}: unknown kind {kind!r}; known: {', '.join(KIND_KEYS)}"
-            + (f" (did you mean {close[0]!r}?)" if close else "")
-        )
-    expected = _str(tbl.get("expected", "verified"), f"{where} expected")
-    if expected not in STATUSES:
-        raise SourceError(f"{where}: unknown expected status {expected!r}; one of {STATUSES}")
+    cid, kind, expected, where = _claim_header(tbl, where)
     items, quantities = _statement_formula(kind, tbl, sp_, where)
     _polynomial(items, kind, sp_, where)
     hyps = _hypotheses_of(tbl, sp_, quantities, where)
@@ -391,28 +373,12 @@ def claim_from_table(
     items += [(f"component{i + 1}", e) for i, e in enumerate(hyps.component)]
     printed = Formula(items)
     decide, hyps_of = _decider(kind, sp_, hyps)
-    d = dict(items)
     if "printed_latex" in tbl:
         printed_latex = _str(tbl["printed_latex"], f"{where} printed_latex")
-    elif kind == "integral":
-        printed_latex = (
-            r"\{F, H\} = 0,\quad F = "
-            + _latex_of(d["F"], sp_)
-            + r",\quad H = "
-            + _latex_of(d["H"], sp_)
-        )
-    elif kind == "invariant":
-        printed_latex = (
-            r",\ ".join(_latex_of(v, sp_) + " = 0" for k, v in items if k.startswith("relation"))
-            + r"\quad\text{is invariant for } H = "
-            + _latex_of(d["H"], sp_)
-        )
-    elif kind == "identity":
-        printed_latex = _latex_of(d["lhs"], sp_) + " = " + _latex_of(d["rhs"], sp_)
     else:
-        printed_latex = r"\dot L = [L, A],\quad H = " + _latex_of(d["H"], sp_)
-    if hyps and "printed_latex" not in tbl:
-        printed_latex += r"\quad\text{on } " + _hyps_latex(hyps, sp_)
+        printed_latex = _default_latex(kind, items, sp_)
+        if hyps:
+            printed_latex += r"\quad\text{on } " + _hyps_latex(hyps, sp_)
     title = _str(tbl.get("title", f"{kind}: {cid}"), f"{where} title")
     statement = _str(tbl.get("statement", ""), f"{where} statement") or (
         _KIND_WORDS[kind] + (" — under " + "; ".join(hyps.describe()) if hyps else "")
@@ -440,6 +406,51 @@ def claim_from_table(
         tags=("source", kind),
         source=source,
     )
+
+
+def _claim_header(tbl, where: str) -> tuple[str, str, str, str]:
+    """The table's id, kind and expected status, checked, and ``where`` naming the claim."""
+    if not isinstance(tbl, Mapping):
+        raise SourceError(f"{where}: a claim must be a table")
+    _unknown_keys(tbl, CLAIM_KEYS, where)
+    if "id" not in tbl:
+        raise SourceError(f"{where}: every claim needs an id")
+    cid = _str(tbl["id"], f"{where} id")
+    if not cid.strip() or any(ch.isspace() for ch in cid):
+        raise SourceError(f"{where}: id {cid!r} must be non-empty and without spaces")
+    where = f"{where} {cid!r}"
+    kind = _str(tbl.get("kind", ""), f"{where} kind")
+    if kind not in KIND_KEYS:
+        close = difflib.get_close_matches(kind, list(KIND_KEYS), n=1, cutoff=0.3)
+        raise SourceError(
+            f"{where}: unknown kind {kind!r}; known: {', '.join(KIND_KEYS)}"
+            + (f" (did you mean {close[0]!r}?)" if close else "")
+        )
+    expected = _str(tbl.get("expected", "verified"), f"{where} expected")
+    if expected not in STATUSES:
+        raise SourceError(f"{where}: unknown expected status {expected!r}; one of {STATUSES}")
+    return cid, kind, expected, where
+
+
+def _default_latex(kind: str, items: list, sp_: PhaseSpace) -> str:
+    """The LaTeX of a statement given without ``printed_latex`` (hypotheses not included)."""
+    d = dict(items)
+    if kind == "integral":
+        return (
+            r"\{F, H\} = 0,\quad F = "
+            + _latex_of(d["F"], sp_)
+            + r",\quad H = "
+            + _latex_of(d["H"], sp_)
+        )
+    if kind == "invariant":
+        return (
+            r",\ ".join(_latex_of(v, sp_) + " = 0" for k, v in items if k.startswith("relation"))
+            + r"\quad\text{is invariant for } H = "
+            + _latex_of(d["H"], sp_)
+        )
+    if kind == "identity":
+        return _latex_of(d["lhs"], sp_) + " = " + _latex_of(d["rhs"], sp_)
+    return r"\dot L = [L, A],\quad H = " + _latex_of(d["H"], sp_)
 
 
 def _hyps_latex(h: Hypotheses, sp_: PhaseSpace) -> str:
