@@ -15,10 +15,8 @@ import argparse
 import time
 
 from symtop.claims import run
-from symtop.paper import (
-    sec2_2_appelrot as s2c_appelrot,
-    sec3_2_goryachev_solution as s3c_goryachev_solution,
-)
+from symtop.paper import sec2_2_appelrot as s2c_appelrot
+from symtop.paper import sec3_2_goryachev_solution as s3c_goryachev_solution
 
 
 def _t(fn):

@@ -22,8 +22,8 @@ import time
 import sympy as sp
 
 from symtop.claims import run
-from symtop.paper import sec2_2_special_solutions as s2d
 from symtop.paper import sec2_2_dokshevich as s2e
+from symtop.paper import sec2_2_special_solutions as s2d
 from symtop.paper import sec2_3_remarks as s2f
 
 
@@ -39,7 +39,7 @@ def part1() -> float:
     for mod in (s2d, s2e, s2f):
         for c in mod.CLAIMS:
             td, r0 = _t(lambda c=c: run(c, with_witness=False))
-            tw, r1 = _t(lambda c=c: run(c, with_witness=True))
+            tw, _ = _t(lambda c=c: run(c, with_witness=True))
             total += tw
             print(f"{c.id:30s} {r0.status:10s} {td:11.3f} {max(tw - td, 0):12.3f}")
     print(f"{'total (decide + witness, warm caches)':41s} {total:12.3f}")

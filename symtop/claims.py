@@ -128,14 +128,14 @@ class Witness:
     detail: str = ""
 
     def to_dict(self) -> dict:
-        return dict(
-            method=self.method,
-            digits=self.digits,
-            max_residual=self.max_residual,
-            tolerance=self.tolerance,
-            agrees=self.agrees,
-            detail=self.detail,
-        )
+        return {
+            "method": self.method,
+            "digits": self.digits,
+            "max_residual": self.max_residual,
+            "tolerance": self.tolerance,
+            "agrees": self.agrees,
+            "detail": self.detail,
+        }
 
 
 def default_perturb(f: Formula) -> Formula:
@@ -332,21 +332,21 @@ class Result:
         return "$" + _latex(f"{self.id}: {self.status} (expected {self.expected})") + "$"
 
     def to_dict(self) -> dict:
-        d = dict(
-            id=self.id,
-            label=self.label,
-            status=self.status,
-            expected=self.expected,
-            printed=self.printed,
-            corrected=self.corrected,
-            certificate=self.check.certificate.to_dict() if self.check else None,
-            corrected_certificate=(
+        d = {
+            "id": self.id,
+            "label": self.label,
+            "status": self.status,
+            "expected": self.expected,
+            "printed": self.printed,
+            "corrected": self.corrected,
+            "certificate": self.check.certificate.to_dict() if self.check else None,
+            "corrected_certificate": (
                 self.corrected_check.certificate.to_dict() if self.corrected_check else None
             ),
-            witness=self.witness.to_dict() if self.witness else None,
-            seconds=round(self.seconds, 4),
-            correction_note=self.correction_note,
-        )
+            "witness": self.witness.to_dict() if self.witness else None,
+            "seconds": round(self.seconds, 4),
+            "correction_note": self.correction_note,
+        }
         if self.convention_note:
             d["convention_note"] = self.convention_note
         if self.misprint_kind is not None:
@@ -416,7 +416,7 @@ def run(claim: Claim, with_witness: bool = True, seed: int = 20010418) -> Result
             correction_note=claim.correction_note,
             convention_note=conv_note,
         )
-    except Exception as exc:  # an error is a result, reported, never hidden
+    except Exception as exc:  # noqa: BLE001 — an error is a result, reported, never hidden
         err = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=4)}"
         return Result(
             claim.id,
@@ -442,19 +442,19 @@ def perturbed(claim: Claim) -> tuple[Formula, Check]:
 
 
 __all__ = [
+    "CERTIFYING",
+    "STATUSES",
+    "Check",
     "Claim",
     "Convention",
-    "Check",
     "Formula",
     "Result",
     "Witness",
-    "run",
-    "perturbed",
-    "status_of",
     "default_perturb",
-    "STATUSES",
-    "CERTIFYING",
-    "proven",
     "field",
+    "perturbed",
+    "proven",
     "replace",
+    "run",
+    "status_of",
 ]

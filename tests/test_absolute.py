@@ -7,10 +7,10 @@ import re
 import mpmath as mp
 import pytest
 
-from symtop.bodies import absolute as ab
-from symtop.render import coverage
 from symtop import registry
+from symtop.bodies import absolute as ab
 from symtop.claims import run
+from symtop.render import coverage
 
 IDS = [
     c.id

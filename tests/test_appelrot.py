@@ -4,6 +4,9 @@ perturbations, and the side facts the corrections rest on."""
 import pytest
 import sympy as sp
 
+from symtop.claims import Formula, perturbed, run
+from symtop.paper import sec2_2_appelrot as S2
+from symtop.paper import sec3_2_goryachev_solution as S3
 from symtop.theory.appelrot import (
     GAMMA2,
     KOVALEVSKAYA,
@@ -13,9 +16,6 @@ from symtop.theory.appelrot import (
     kovalevskaya_F3,
     polynomialize,
 )
-from symtop.claims import Formula, perturbed, run
-from symtop.paper import sec2_2_appelrot as S2
-from symtop.paper import sec3_2_goryachev_solution as S3
 
 CLAIMS = S2.CLAIMS + S3.CLAIMS
 IDS = [c.id for c in CLAIMS]

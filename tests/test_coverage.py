@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from symtop.render import coverage as cv
 from symtop import registry
+from symtop.render import coverage as cv
 
 EXPECTED_EQUATIONS = (
     ["Def1", "Def2", "Def3", "Def4", "Def5", "Def6", "Def8"]

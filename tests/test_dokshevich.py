@@ -7,9 +7,9 @@ from functools import cache
 
 import sympy as sp
 
-from symtop.theory import dokshevich as dk
 from symtop.claims import run
 from symtop.paper import sec2_2_dokshevich as mod
+from symtop.theory import dokshevich as dk
 
 CLAIMS = {c.id: c for c in mod.CLAIMS}
 

@@ -150,5 +150,7 @@ def test_the_checker_sees_an_upward_import(tmp_path):
     GRAPH_COPY["symtop.algebra.rings"] = GRAPH["symtop.algebra.rings"] | {
         "symtop.paper.sec1_1_euler_poisson"
     }
-    bad = [i for i in GRAPH_COPY["symtop.algebra.rings"] if _layer(i) > _layer("symtop.algebra.rings")]
+    bad = [
+        i for i in GRAPH_COPY["symtop.algebra.rings"] if _layer(i) > _layer("symtop.algebra.rings")
+    ]
     assert bad == ["symtop.paper.sec1_1_euler_poisson"]

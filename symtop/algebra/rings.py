@@ -9,7 +9,7 @@ The phase variables are always the first six generators, in the order
 from __future__ import annotations
 
 import keyword
-from functools import lru_cache
+from functools import cache
 
 import sympy as sp
 from sympy.polys.domains import QQ
@@ -22,12 +22,12 @@ M = (M1, M2, M3)
 gamma = (g1, g2, g3)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _ring(names: tuple[str, ...]) -> PolyRing:
     return PolyRing(names, QQ, "lex")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _field(names: tuple[str, ...]):
     from sympy.polys.fields import FracField
 

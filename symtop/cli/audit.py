@@ -21,7 +21,9 @@ def register(sub) -> None:
     p.add_argument(
         "ids", nargs="*", metavar="ID", help="claims or labels (all verified by default)"
     )
-    p.add_argument("--per-mutant", default="20", metavar="S", help="seconds per mutant (default 20)")
+    p.add_argument(
+        "--per-mutant", default="20", metavar="S", help="seconds per mutant (default 20)"
+    )
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(fn=cmd_audit)
 

@@ -6,9 +6,9 @@ import json
 
 from symtop import registry
 from symtop.claims import run
-from symtop.render import report
 from symtop.cli.check import add_claims_option, pool
 from symtop.cli.io import UsageError, doing, raise_limit, write_atomic
+from symtop.render import report
 
 
 def register(sub) -> None:

@@ -15,12 +15,12 @@ import sympy as sp
 from sympy.polys.domains import QQ
 from sympy.polys.fields import FracField
 
-from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.rings import PHASE, expr_str, phase_ring, ring_for, to_poly
+from symtop.bodies import numeric
 from symtop.bodies.brackets import LiePoisson, tensor_jacobiator
-from symtop.claims import Check, Claim, Formula, Witness
 from symtop.bodies.tops import general_top
+from symtop.claims import Check, Claim, Formula, Witness
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 Mv, gv = sp.Matrix([M1, M2, M3]), sp.Matrix([g1, g2, g3])
@@ -103,7 +103,9 @@ def witness_def1(f: Formula) -> Witness:
                         mu: 1,
                         **dict(zip((r1, r2, r3), r)),
                         **dict(zip((w1, w2, w3), (a1 * M1, a2 * M2, a3 * M3))),
-                        **{I1: 1 / a1, I2: 1 / a2, I3: 1 / a3},
+                        I1: 1 / a1,
+                        I2: 1 / a2,
+                        I3: 1 / a3,
                     }
                 ),
                 list(PHASE) + ["a1", "a2", "a3"],
@@ -119,7 +121,9 @@ def witness_def1(f: Formula) -> Witness:
         worst = mp.mpf(0)
         for _ in range(numeric.MIN_POINTS):
             y = numeric.random_state(rng)
-            dH = [mp.diff(lambda s, i=i: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)]
+            dH = [
+                mp.diff(lambda s, i=i, y=y: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)
+            ]
             vM = [u + v for u, v in zip(numeric.cross(y[:3], dH[:3]), numeric.cross(y[3:], dH[3:]))]
             vg = list(numeric.cross(y[3:], dH[:3]))
             ref = rhs(0, y)
@@ -185,7 +189,9 @@ def witness_def6(f: Formula) -> Witness:
         worst = mp.mpf(0)
         for _ in range(numeric.MIN_POINTS):
             y = numeric.random_state(rng)
-            dH = [mp.diff(lambda s, i=i: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)]
+            dH = [
+                mp.diff(lambda s, i=i, y=y: H(*(y[:i] + [s] + y[i + 1 :])), y[i]) for i in range(6)
+            ]
             ref = [mp.mpf(0)] * 6
             for (i, j, k), s in eps.items():  # Def3 entry by entry
                 ref[i] += -s * y[k] * dH[j] - s * y[3 + k] * dH[3 + j]
@@ -272,7 +278,7 @@ def witness_jacobi(f: Formula) -> Witness:
         a, b = (idx[s] for s in key.split(","))
         fn = numeric.mp_function(f[key], names)
         fun[(a, b)] = fn
-        fun[(b, a)] = (lambda fn: lambda *y: -fn(*y))(fn)
+        fun[(b, a)] = lambda *y, fn=fn: -fn(*y)
     with mp.workdps(numeric.DIGITS):
         kap = mp.mpf(rng.randint(-9, 9)) / 7
 
@@ -286,7 +292,7 @@ def witness_jacobi(f: Formula) -> Witness:
                 J = 0
                 for d in range(6):
 
-                    def dd(u, v, d=d):
+                    def dd(u, v, d=d, y=y):
                         return mp.diff(lambda s: P(u, v, y[:d] + [s] + y[d + 1 :]), y[d])
 
                     J += P(a, d, y) * dd(b, c) + P(b, d, y) * dd(c, a) + P(c, d, y) * dd(a, b)

@@ -11,10 +11,10 @@ import random
 import mpmath as mp
 import sympy as sp
 
-from symtop.bodies import numeric
 from symtop.algebra.rings import PHASE
-from symtop.claims import Claim, Formula, Witness
+from symtop.bodies import numeric
 from symtop.bodies.decide import commutes, commutes_modulo
+from symtop.claims import Claim, Formula, Witness
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 a1, a2, a3, a3_, mu, r3, x, kappa = sp.symbols("a1 a2 a3 a3_ mu r3 x kappa")

@@ -17,6 +17,7 @@ import sympy as sp
 
 from symtop.algebra.rings import PHASE
 from symtop.bodies.tops import kovalevskaya
+from symtop.claims import Check, Claim, Convention, Formula
 from symtop.theory.appelrot import (
     AREA,
     GAMMA2,
@@ -28,7 +29,6 @@ from symtop.theory.appelrot import (
     perturb_rhs,
     trajectory_witness,
 )
-from symtop.claims import Check, Claim, Convention, Formula
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 x, h, c, k, k2, z, m, a = sp.symbols("x h c k k2 z m a")
@@ -217,7 +217,9 @@ def decide_g2p4f5(f: Formula) -> Check:
         return Check(False, cert.undecided("the first equation must be linear in Ṁ1 (dM1)"))
     d = to_poly(rel.subs(dm1, field[0].as_expr()), R)
     if d != 0:
-        return Check(False, cert.nonzero(d, "lhs − rhs of the printed Ṁ1 = M2M3, Ṁ1 from the flow:"))
+        return Check(
+            False, cert.nonzero(d, "lhs − rhs of the printed Ṁ1 = M2M3, Ṁ1 from the flow:")
+        )
     return decide_on_set(
         [f["quad"]],
         DELONE,

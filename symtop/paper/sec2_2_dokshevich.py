@@ -19,20 +19,20 @@ from sympy.polys.fields import FracField
 from sympy.polys.orderings import grevlex
 from sympy.polys.rings import PolyRing
 
-from symtop.theory import dokshevich as dk
-from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.elliptic import (
     Derivation,
+    decide_stacked,
     evaluate,
     hyperbolic_derivation,
     hyperbolic_tower,
-    decide_stacked,
 )
 from symtop.algebra.rings import PHASE, expr_str
-from symtop.claims import Check, Claim, Formula, Witness
+from symtop.bodies import numeric
 from symtop.bodies.tops import kovalevskaya
+from symtop.claims import Check, Claim, Formula, Witness
 from symtop.paper.sec2_2_special_solutions import level, level_check
+from symtop.theory import dokshevich as dk
 
 L1, L2, L3, s1, s2, s3 = sp.symbols(dk.NEW)
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)

@@ -15,9 +15,9 @@ from functools import cache
 import mpmath as mp
 import sympy as sp
 
+from symtop.algebra import certificates as cert
 from symtop.bodies import absolute as ab
 from symtop.bodies.tops import kovalevskaya
-from symtop.algebra import certificates as cert
 from symtop.claims import Check, Claim, Formula, Witness
 
 DPS = 32

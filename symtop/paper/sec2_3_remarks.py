@@ -17,10 +17,10 @@ from sympy.polys.domains import QQ
 from sympy.polys.fields import FracField
 from sympy.polys.rings import PolyRing
 
-from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.elliptic import Tower, decide_stacked, evaluate
 from symtop.algebra.rings import PHASE, expr_str
+from symtop.bodies import numeric
 from symtop.bodies.tops import kovalevskaya
 from symtop.claims import Check, Claim, Formula, Witness
 

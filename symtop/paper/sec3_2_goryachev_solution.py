@@ -13,6 +13,7 @@ import mpmath as mp
 import sympy as sp
 
 from symtop.algebra.rings import PHASE
+from symtop.claims import Check, Claim, Formula
 from symtop.theory.appelrot import (
     AREA,
     GAMMA2,
@@ -24,7 +25,6 @@ from symtop.theory.appelrot import (
     perturb_rhs,
     trajectory_witness,
 )
-from symtop.claims import Check, Claim, Formula
 
 M1, M2, M3, g1, g2, g3 = sp.symbols(PHASE)
 x, b = sp.symbols("x b")

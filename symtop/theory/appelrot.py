@@ -24,10 +24,10 @@ from dataclasses import dataclass, replace
 import mpmath as mp
 import sympy as sp
 
-from symtop.bodies import numeric
 from symtop.algebra import certificates as cert
 from symtop.algebra.ideals import Reducer, time_derivative
 from symtop.algebra.rings import PHASE, phase_ring, poly_str, to_poly
+from symtop.bodies import numeric
 from symtop.bodies.brackets import LiePoisson
 from symtop.bodies.tops import general_top, goryachev_chaplygin, kovalevskaya
 from symtop.claims import Check, Formula, Witness
