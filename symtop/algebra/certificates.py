@@ -389,10 +389,10 @@ def _statement_names(names, inputs) -> tuple[str, ...]:
     return tuple(n for n in names if n != "_t" or not extra) + tuple(extra)
 
 
-def _bind_checked(c: Certificate, inputs, construction: str) -> Certificate:
+def _bind_checked(c: Certificate, inputs, construction: str, structure: str = "") -> Certificate:
     """``c`` bound to its statement; the construction must give exactly the stored target."""
     ins = _statement_inputs(inputs)
-    c = bound(c, ins, construction, variables=_statement_names(c.variables, ins))
+    c = bound(c, ins, construction, structure, variables=_statement_names(c.variables, ins))
     rd = recompute.Reader(c.variables, c.inputs, c.structure)
     if not rd.equal(rd.read(construction), rd.read(c.target)):
         raise ValueError(f"the construction does not give the stored target: {construction[:200]}")
@@ -403,19 +403,21 @@ def vanishing(parts, summary: str, names=None, statement=None) -> Certificate:
     """``identity`` certificate that every rational function in ``parts`` is 0 (stored as a
     Tuple and re-checked before it is issued); if one is not, a ``nonzero`` certificate of it.
 
-    ``statement``: ``(inputs, constructions)``, the ``(name, formula)`` pairs the parts are
-    built from (the printed formulas, proven polynomials, quotients) and one construction per
-    part in the language of :mod:`symtop.algebra.recompute`; the certificate is bound to it
+    ``statement``: ``(inputs, constructions[, structure])``, the ``(name, formula)`` pairs the
+    parts are built from (the printed formulas, proven polynomials, quotients), one construction
+    per part in the language of :mod:`symtop.algebra.recompute` and the Lie–Poisson structure
+    its ``bracket`` means; the certificate is bound to it
     (construction ``Tuple(…)``; the re-checker rebuilds every part from the inputs).  A
     construction that does not give its part is refused (``ValueError``)."""
     parts = [_plain(p) for p in parts]
     nm = _names(parts, names)
-    ins, cons = statement if statement is not None else ((), ())
+    ins, cons, *more = statement if statement is not None else ((), ())
+    structure = more[0] if more else ""
     if statement is not None and len(cons) != len(parts):
         raise ValueError("vanishing: one construction per part")
     cer = Certificate("identity", summary, nm, target=_tuple_text(parts))
     if statement is not None:
-        cer = _bind_checked(cer, ins, "Tuple(" + ", ".join(cons) + ")")
+        cer = _bind_checked(cer, ins, "Tuple(" + ", ".join(cons) + ")", structure)
     if cer.recheck():
         return cer
     for i, p in enumerate(parts):
@@ -428,7 +430,7 @@ def vanishing(parts, summary: str, names=None, statement=None) -> Certificate:
                 residue=expr_str(r),
             )
             if statement is not None:
-                tied = bound(out, cer.inputs, cons[i], variables=cer.variables)
+                tied = bound(out, cer.inputs, cons[i], structure, variables=cer.variables)
                 out = tied if tied.recheck() else out
             return out
     return Certificate(
@@ -537,8 +539,8 @@ def positive_open(parts, variables, summary: str) -> tuple[Certificate, Certific
     (positive on the open orthant) and r > 0 on the closed orthant (strict ``sign`` certificate of
     the r); the splitting is an ``identity`` certificate.  Returns (identity, sign)."""
     vs = [sp.Symbol(str(x_)) for x_ in variables]
-    rests, ids, mons = [], [], []
-    for p in parts:
+    rests, ids, mons, ins, cons = [], [], [], [], []
+    for i, p in enumerate(parts, start=1):
         pp = _plain(p)
         n_, d_ = sp.fraction(sp.cancel(sp.together(pp)))
         P = sp.Poly(sp.expand(n_), *vs)
@@ -547,10 +549,13 @@ def positive_open(parts, variables, summary: str) -> tuple[Certificate, Certific
         rests.append(sp.cancel(sp.expand(n_) / mon) / d_)
         mons.append(mon)
         ids.append(minus(pp, sp.Mul(mon, rests[-1], evaluate=False)))  # stored unreduced
+        ins += [(f"part{i}", pp), (f"mon{i}", mon), (f"rest{i}", rests[-1])]
+        cons.append(f"part{i} - mon{i}*rest{i}")
     idc = vanishing(
         ids,
         summary + f" Split: part = monomial·r with monomials {[str(m_) for m_ in mons]}.",
         names=[str(x_) for x_ in vs],
+        statement=(ins, cons),
     )
     sg = signed(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
     return idc, sg

@@ -138,9 +138,13 @@ def decide_c0_forms(fm: Formula) -> Check:
     iv = next(q for q in route2_polys() if B.name_kovalevskaya(q) == "IV")
     iv0 = sp.expand(iv.as_expr().subs(c, 0))
     parts, lines = [], []
-    for kk in fm:
+    ins, cons = [("IV", iv.as_expr())], []
+    for i, kk in enumerate(fm, start=1):
         qs, r = sp.div(iv0, sp.expand(fm[kk]), h, k2)
         parts.append(iv0 - qs * fm[kk] if r == 0 else r)
+        # the remainder r is IV(h, 0, k²) − q·p too: one construction either way
+        ins += [(f"p{i}", fm[kk]), (f"q{i}", qs)]
+        cons.append(f"subs(IV, c, 0) - q{i}*p{i}")
         lines.append(f"{kk}: {fm[kk]}" + ("" if r == 0 else f" leaves the remainder {r}"))
     cer = cert.vanishing(
         parts,
@@ -148,6 +152,7 @@ def decide_c0_forms(fm: Formula) -> Check:
         f"IV(h, 0, k²) − p·q = 0 (a nonzero part is the remainder of the division). "
         + "; ".join(lines),
         names=("h", "k2"),
+        statement=(ins, cons),
     )
     return Check(cer.kind == "identity", cer)
 
@@ -212,6 +217,10 @@ def decide_merge(fm: Formula) -> Check:
         [vert - (C - fm["c2"]) * qs],
         f"IV(c², c, 0) = {vert} = (C − {fm['c2']})·({qs})",
         names=("C",),
+        statement=(
+            [("vert", vert), ("c2", fm["c2"]), ("q", qs)],
+            ["vert - (C - c2)*q"],
+        ),
     )
     sgn = sp.sign(sp.Poly(qs, C).LC())
     sg = cert.signed(

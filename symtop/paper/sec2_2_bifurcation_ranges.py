@@ -317,6 +317,16 @@ def decide_classI(fm: Formula) -> Check:
         "H − lower(F1) − (M1γ3 + M3(M1²+M2²)/2)² + H(|γ|² − 1) = 0 on the Delone set (k1 = k2 = 0 "
         "solved for γ1, γ2): on |γ| = 1, h − lower(c) is a square.",
         names=PHASE,
+        statement=(
+            [
+                ("H", top.H.as_expr()),
+                ("lower", fm["lower"]),
+                ("F1", "M1*g1 + M2*g2 + M3*g3"),
+                ("F2", "g1**2 + g2**2 + g3**2"),
+                ("sq", sq),
+            ],
+            ["subs(H - subs(lower, c, F1) - sq + H*(F2 - 1), g1, -(M1**2 - M2**2)/2, g2, -M1*M2)"],
+        ),
     )
     return Check(cer.kind == "identity", cer)
 
@@ -407,6 +417,15 @@ def decide_sqrt2(fm: Formula) -> Check:
         "Identities on g2p4f* (k = c² − h(t)): t²k²(t) − (t·k)² = (t − c)(t + c)(ct + 1)²; "
         "k(−1/c) = −1/(2c²); k(−c) = c²/2 − 1; c²/2 + 1 − k(−c) = 2.",
         names=("c", "t"),
+        statement=(
+            [("N", _N), ("D", B.IV_DISC), ("cross", _CROSS)],
+            [
+                "t**2*D/4 - N**2 - cross",
+                "subs(N/t, t, -1/c) - (-1/(2*c**2))",
+                "subs(N/t, t, -c) - (c**2/2 - 1)",
+                "c**2/2 + 1 - subs(N/t, t, -c) - 2",
+            ],
+        ),
     )
     C = sp.Symbol("C")
     at = kk(-c).subs(c**2, C)
@@ -439,6 +458,8 @@ def _delone_discriminant(fm: Formula) -> Check:
         f"disc_h IV(h, c, 0) = {sp.factor(disc)} (sympy's discriminant, degree 4 in h) is divisible "
         f"by c⁴ − ({fm['c4']}): disc − (c⁴ − value)·q = 0 (nonzero: the remainder).",
         names=("c",),
+        # the remainder r is disc − q·(c⁴ − value) too: one construction either way
+        statement=([("disc", disc), ("c4", fm["c4"]), ("q", qs)], ["disc - q*(c**4 - c4)"]),
     )
     return Check(cer.kind == "identity", cer)
 

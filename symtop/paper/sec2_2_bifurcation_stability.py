@@ -17,6 +17,19 @@ from symtop.paper.sec2_2_bifurcation_ranges import h_on
 
 # --- stability -------------------------------------------------------------------------------------
 
+_PHASE = ("M1", "M2", "M3", "g1", "g2", "g3")
+_TRACE = " + ".join(f"diff(X_{u}, {v})*diff(X_{v}, {u})" for u in _PHASE for v in _PHASE)
+"""tr(J²), J = DX_K, with the inputs X_u = bracket(u, K) (the construction the re-checker redoes)."""
+
+
+def _field_inputs(K) -> list:
+    """K and its Hamiltonian field X_u = {u, K} on e(3) (the sign of X does not change tr(J²))."""
+    return [("K", K)] + [(f"X_{u}", f"bracket({u}, K)") for u in _PHASE]
+
+
+def _subs_text(f: str, point: dict) -> str:
+    return f"subs({f}, " + ", ".join(f"{k}, {sp.sstr(v)}" for k, v in point.items()) + ")"
+
 
 def decide_stability(fm: Formula) -> Check:
     """β² = tr(J²)/2 on the route-2 families: β²·k1 = II·2(c²a + 1)² on S and β²·(h − c²) =
@@ -41,6 +54,16 @@ def decide_stability(fm: Formula) -> Check:
         f"β² on S: {b1}, on S'': {b2}; identities β²·k1 − II·2(c²γ1 + 1)², β²·(h − c²) − "
         "III·2(γ1 + c²)², and h = c² − k1 on S, h − c² = hm on S'' (X_K = 0 on both families: "
         f"{crit}). II: k1 > 0 → β² < 0 (elliptic); III: h − c² > 0 → β² > 0 (hyperbolic).",
+        statement=(
+            [("b1", b1), ("b2", b2), ("II", fm["II"]), ("III", fm["III"]), ("k1", k1)]
+            + [("hm", hm), ("hS", h_S), ("hS2", h_S2)],
+            [
+                "b1*k1 - II*2*(c**2*a + 1)**2",
+                "b2*hm - III*2*(a + c**2)**2",
+                "hS - (c**2 - k1)",
+                "hS2 - (c**2 + hm)",
+            ],
+        ),
     )
     ok = crit and cer.kind == "identity" and fm["II"] == -1 and fm["III"] == 1
     return Check(bool(ok), cer)
@@ -69,17 +92,26 @@ def decide_stability_iv(fm: Formula) -> Check:
         fam["IV (S'')"]["beta2"].subs(a, c / t) + 4 * prodf / t**5,
         prodf.subs(c, uu**3) - (1 + uu**3 * t) * (t + uu) * (t**2 - uu * t + uu**2),
     ]
+    ins = [("bS", b_s), ("b2", b2), ("bS2", fam["IV (S'')"]["beta2"]), ("P", prodf)]
+    cons = [
+        "bS - subs(b2, c, (a**2 + t**2*a - 1)/t)",
+        "subs(bS2, a, c/t) + 4*P/t**5",
+        "subs(P, c, u**3) - (1 + u**3*t)*(t + u)*(t**2 - u*t + u**2)",
+    ]
     ends = []
     arc = list(fm["arc_ends"]) if fm["arc_ends"] != sp.S.EmptySet else []
-    for e in arc:
+    for i, e in enumerate(arc, start=1):
         ev = sp.powdenest(sp.sympify(e).subs(c, uu**3), force=True)
         ends.append(ev)
         ids.append(prodf.subs(c, uu**3).subs(t, ev))
+        ins.append((f"end{i}", ev))  # the printed end at c = u³
+        cons.append(f"subs(subs(P, c, u**3), t, end{i})")
     idc = cert.vanishing(
         ids,
         "Identities: β² on S equals β² on S'' (c = (γ1² + t²γ1 − 1)/t); β² + 4(1 + ct)(c + t³)/t⁵; "
         "(1 + ct)(c + t³) at c = u³ factors as (1 + u³t)(t + u)(t² − ut + u²); (1 + ct)(c + t³) "
         f"vanishes at each printed arc end {[str(e) for e in arc]} (c = u³).",
+        statement=(ins, cons) if all(e.is_rational_function(uu) for e in ends) else None,
     )
     neg = -b2.subs(c, C).subs(t, C * (1 + w))
     n_, d_ = sp.fraction(sp.cancel(sp.together(neg)))
@@ -138,6 +170,11 @@ def decide_stability_I(fm: Formula) -> Check:
         [(T - fm["coef"] * br**2).subs(sub)],
         "tr(J²) − coef·{k1,k2}² on the Delone set (k1 = k2 = 0 solved for γ1, γ2) is 0.",
         names=PHASE,
+        statement=(
+            _field_inputs(F3) + [("coef", fm["coef"]), ("k1", k1), ("k2", kk)],
+            [_subs_text(f"{_TRACE} - coef*bracket(k1, k2)**2", sub)],
+            "e3",
+        ),
     )
     return Check(cer.kind == "identity", cer)
 
@@ -168,6 +205,16 @@ def decide_stability_c0(fm: Formula) -> Check:
         "Identities on the pendulum family M = (0, 0, m), γ = (a, b, 0): ∂(F3 − F2) = 0 (so X_F3 "
         "= 0 there), tr(J²)/2 − 4(a² + b²)(m² − a) = 0, H − (m² − a) = 0; on h² = k² − 1 (S'', "
         "c = 0): β²·t² + 4 = 0.",
+        statement=(
+            _field_inputs(F3) + [("F2", F2), ("H", top.H.as_expr()), ("bIV", bs)],
+            [_subs_text(f"diff(K, {u}) - diff(F2, {u})", pt) for u in _PHASE]
+            + [
+                _subs_text(f"({_TRACE})/2", pt) + " - 4*(a**2 + b**2)*(m**2 - a)",
+                _subs_text("H", pt) + " - (m**2 - a)",
+                "bIV*t**2 - (-4)",
+            ],
+            "e3",
+        ),
     )
     ida, sga = cert.positive_open(
         [fm["IVa"] * 4 * (-w)], [w], "IVa on k² = 1, h = −w < 0: IVa·β² = IVa·4h > 0."
