@@ -131,38 +131,8 @@ def decide_quadratic(f: Formula) -> Check:
     a2, a1, a0 = (toR(cf) for cf in q.all_coeffs()) if q.degree() == 2 else (None,) * 3
     if a2 is None:
         return Check(False, cert.Certificate("none", "not a quadratic in s"))
-    # (ii) Vieta in the extension: s_i = (al_i + be_i W)/de_i
-    parts = []
-    for key in ("s1", "s2"):
-        n_, d_ = sp.fraction(sp.together(sp.sympify(f[key])))
-        pn = sp.Poly(sp.expand(n_.subs(R_, Rz)), W_)
-        parts.append((toR(pn.coeff_monomial(1)), toR(pn.coeff_monomial(W_)), toR(sp.expand(d_))))
-    (al1, be1, de1), (al2, be2, de2) = parts
-    D = toR(sp.expand(sp.sympify(f["radicand"]).subs({R1_: R1, R2_: R2}, simultaneous=True)))
-    # a2 (s1 + s2) + a1 = 0 and a2 s1 s2 − a0 = 0, times de1·de2, as a + bW (W² = D):
-    sum_a, sum_b = a2 * (al1 * de2 + al2 * de1) + a1 * de1 * de2, a2 * (be1 * de2 + be2 * de1)
-    prod_a = a2 * (al1 * al2 + be1 * be2 * D) - a0 * de1 * de2
-    prod_b = a2 * (al1 * be2 + al2 * be1)
-    # (iii) reality: substitute z1,2 = M1 ± iu·M2, reduce iu² = −1
-    iu, m1, m2 = Z["iu"], Z["M1"], Z["M2"]
-    cz1, cz2 = m1 + iu * m2, m1 - iu * m2
-
-    def at_state(p):
-        e = p.compose([(Z["z1"], cz1), (Z["z2"], cz2)])
-        return e.rem(iu**2 + 1)
-
-    Rst = toR(Rz)
-    checks = [
-        sum_a,
-        sum_b,
-        prod_a,
-        prod_b,
-        at_state((Z["z1"] - Z["z2"]) ** 2) + 4 * m2**2,
-        at_state(Z["z1"] * Z["z2"]) - m1**2 - m2**2,
-        _imag(at_state(Rst), iu),
-        _imag(at_state(a0), iu),
-        at_state(toR(R2)) - _conj(at_state(toR(R1)), iu),
-    ]
+    checks = _vieta_checks(f, Rz, R1, R2, (a2, a1, a0), toR)
+    checks += _reality_checks(Z, Rz, R1, R2, a0, toR)
     T = sum((Z[f"t{j + 1}"] * cj for j, cj in enumerate(checks)), Rg.zero)
     holds = all(cj == 0 for cj in checks)
     summary = (
@@ -180,6 +150,44 @@ def decide_quadratic(f: Formula) -> Check:
     return Check(
         False, cert.nonzero(checks[bad[0]], summary + f" Check #{bad[0] + 1} does NOT vanish:")
     )
+
+
+def _vieta_checks(f: Formula, Rz, R1, R2, coeffs: tuple, toR) -> list:
+    """(ii) Vieta in the extension, s_i = (al_i + be_i W)/de_i: the W-free and W parts of
+    a2 (s1 + s2) + a1 and of a2 s1 s2 − a0, times de1·de2 (W² = D, the Formula's radicand)."""
+    a2, a1, a0 = coeffs
+    parts = []
+    for key in ("s1", "s2"):
+        n_, d_ = sp.fraction(sp.together(sp.sympify(f[key])))
+        pn = sp.Poly(sp.expand(n_.subs(R_, Rz)), W_)
+        parts.append((toR(pn.coeff_monomial(1)), toR(pn.coeff_monomial(W_)), toR(sp.expand(d_))))
+    (al1, be1, de1), (al2, be2, de2) = parts
+    D = toR(sp.expand(sp.sympify(f["radicand"]).subs({R1_: R1, R2_: R2}, simultaneous=True)))
+    # a2 (s1 + s2) + a1 = 0 and a2 s1 s2 − a0 = 0, times de1·de2, as a + bW (W² = D):
+    sum_a, sum_b = a2 * (al1 * de2 + al2 * de1) + a1 * de1 * de2, a2 * (be1 * de2 + be2 * de1)
+    prod_a = a2 * (al1 * al2 + be1 * be2 * D) - a0 * de1 * de2
+    prod_b = a2 * (al1 * be2 + al2 * be1)
+    return [sum_a, sum_b, prod_a, prod_b]
+
+
+def _reality_checks(Z: dict, Rz, R1, R2, a0, toR) -> list:
+    """(iii) reality: with z1,2 = M1 ± iu·M2 (iu² = −1), (z1 − z2)² + 4M2², z1z2 − (M1² + M2²),
+    Im R, Im R̃ and R2 − conj(R1)."""
+    iu, m1, m2 = Z["iu"], Z["M1"], Z["M2"]
+    cz1, cz2 = m1 + iu * m2, m1 - iu * m2
+
+    def at_state(p):
+        e = p.compose([(Z["z1"], cz1), (Z["z2"], cz2)])
+        return e.rem(iu**2 + 1)
+
+    Rst = toR(Rz)
+    return [
+        at_state((Z["z1"] - Z["z2"]) ** 2) + 4 * m2**2,
+        at_state(Z["z1"] * Z["z2"]) - m1**2 - m2**2,
+        _imag(at_state(Rst), iu),
+        _imag(at_state(a0), iu),
+        at_state(toR(R2)) - _conj(at_state(toR(R1)), iu),
+    ]
 
 
 def _imag(p, iu):

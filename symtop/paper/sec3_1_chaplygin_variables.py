@@ -109,42 +109,49 @@ def decide_variables(fm: Formula) -> Check:
     )
     ok = p == 0 and sp.expand(D - 16 * (M1**2 + M2**2 + M3**2)) == 0
     if ok:
-        # the unreduced relations lie in the ideal (W² − D): one membership with tags t1..t4
-        T0 = sp.expand(
-            sp.Symbol("t1") * (sp.sympify(fm["sumsq"]).subs(sub) - (M1**2 + M2**2))
-            + sp.Symbol("t2") * (sp.sympify(fm["M3"]).subs(sub) - M3)
-            + sp.Symbol("t3") * (sp.sympify(fm["G"]).subs(sub) ** 2 - (M1**2 + M2**2 + M3**2))
-            + sp.Symbol("t4") * (sp.sympify(fm["L"]).subs(sub) - M3)
-        )
-        gW = to_poly(Wd**2 - D, Rg)
-        (q,), r = to_poly(T0, Rg).div([gW])
-        if r != 0:
-            raise ArithmeticError("the reduction modulo W² − D is not exact")
-        c = cert.membership(
-            to_poly(T0, Rg),
-            [gW],
-            [q],
-            summary + " All vanish: G = u + v = |M| (W = 4|M| ≥ 0), L = M3.",
-        )
-        statement = [
-            ("u", U),
-            ("v", V),
-            ("sumsq", fm["sumsq"]),
-            ("P_M3", fm["M3"]),
-            ("G", fm["G"]),
-            ("L", fm["L"]),
-        ]
-        construction = (
-            "t1*(sumsq - (M1**2 + M2**2)) + t2*(P_M3 - M3) "
-            "+ t3*(G**2 - (M1**2 + M2**2 + M3**2)) + t4*(L - M3)"
-        )
-        return Check(True, cert.bound(c, statement, construction))
+        return Check(True, _variables_certificate(fm, U, V, D, Rg, summary))
     return Check(
         False,
         cert.nonzero(p, summary + " Not all vanish:")
         if p != 0
         else cert.Certificate("none", summary + f" D = {sp.sstr(D)} ≠ 16|M|²."),
     )
+
+
+def _variables_certificate(fm: Formula, U, V, D, Rg, summary: str) -> cert.Certificate:
+    """The unreduced relations of g2p5f1 at u = U, v = V lie in the ideal (W² − D): one
+    membership with tags t1..t4, bound to the statement."""
+    Wd = sp.Symbol("W")
+    sub = {u: U, v: V}
+    T0 = sp.expand(
+        sp.Symbol("t1") * (sp.sympify(fm["sumsq"]).subs(sub) - (M1**2 + M2**2))
+        + sp.Symbol("t2") * (sp.sympify(fm["M3"]).subs(sub) - M3)
+        + sp.Symbol("t3") * (sp.sympify(fm["G"]).subs(sub) ** 2 - (M1**2 + M2**2 + M3**2))
+        + sp.Symbol("t4") * (sp.sympify(fm["L"]).subs(sub) - M3)
+    )
+    gW = to_poly(Wd**2 - D, Rg)
+    (q,), r = to_poly(T0, Rg).div([gW])
+    if r != 0:
+        raise ArithmeticError("the reduction modulo W² − D is not exact")
+    c = cert.membership(
+        to_poly(T0, Rg),
+        [gW],
+        [q],
+        summary + " All vanish: G = u + v = |M| (W = 4|M| ≥ 0), L = M3.",
+    )
+    statement = [
+        ("u", U),
+        ("v", V),
+        ("sumsq", fm["sumsq"]),
+        ("P_M3", fm["M3"]),
+        ("G", fm["G"]),
+        ("L", fm["L"]),
+    ]
+    construction = (
+        "t1*(sumsq - (M1**2 + M2**2)) + t2*(P_M3 - M3) "
+        "+ t3*(G**2 - (M1**2 + M2**2 + M3**2)) + t4*(L - M3)"
+    )
+    return cert.bound(c, statement, construction)
 
 
 # --- g2p5f2 -----------------------------------------------------------------------------
@@ -172,26 +179,9 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
         sub = {h: hv, f: fv, x: xv}
         P1 = sp.lambdify(u, sp.sympify(fm["P1"]).subs(sub), modules="mpmath")
         P2 = sp.lambdify(v, sp.sympify(fm["P2"]).subs(sub), modules="mpmath")
-        co = {
-            k: sp.lambdify((u, v), sp.sympify(fm[k]), modules="mpmath")
-            for k in ("a1", "b1", "c1", "a2", "b2", "c2")
-        }
         times = [numeric.mpf(t, dps) for t in T_SAMPLES]
         ys = numeric.trajectory(rhs, y0, times, dps)
-        worst, signs, uv = mp.mpf(0), [], []
-        for y in ys:
-            Xf = rhs(0, y)
-            uu, vv = Uf(*y), Vf(*y)
-            du = mp.diff(lambda e, y=y, Xf=Xf: Uf(*[a + e * b for a, b in zip(y, Xf)]), 0)
-            dv = mp.diff(lambda e, y=y, Xf=Xf: Vf(*[a + e * b for a, b in zip(y, Xf)]), 0)
-            c_ = {k: fn(uu, vv) for k, fn in co.items()}
-            det = c_["a1"] * c_["b2"] - c_["a2"] * c_["b1"]
-            Xr = (c_["c1"] * c_["b2"] - c_["c2"] * c_["b1"]) / det
-            Yr = (c_["a1"] * c_["c2"] - c_["a2"] * c_["c1"]) / det
-            for d_, r_, Pv in ((du, Xr, P1(uu)), (dv, Yr, P2(vv))):
-                worst = max(worst, abs(d_**2 - r_**2 * Pv) / max(1, abs(d_**2)))
-            signs.append((mp.sign(du / Xr), mp.sign(dv / Yr)))
-            uv.append((uu, vv))
+        worst, signs, uv = _relation_residuals(fm, rhs, Uf, Vf, P1, P2, ys)
         same = all(sg == signs[0] for sg in signs)
         a2 = sp.sympify(fm["a2"])
         b2 = sp.sympify(fm["b2"])
@@ -216,6 +206,31 @@ def chaplygin_witness(fm: Formula, dps: int = numeric.DIGITS) -> Witness:
             f"the squared relations at t = {', '.join(T_SAMPLES)}: {mp.nstr(worst, 5)}; quadrature "
             f"time {mp.nstr(Tq, 15)} vs integration time {mp.nstr(dt, 15)}; constant branches: {same}",
         )
+
+
+def _relation_residuals(fm: Formula, rhs, Uf, Vf, P1, P2, ys):
+    """At each sample y: the relative residuals of (du/dt)² = X²P1(u), (dv/dt)² = Y²P2(v) (X, Y
+    solved from g2p5f2; derivatives along the Def1 field by ``mp.diff``), the branch signs of
+    du/X, dv/Y and (u, v).  Returns (worst residual, signs, (u, v) per sample)."""
+    co = {
+        k: sp.lambdify((u, v), sp.sympify(fm[k]), modules="mpmath")
+        for k in ("a1", "b1", "c1", "a2", "b2", "c2")
+    }
+    worst, signs, uv = mp.mpf(0), [], []
+    for y in ys:
+        Xf = rhs(0, y)
+        uu, vv = Uf(*y), Vf(*y)
+        du = mp.diff(lambda e, y=y, Xf=Xf: Uf(*[a + e * b for a, b in zip(y, Xf)]), 0)
+        dv = mp.diff(lambda e, y=y, Xf=Xf: Vf(*[a + e * b for a, b in zip(y, Xf)]), 0)
+        c_ = {k: fn(uu, vv) for k, fn in co.items()}
+        det = c_["a1"] * c_["b2"] - c_["a2"] * c_["b1"]
+        Xr = (c_["c1"] * c_["b2"] - c_["c2"] * c_["b1"]) / det
+        Yr = (c_["a1"] * c_["c2"] - c_["a2"] * c_["c1"]) / det
+        for d_, r_, Pv in ((du, Xr, P1(uu)), (dv, Yr, P2(vv))):
+            worst = max(worst, abs(d_**2 - r_**2 * Pv) / max(1, abs(d_**2)))
+        signs.append((mp.sign(du / Xr), mp.sign(dv / Yr)))
+        uv.append((uu, vv))
+    return worst, signs, uv
 
 
 def time_factor_ansatz(fm: Formula) -> sp.Poly:

@@ -82,24 +82,7 @@ def solve_P_ansatz(R_expr, tau=1, rows_first: int = 3000) -> AnsatzResult:
     # there => the only candidate, which is then proven (or refuted) by the full exact decision.
     step = max(1, len(monos) // rows_first)
     for chosen in (monos[::step], monos):
-        index = {m: i for i, m in enumerate(chosen)}
-        rows = [[flint.fmpq(0)] * (n + 1) for _ in chosen]
-        for k, cl in enumerate(cols):
-            for m, cf in zip(cl.monoms(), cl.coeffs()):
-                i = index.get(tuple(m))
-                if i is not None:
-                    rows[i][k] = cf
-        for m, cf in zip(nf0.monoms(), nf0.coeffs()):
-            i = index.get(tuple(m))
-            if i is not None:
-                rows[i][n] = cf
-        rref, rank = flint.fmpq_mat(rows).rref()
-        pivots = []
-        for i in range(rank):
-            for k in range(n + 1):
-                if rref[i, k] != 0:
-                    pivots.append(k)
-                    break
+        rref, rank, pivots = _ansatz_rref(chosen, cols, nf0, n)
         if n in pivots or rank == n:
             break
     used = len(chosen)
@@ -116,6 +99,30 @@ def solve_P_ansatz(R_expr, tau=1, rows_first: int = 3000) -> AnsatzResult:
     if decide_kovalevskaya(form.replace(P=P)).holds is not True:
         return AnsatzResult(None, rank, n, used, len(monos), "refuted")
     return AnsatzResult(P, rank, n, used, len(monos), "unique")
+
+
+def _ansatz_rref(chosen: list, cols: list, nf0, n: int):
+    """The reduced row echelon form, rank and pivot columns of the ansatz's linear system
+    restricted to the monomials ``chosen`` (columns: the n unknowns, then the right-hand side)."""
+    index = {m: i for i, m in enumerate(chosen)}
+    rows = [[flint.fmpq(0)] * (n + 1) for _ in chosen]
+    for k, cl in enumerate(cols):
+        for m, cf in zip(cl.monoms(), cl.coeffs()):
+            i = index.get(tuple(m))
+            if i is not None:
+                rows[i][k] = cf
+    for m, cf in zip(nf0.monoms(), nf0.coeffs()):
+        i = index.get(tuple(m))
+        if i is not None:
+            rows[i][n] = cf
+    rref, rank = flint.fmpq_mat(rows).rref()
+    pivots = []
+    for i in range(rank):
+        for k in range(n + 1):
+            if rref[i, k] != 0:
+                pivots.append(k)
+                break
+    return rref, rank, pivots
 
 
 def _coeffs_S(q):

@@ -243,50 +243,65 @@ def kovalevskaya_family_analysis(check_values: Sequence = (1, 2, 4)) -> FamilyAn
     params = []
     steps = []
     for b in bs:
-        _c, fl = sp.factor_list(sp.numer(sp.together(sp.expand(b.poly))), rho, a)
-        per = []
-        for f, _e in fl:
-            if f.has(a) and f.has(rho):
-                d = sp.degree(f, rho)
-                sol = sp.solve(f.subs(rho, k), a)
-                if len(sol) != 1:
-                    raise ArithmeticError(f"factor {f} not solvable for a uniquely")
-                per.append((d, sp.simplify(sol[0]), f))
+        per = _balance_parameters(b, a, k)
         params.append(per)
         steps.append(
             f"balance m = {[b.c0[v] for v in Y[:3]]}, g = {[b.c0[v] for v in Y[3:]]}: "
             f"det(K − ρ) = {b.poly}; a = "
             + ", ".join(f"{p} (from {f} = 0 at ρ = k)" for _d, p, f in per)
         )
-    quad = [p for per in params for d, p, _f in per if d == 2]
-    lin = [p for per in params for d, p, _f in per if d == 1]
-    cand: list = []
-    if quad and lin:
-        L = None
-        for q in quad:
-            vertex = sp.solve(sp.diff(q, k), k)[0]
-            low = min(q.subs(k, sp.floor(vertex)), q.subs(k, sp.ceiling(vertex)))
-            L = low if L is None else max(L, low)
-            steps.append(f"{q} − {low} = {sp.factor(q - low)} ≥ 0 at every integer k: a ≥ {low}")
-        vals = set()
-        for p in lin:
-            ks = _integer_points(p >= L, k)
-            steps.append(f"{p} ≥ {L} only for the integers k ∈ {ks}")
-            vals |= {p.subs(k, n) for n in ks if sp.denom(sp.together(p)).subs(k, n) != 0}
-        for v in sorted(vals):
-            in_all = True
-            for per in params:
-                for _d, p, _f in per:
-                    sol = [r for r in sp.solve(sp.Eq(p, v), k) if r.is_integer]
-                    in_all = in_all and bool(sol)
-            if in_all:
-                cand.append(v)
-        steps.append(f"values in every balance's set: a ∈ {cand}")
+    cand = _common_values(params, k, steps)
     checks = {}
     for v in check_values:
         Sv = S.subs({a: sp.Rational(v)})
         checks[v] = [(b, laurent_check(Sv, b)) for b in balances(Sv)]
     return FamilyAnalysis(bs, params, cand, checks, steps)
+
+
+def _balance_parameters(b, a: sp.Symbol, k: sp.Symbol) -> list:
+    """(degree in ρ, a = φ(k), factor) for each factor of the balance's resonance polynomial
+    that involves both a and ρ, solved for a at the integer root ρ = k."""
+    _c, fl = sp.factor_list(sp.numer(sp.together(sp.expand(b.poly))), rho, a)
+    per = []
+    for f, _e in fl:
+        if f.has(a) and f.has(rho):
+            d = sp.degree(f, rho)
+            sol = sp.solve(f.subs(rho, k), a)
+            if len(sol) != 1:
+                raise ArithmeticError(f"factor {f} not solvable for a uniquely")
+            per.append((d, sp.simplify(sol[0]), f))
+    return per
+
+
+def _common_values(params: list, k: sp.Symbol, steps: list) -> list:
+    """The values of a in every balance's set: the quadratic factors bound a below, the linear
+    ones then allow finitely many integers k (the steps are appended to ``steps``)."""
+    quad = [p for per in params for d, p, _f in per if d == 2]
+    lin = [p for per in params for d, p, _f in per if d == 1]
+    cand: list = []
+    if not (quad and lin):
+        return cand
+    L = None
+    for q in quad:
+        vertex = sp.solve(sp.diff(q, k), k)[0]
+        low = min(q.subs(k, sp.floor(vertex)), q.subs(k, sp.ceiling(vertex)))
+        L = low if L is None else max(L, low)
+        steps.append(f"{q} − {low} = {sp.factor(q - low)} ≥ 0 at every integer k: a ≥ {low}")
+    vals = set()
+    for p in lin:
+        ks = _integer_points(p >= L, k)
+        steps.append(f"{p} ≥ {L} only for the integers k ∈ {ks}")
+        vals |= {p.subs(k, n) for n in ks if sp.denom(sp.together(p)).subs(k, n) != 0}
+    for v in sorted(vals):
+        in_all = True
+        for per in params:
+            for _d, p, _f in per:
+                sol = [r for r in sp.solve(sp.Eq(p, v), k) if r.is_integer]
+                in_all = in_all and bool(sol)
+        if in_all:
+            cand.append(v)
+    steps.append(f"values in every balance's set: a ∈ {cand}")
+    return cand
 
 
 @dataclass
