@@ -121,24 +121,7 @@ def cmd_check(args) -> int:
     if r.error:
         print(f"error:       {r.error.splitlines()[0]}")
     if c is not None:
-        ex = dict(c.extra)
-        if "truth" in ex:
-            print(f"truth:       {ex['truth']}")
-        if "independent" in ex:
-            print(f"independent of H and the Casimirs: {ex['independent']}")
-        ok = c.recheck() if c.kind != "none" else None
-        print(f"certificate: {c.kind} — {c.summary}")
-        print(f"  re-checked from its strings: {'yes' if ok else 'NO' if ok is False else '-'}")
-        print(f"  variables:  {', '.join(c.variables)}")
-        print(f"  target:     {_short(c.target)}")
-        if c.generators:
-            print(f"  generators: {'; '.join(_short(g, 120) for g in c.generators)}")
-        if c.cofactors:
-            print(f"  cofactors:  {'; '.join(_short(q, 120) for q in c.cofactors)}")
-        if c.power != 1:
-            print(f"  power:      {c.power}")
-        if c.kind == "nonzero":
-            print(f"  residue:    {_short(c.residue)}")
+        _print_certificate(c)
     if r.witness is not None:
         w = r.witness
         print(
@@ -147,6 +130,28 @@ def cmd_check(args) -> int:
         )
     print(f"LaTeX:       {claim.printed_latex}")
     return 0 if r.status == "verified" else 1
+
+
+def _print_certificate(c) -> None:
+    """The certificate's kind of truth, summary, re-check and strings (shortened)."""
+    ex = dict(c.extra)
+    if "truth" in ex:
+        print(f"truth:       {ex['truth']}")
+    if "independent" in ex:
+        print(f"independent of H and the Casimirs: {ex['independent']}")
+    ok = c.recheck() if c.kind != "none" else None
+    print(f"certificate: {c.kind} — {c.summary}")
+    print(f"  re-checked from its strings: {'yes' if ok else 'NO' if ok is False else '-'}")
+    print(f"  variables:  {', '.join(c.variables)}")
+    print(f"  target:     {_short(c.target)}")
+    if c.generators:
+        print(f"  generators: {'; '.join(_short(g, 120) for g in c.generators)}")
+    if c.cofactors:
+        print(f"  cofactors:  {'; '.join(_short(q, 120) for q in c.cofactors)}")
+    if c.power != 1:
+        print(f"  power:      {c.power}")
+    if c.kind == "nonzero":
+        print(f"  residue:    {_short(c.residue)}")
 
 
 def _short(s: str, n: int = 300) -> str:

@@ -182,7 +182,25 @@ def figure_bytes(P: Portrait, fmt: str) -> bytes:
             ax.plot(
                 s.points[:, 0], s.points[:, 1], ",", ms=0.6, color=cmap(i % 20), rasterized=True
             )
-    for p in P.periodic:
+    _draw_periodic(ax, P.periodic)
+    ax.set_xlim(0, 2 * math.pi)
+    ax.set_ylim(-1, 1)
+    ax.set_xticks([0, math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi])
+    ax.set_xticklabels(["0", "π/2", "π", "3π/2", "2π"])
+    ax.set_xlabel("l")
+    ax.set_ylabel("L/G")
+    ax.set_title(title(P.spec), fontsize=9)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format=fmt, dpi=150)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def _draw_periodic(ax, periodic: list) -> None:
+    """The periodic solutions' crossings: o elliptic, x hyperbolic, s parabolic, d unknown
+    (red when the section disagrees with β²), labelled by their family."""
+    for p in periodic:
         if p.k is None:
             continue
         mk = {"elliptic": "o", "hyperbolic": "x", "parabolic": "s"}.get(p.section_kind or "", "d")
@@ -204,18 +222,6 @@ def figure_bytes(P: Portrait, fmt: str) -> bytes:
                 textcoords="offset points",
                 fontsize=7,
             )
-    ax.set_xlim(0, 2 * math.pi)
-    ax.set_ylim(-1, 1)
-    ax.set_xticks([0, math.pi / 2, math.pi, 3 * math.pi / 2, 2 * math.pi])
-    ax.set_xticklabels(["0", "π/2", "π", "3π/2", "2π"])
-    ax.set_xlabel("l")
-    ax.set_ylabel("L/G")
-    ax.set_title(title(P.spec), fontsize=9)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=150)
-    plt.close(fig)
-    return buf.getvalue()
 
 
 def to_json(P: Portrait) -> dict:
