@@ -78,7 +78,7 @@ NUMBERS = st.one_of(
 FUNCS = st.sampled_from(
     ["sqrt", "sin", "cos", "exp", "cosh", "tanh", "Rational", "Symbol", "Tuple", "Eq", "log",
      "Abs", "cn", "sn", "dn", "FiniteSet", "Interval", "Interval.open", "Union", "getattr",
-     "__import__", "eval", "M1"]
+     "__import__", "eval", "M1", "Matrix"]
 )  # fmt: skip
 OPS = st.sampled_from(["+", "-", "*", "/", "**", "^", "%", "//", "@", "<", "==", " and ", ","])
 

@@ -14,7 +14,8 @@ Grammar (``^`` is a synonym of ``**``; spaces, tabs and newlines are blanks)::
     key      := name | "Symbol('" text "')"   (read_formula: any short printable ASCII text,
                                                as symtop names items, Symbol('M1,M2'))
     label    := a quoted ASCII string, a name tag in a Tuple (read_formula only)
-    value    := expr | set | cond                     (set and cond: read_formula only)
+    value    := expr | set | cond | matrix            (set, cond, matrix: read_formula only)
+    matrix   := "Matrix([" row {"," row} "])"   row := "[" expr {"," expr} "]" | expr
     cond     := expr ("<" | "<=" | ">" | ">=") expr | "Eq(" expr "," expr ")" | "Ne(" … ")"
               | cond "&" cond | cond "|" cond | "~" cond | "And(" … ")" | "Or(" … ")"
               | "Not(" cond ")" | True | False                (a range or a condition)
@@ -126,7 +127,9 @@ CONSTANTS: Mapping[str, sp.Expr] = {"I": sp.I, "pi": sp.pi, "E": sp.E}
 _MAGNITUDE = {"I": 1.0, "pi": math.pi, "E": math.e}
 STRUCTURE = (
     "Tuple", "Eq", "Ne", "And", "Or", "Not", "FiniteSet", "Interval", "Union", "Rational", "Symbol",
+    "Matrix",
 )  # fmt: skip
+MAX_ENTRIES = 10_000  # entries of a Matrix (read_formula)
 RESERVED = ("oo", "zoo", "nan", "EmptySet")
 CONSTRUCTIONS = ("bracket", "jacobi", "dt", "diff", "numer", "denom", "subs")
 """The operations of a certificate's construction, read (not evaluated) by read_formula."""
@@ -404,7 +407,24 @@ class _Walker:
             return sp.Union(*sets, evaluate=False)
         if self._is_condition(node):
             return self.condition(node)
+        if self._is_call(node, "Matrix"):
+            return self.matrix(node)
         return self.finish(node, self.expr(node)[0])
+
+    def matrix(self, node):
+        """``Matrix([[a, b], [c, d]])`` (rows of expressions, as SymPy prints a matrix) or
+        ``Matrix([a, b])`` (a column): an immutable matrix of at most MAX_ENTRIES entries."""
+        if len(node.args) != 1 or node.keywords or not isinstance(node.args[0], ast.List):
+            self.fail(node, "Matrix takes one list of rows")
+        rows = node.args[0].elts
+        if not rows:
+            self.fail(node, "an empty Matrix")
+        table = [r.elts if isinstance(r, ast.List) else [r] for r in rows]
+        if len({len(r) for r in table}) != 1 or not table[0]:
+            self.fail(node, "the rows of a Matrix must have one length")
+        if len(table) * len(table[0]) > MAX_ENTRIES:
+            self.fail(node, f"a Matrix of more than {MAX_ENTRIES} entries")
+        return sp.ImmutableMatrix([[self.finish(e, self.expr(e)[0]) for e in r] for r in table])
 
     def _is_condition(self, node) -> bool:
         return (
