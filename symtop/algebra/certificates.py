@@ -377,11 +377,12 @@ def _statement_inputs(inputs) -> tuple[tuple[str, str], ...]:
     return tuple(out)
 
 
-def _statement_names(names, inputs) -> tuple[str, ...]:
-    """``names`` and every other free name of the inputs' formulas that is not an input."""
+def _statement_names(names, inputs, construction: str = "") -> tuple[str, ...]:
+    """``names`` and every other free name of the inputs' formulas (and of the construction)
+    that is not an input."""
     own = {k for k, _ in inputs}
     more = set()
-    for _k, v in inputs:
+    for v in [v for _k, v in inputs] + [construction]:
         more |= set(re.findall(r"\b[A-Za-z_][A-Za-z_0-9]*\b", v))
     funcs = {"Rational", "Tuple", "Symbol", "Eq", "numer", "denom", "subs", "diff", "rem", "coeff"}
     funcs |= {"bracket", "jacobi", "dt"}
@@ -392,7 +393,8 @@ def _statement_names(names, inputs) -> tuple[str, ...]:
 def _bind_checked(c: Certificate, inputs, construction: str, structure: str = "") -> Certificate:
     """``c`` bound to its statement; the construction must give exactly the stored target."""
     ins = _statement_inputs(inputs)
-    c = bound(c, ins, construction, structure, variables=_statement_names(c.variables, ins))
+    names = _statement_names(c.variables, ins, construction)
+    c = bound(c, ins, construction, structure, variables=names)
     rd = recompute.Reader(c.variables, c.inputs, c.structure)
     if not rd.equal(rd.read(construction), rd.read(c.target)):
         raise ValueError(f"the construction does not give the stored target: {construction[:200]}")

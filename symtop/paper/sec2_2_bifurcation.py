@@ -124,10 +124,22 @@ def decide_f_star(fm: Formula) -> Check:
         B.mod_circle(V.subs(comp.parametrisation)).subs(a, c / t)
         for V in (top.H.as_expr(), top.integrals["F3"].as_expr())
     ]
+    # the statement: the route-2 factor, the printed h(t), k²(t), H and F3 of the body; on the
+    # family γ2² is reduced by the circle γ2² = 1 − γ1² before γ1 = c/t is put in
+    on = "subs(rem(subs({}, M2, 0, M3, 0, g3, 0, M1, t), g2, g2**2 - 1 + g1**2), g1, c/t)"
     cer = cert.vanishing(
         [res, vals[0] - fm["h"], vals[1] - fm["k2"]],
         "Identities in Q(c, t): IV(h(t), c, k²(t)) = 0, and H, F3 on the family "
         "M2 = M3 = γ3 = 0, M1 = t, γ1 = c/t equal the printed h(t), k²(t).",
+        statement=(
+            [("IV", iv[0].as_expr()), ("h_t", fm["h"]), ("k2_t", fm["k2"])]
+            + [("Hb", top.H.as_expr()), ("F3b", top.integrals["F3"].as_expr())],
+            [
+                "subs(IV, h, h_t, k2, k2_t)",
+                on.format("Hb") + " - h_t",
+                on.format("F3b") + " - k2_t",
+            ],
+        ),
     )
     return Check(cer.kind == "identity", cer)
 
@@ -166,7 +178,8 @@ def decide_meet(fm: Formula) -> Check:
     R = ring_of(("h", "k2"))
     gens = [R.from_expr(q) for q in comps]
     certs = []
-    for target, pw in ((h - fm["h"], 2), (k2 - fm["k2"], 1)):
+    ins = [("h0", fm["h"]), ("k20", fm["k2"])]
+    for (target, pw), made in zip(((h - fm["h"], 2), (k2 - fm["k2"], 1)), ("h - h0", "k2 - k20")):
         qs, r = sp.reduced(sp.expand(target**pw), comps, h, k2, order="lex")
         if r != 0:
             return Check(
@@ -177,15 +190,14 @@ def decide_meet(fm: Formula) -> Check:
                     f"is {r}; the point {pt} is not the common point.",
                 ),
             )
-        certs.append(
-            cert.membership(
-                R.from_expr(sp.expand(target)),
-                gens,
-                [R.from_expr(sp.expand(q)) for q in qs],
-                f"({target})^{pw} ∈ ({', '.join(map(str, comps))}).",
-                power=pw,
-            )
+        member = cert.membership(
+            R.from_expr(sp.expand(target)),
+            gens,
+            [R.from_expr(sp.expand(q)) for q in qs],
+            f"({target})^{pw} ∈ ({', '.join(map(str, comps))}).",
+            power=pw,
         )
+        certs.append(cert.bound(member, ins, made))  # the target from the printed point
     on = cert.vanishing_at(comps, pt, f"both components {comps} vanish at {pt}", ("h", "k2"))
     ok = cert.proves(on, *certs)
     return Check(bool(ok), certs[0].with_parts(certs[1], on) if on.kind == "identity" else on)

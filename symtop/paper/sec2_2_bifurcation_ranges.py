@@ -43,13 +43,20 @@ def decide_f8(fm: Formula) -> Check:
     iip = next(q for q in route2_polys() if B.name_kovalevskaya(q) == "II+III")
     bp = sp.Poly(sp.expand(fm["branch"]), h, c, k2)
     ids = [fm["branch"] - bp.LC() / iip.LC() * iip.as_expr()]
+    # the statement: the printed branch and upper end, the route-2 factor, the energy on each
+    # family (H on its parametrisation, |γ| = 1) and the splittings u·g²/d
+    ins = [("branch", fm["branch"]), ("upper", fm["upper"]), ("IIp", iip.as_expr())]
+    ins.append(("lam", bp.LC() / iip.LC()))
+    cons = ["branch - lam*IIp"]
     comps = [cp for cp in B.kovalevskaya_route2()["components"] if cp.what.startswith("II+III")]
     C = sp.Symbol("C")
     signs, roots, lines, ok = [], [], [], True
-    for cp in comps:
+    for i, cp in enumerate(comps, start=1):
         hh = h_on(cp)
         u_, g_, d_, _ = B.square_times(fm["upper"] - hh, (a, c))
         ids.append(fm["upper"] - hh - u_ * g_**2 / d_)
+        ins += [(f"hf{i}", hh), (f"u{i}", u_), (f"g{i}", g_), (f"d{i}", d_)]
+        cons.append(f"upper - hf{i} - u{i}*g{i}**2/d{i}")
         ud = B.even_in(u_ * d_, c, C)
         gl = sp.Poly(g_, a)
         if ud is None or ud.free_symbols - {C} or gl.degree() != 1:
@@ -70,11 +77,14 @@ def decide_f8(fm: Formula) -> Check:
             )
         signs.append(ud)
         roots.append(-gl.nth(0) / gl.nth(1))
+        ins.append((f"r{i}", f"-coeff(g{i}, a, 0)/coeff(g{i}, a, 1)"))
         lines.append(f"{cp.slice}: upper − h = ({u_})·({g_})²/({d_}), double root γ1 = {roots[-1]}")
     if ok and len(roots) == 2:
         prod = (1 - roots[0] ** 2) * (1 - roots[1] ** 2)
         u_, g_, d_, _ = B.square_times(-prod, (c,))
         ids.append(prod + u_ * g_**2 / d_)
+        ins += [("u0", u_), ("g0", g_), ("d0", d_)]
+        cons.append("(1 - r1**2)*(1 - r2**2) + u0*g0**2/d0")
         ud = B.even_in(u_ * d_, c, C)
         if ud is None or ud.free_symbols - {C}:
             ok = False
@@ -89,6 +99,7 @@ def decide_f8(fm: Formula) -> Check:
         "family upper − h(γ1, c) = u·g²/d; (1 − a0²)(1 − a0'²) = −u·g²/d. "
         + "; ".join(lines)
         + ".",
+        statement=(ins, cons),
     )
     sgc = cert.signed(signs, [C], "The factors u·d (C = c² ≥ 0), so u·g²/d ≥ 0 for c ≠ 0.")
     ok = ok and cert.proves(idc, sgc)
@@ -117,7 +128,11 @@ def decide_class2(fm: Formula) -> Check:
         [C, w],
         "h − lower on the II+III families on S and S'' with γ1 = (1 − w)/(1 + w), c² = C.",
     )
-    idc = cert.vanishing(ids, "Identity: upper − c² = 0 (the class-II upper end is the vertex).")
+    idc = cert.vanishing(
+        ids,
+        "Identity: upper − c² = 0 (the class-II upper end is the vertex).",
+        statement=([("upper", fm["upper"])], ["upper - c**2"]),
+    )
     pc = cert.vanishing_at(
         at1, {a: 1}, "h − lower vanishes at γ1 = 1 on S and S'' (the minimum is attained).", (a, c)
     )

@@ -69,15 +69,21 @@ def decide_branches(fm: Formula) -> Check:
         return Check(False, cert.undecided("the printed branch I is the zero polynomial"))
     lcI = sp.Poly(fm["I"], h, f).LC() / named["I"].LC()
     parts = [cert.minus(fm["I"], sp.Mul(lcI, named["I"].as_expr(), evaluate=False))]
+    # the statement: the printed I and parametrisations, the route-2 factors
+    ins = [("I", fm["I"]), ("QI", named["I"].as_expr()), ("lam", lcI)]
+    cons = ["I - lam*QI"]
     for name, kh, kf in (("II", "II_h", "II_f"), ("III", "III_h", "III_f")):
         q = named[name].as_expr()
         parts.append(q.subs({h: sp.UnevaluatedExpr(fm[kh]), f: sp.UnevaluatedExpr(fm[kf])}))
+        ins += [(f"Q{name}", q), (kh, fm[kh]), (kf, fm[kf])]
+        cons.append(f"subs(Q{name}, h, {kh}, f, {kf})")
     cer = cert.vanishing(
         parts,
         "Identities: printed I = f (the route-2 factor); the route-2 factors "
         f"II: {named['II'].as_expr()}, III: {named['III'].as_expr()} vanish at the printed "
         "(h(t), f(t)).",
         names=("t", "h", "f"),
+        statement=(ins, cons),
     )
     return Check(cer.kind == "identity", cer)
 
