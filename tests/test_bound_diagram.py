@@ -63,3 +63,32 @@ def test_sturm_count_bound_to_its_polynomial():
     assert all(x.failures(True) == [] for x in _walk(cer))
     # another polynomial in the statement: its chain no longer fits
     assert not _tamper(cer, "sturm_p", "27*c**4 - 63").recheck()
+
+
+FAST_DIAGRAM = (
+    "diagram.stab1",
+    "diagram.classII",
+    "diagram.merge",
+    "diagram.meet",
+    "diagram.sqrt2",
+)
+
+
+@pytest.mark.parametrize("cid", FAST_DIAGRAM)
+def test_diagram_claim_certificates_bound(cid):
+    from symtop.registry import get
+
+    cl = get(cid)
+    fm = cl.corrected if cl.corrected is not None else cl.printed
+    chk = cl.decide(fm)
+    assert chk.holds
+    subs = list(_walk(chk.certificate))
+    for sub in subs:
+        if sub.kind in ("identity", "ideal", "nonzero"):
+            assert sub.construction, f"{cid}: unbound {sub.kind}: {sub.summary[:80]}"
+        assert sub.failures(True) == [], f"{cid}: {sub.summary[:80]}"
+    # tampering with a stated input (the first one of each bound identity) is caught
+    for sub in subs:
+        if sub.kind == "identity" and sub.inputs:
+            name, text = sub.inputs[0]
+            assert not _tamper(replace(sub, parts=()), name, f"2*({text}) + 1").recheck(), cid

@@ -169,17 +169,24 @@ def decide_II_IV(fm: Formula) -> Check:
     lin0, r = lin[hit[0]], roots[hit[0]]
     lam_ = sp.Poly(sp.expand(r), C).coeff_monomial(C)
     qs, rem = sp.div(on, lin0.as_expr(), kk, C)
+    # the statement: IV, its form on the parabola in C = c² (checked against IV at C = c²), the
+    # linear factor and quotient (the remainder is on − q·lin too), λ and the printed value
+    ins = [("IV", iv), ("on", on), ("lin", lin0.as_expr()), ("q", qs), ("lam", lam_)]
+    ins += [("c2", fm["c2"]), ("r", "-coeff(lin, k, 0)/coeff(lin, k, 1)")]
+    cons = ["on - q*lin", "r - lam*(C - c2)", "subs(IV, h, c**2 - k, k2, k**2) - subs(on, C, c**2)"]
     ident = cert.vanishing(
         [
             on - qs * lin0.as_expr() if rem == 0 else rem,
             cert.minus(r, sp.Mul(lam_, C - fm["c2"], evaluate=False)),
+            cert.minus(sp.expand(iv.subs({h: c**2 - kk, k2: kk**2})), on.subs(C, c**2)),
         ],
         f"IV(c² − k, c, k²) = {sp.factor(on)} (C = c²); its linear factors give k = "
         f"{[str(r_) for r_ in roots]}; the crossing k = {r} = ({lam_})·(C − {fm['c2']}), "
         f"λ = {lam_} > 0, is on class II (k > 0) iff c² > {fm['c2']} (the other linear root is "
         "the common end point h = c²/2 − 1 of II and IV; the squared factor is the III–IV "
         "tangency).",
-        names=("k", "C"),
+        names=("k", "C", "c"),
+        statement=(ins, cons),
     )
     ok = ident.kind == "identity" and lam_ > 0
     return Check(bool(ok), ident)

@@ -120,8 +120,11 @@ def decide_stability_iv(fm: Formula) -> Check:
         [C, w, s_, uu],
         f"t > c (c = C, t = C(1 + w)): −β² = N/D with N = {sp.factor(n_)} > 0 and D = {sp.factor(d_)} "
         "≥ 0 (D ≠ 0 for C > 0); t = −s: s² + us + u² ≥ 0 (= 0 only at s = u = 0).",
+        statement=_neg_statement(b2, ["numer(nb)", "denom(nb)", "s**2 + u*s + u**2"]),
     )
-    sg_strict = cert.signed([n_], [C, w], "N > 0.", strict=True)
+    sg_strict = cert.signed(
+        [n_], [C, w], "N > 0.", strict=True, statement=_neg_statement(b2, ["numer(nb)"])
+    )
     n_ends = len(set(ends))
     ok = bool(
         crit
@@ -135,6 +138,11 @@ def decide_stability_iv(fm: Formula) -> Check:
     if idc.kind != "identity":
         return Check(False, idc)
     return Check(False, _arc_counterexample(b2).with_parts(idc))
+
+
+def _neg_statement(b2, cons: list) -> tuple:
+    """β² on class IV and −β² at c = C, t = C(1 + w) (the branch t > c), for :func:`cert.signed`."""
+    return [("b2", b2), ("nb", "-subs(b2, c, C, t, C*(1 + w))")], cons
 
 
 def _arc_counterexample(b2):
