@@ -183,3 +183,10 @@ def test_layer_cli_usage(tmp_path):
     assert main(base + ["--layer", "0:1:1"]) == 2
     assert main(base + ["--layer", "0:1:3", "--jobs", "0"]) == 2
     assert not out.exists()
+
+
+def test_the_command_line_lists_the_tops_the_renderer_draws():
+    from symtop.cli import portrait as cli_portrait
+    from symtop.render import portraits
+
+    assert cli_portrait.TOPS == portraits.TOPS

@@ -61,10 +61,13 @@ def parse_perturb(text: str) -> float:
     return parse_number(m.group(1), "--perturb")
 
 
+# the tops symtop.render.portraits draws (a test keeps the two equal); not imported here, so that
+# building the command line does not load the paper's modules
+TOPS = ("kovalevskaya", "goryachev-chaplygin")
+
+
 def register(sub) -> None:
     """Add the ``portrait`` sub-command."""
-    from symtop.render.portraits import TOPS
-
     p = sub.add_parser("portrait", help="a phase portrait (Poincaré section g = const)")
     p.add_argument("top", choices=TOPS)
     p.add_argument("--h", required=True, help="energy h")
