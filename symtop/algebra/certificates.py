@@ -559,7 +559,13 @@ def positive_open(parts, variables, summary: str) -> tuple[Certificate, Certific
         names=[str(x_) for x_ in vs],
         statement=(ins, cons),
     )
-    sg = signed(rests, vs, summary + " The r are > 0 on the closed orthant.", strict=True)
+    sg = signed(
+        rests,
+        vs,
+        summary + " The r are > 0 on the closed orthant.",
+        strict=True,
+        statement=(ins, [f"part{i}/mon{i}" for i in range(1, len(rests) + 1)]),
+    )
     return idc, sg
 
 

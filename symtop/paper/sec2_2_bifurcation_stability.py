@@ -154,6 +154,7 @@ def _arc_counterexample(b2):
         f"Counterexample: at c = 8, t = −1 (between −c^{{1/3}} = −2 and −1/c = −1/8) "
         f"β² = {b2.subs(cex)} < 0: the t < 0 branch is elliptic there.",
         strict=True,
+        statement=([("b2", b2)], ["-subs(b2, c, 8, t, -1)"]),
     )
 
 
@@ -231,7 +232,11 @@ def decide_stability_c0(fm: Formula) -> Check:
         [fm["IVb"] * 4 * w], [w], "IVb on k² = 1, h = w > 0: IVb·β² = IVb·4h > 0."
     )
     sgs = cert.signed(
-        [-4 * fm["IVa"]], [w], "IVa on h² = k² − 1: IVa·β²·t² = −4·IVa > 0.", strict=True
+        [-4 * fm["IVa"]],
+        [w],
+        "IVa on h² = k² − 1: IVa·β²·t² = −4·IVa > 0.",
+        strict=True,
+        statement=([("IVa", fm["IVa"]), ("bIV", bs)], ["bIV*t**2*IVa"]),
     )
     subs = [ida, sga, idb, sgb, sgs]
     ok = idc.kind == "identity" and cert.proves(idc, *subs) and all(x_ == 0 for x_ in fam["X_K"])
