@@ -23,7 +23,7 @@ from symtop import registry
 from symtop.claims import run
 from symtop.render import latex as L
 from symtop.render import notation as N
-from symtop.render import report
+from symtop.render import report, report_latex
 from symtop.render.coverage import headings, seed_text
 
 
@@ -144,7 +144,7 @@ def _main(prefix: str, argv: list[str] | None) -> int:
     if args.latex:
         from symtop.cli.io import write_atomic
 
-        write_atomic(args.latex, report.to_latex(report.build(claims, results)))
+        write_atomic(args.latex, report_latex.to_latex(report.build(claims, results)))
         print(f"wrote {args.latex}")
     print(
         f"{len(claims) - len(bad)}/{len(claims)} claims of section {want} have their expected status"

@@ -23,7 +23,7 @@ from symtop.bodies.decide import identity
 from symtop.claims import Check, Claim, Formula, Result, Witness, run
 from symtop.cli.report import compile_latex, pdflatex
 from symtop.render import latex as L
-from symtop.render import report
+from symtop.render import report, report_latex, report_markdown
 from symtop.render.coverage import coverage
 from symtop.render.latex_normalize import canonical_math, normalize_latex
 
@@ -213,7 +213,11 @@ def test_certificates_are_rechecked(fake):
 
 def test_three_formats_carry_the_same_claims(fake):
     _, _, rep = fake
-    md, tex, js = report.to_markdown(rep), report.to_latex(rep), json.loads(report.to_json(rep))
+    md, tex, js = (
+        report_markdown.to_markdown(rep),
+        report_latex.to_latex(rep),
+        json.loads(report.to_json(rep)),
+    )
     for c in FAKE:
         assert f"`{c.id}`" in md
         assert L.text(c.id) in tex
@@ -228,7 +232,7 @@ def test_three_formats_carry_the_same_claims(fake):
 def test_latex_regression(fake):
     """The fake report's LaTeX, normalised, against the fixture (SYMTOP_REGEN=1 rewrites it)."""
     _, _, rep = fake
-    got = report.to_latex(rep)
+    got = report_latex.to_latex(rep)
     path = DATA / "report_fake.tex"
     if os.environ.get("SYMTOP_REGEN"):
         path.write_text(got, encoding="utf-8")
@@ -304,18 +308,18 @@ needs_tex = pytest.mark.skipif(
 
 @needs_tex
 def test_fake_report_compiles(fake):
-    assert compile_latex(report.to_latex(fake[2]), runs=1)[:4] == b"%PDF"
+    assert compile_latex(report_latex.to_latex(fake[2]), runs=1)[:4] == b"%PDF"
 
 
 @needs_tex
 def test_every_claim_renders_and_compiles(full):
-    assert compile_latex(report.to_latex(full[2]), runs=1)[:4] == b"%PDF"
+    assert compile_latex(report_latex.to_latex(full[2]), runs=1)[:4] == b"%PDF"
 
 
 @needs_tex
 @pytest.mark.slow
 def test_full_report_compiles(full_run):
-    assert compile_latex(report.to_latex(full_run[2]), runs=1)[:4] == b"%PDF"
+    assert compile_latex(report_latex.to_latex(full_run[2]), runs=1)[:4] == b"%PDF"
 
 
 @pytest.mark.slow
@@ -338,7 +342,7 @@ def test_full_report_lists_every_claim(full):
         for t in (c.title, c.statement, c.correction_note, *c.conventions, *c.hypotheses):
             L.text(t, unknown)
     assert not unknown, f"characters with no LaTeX mapping: {sorted(set(unknown))}"
-    md = report.to_markdown(rep)
+    md = report_markdown.to_markdown(rep)
     assert "## Coverage of the seed" in md and "Def8" in md
 
 
@@ -447,7 +451,7 @@ def test_claims_follow_the_seed_and_sections_list_what_lacks_a_claim():
     assert [e["id"] for e in sec["claims"]] == ["fake.f7", "fake.f12", "fake.text"]
     keys = [u["key"] for u in sec["uncovered"]]
     assert "g2p4f3" in keys and "g2p4f7" not in keys and "g2p4f12" not in keys
-    assert "without a claim yet" in report.to_markdown(rep)
+    assert "without a claim yet" in report_markdown.to_markdown(rep)
 
 
 def test_json_contract(fake):
@@ -492,7 +496,7 @@ CODE_TOKENS = ("**", "Tuple(", "Eq(", "Symbol(", "Formula(")
 
 def test_no_code_tokens_in_latex_or_markdown(full, fake):
     for rep in (full[2], fake[2]):
-        tex, md = report.to_latex(rep), report.to_markdown(rep)
+        tex, md = report_latex.to_latex(rep), report_markdown.to_markdown(rep)
         for tok in CODE_TOKENS:
             assert tok not in tex, tok
             assert tok not in md, tok
@@ -504,14 +508,14 @@ def test_misprint_table_groups_by_kind_with_rendered_formulas(full):
     assert rows, "the registry has misprints"
     order = [report.KIND_ORDER.index(m["kind"]) for m in rows]
     assert order == sorted(order)  # grouped, in the order of the kinds
-    tex = report.to_latex(full[2])
+    tex = report_latex.to_latex(full[2])
     table = tex.split(r"\section*{Misprints}", 1)[1].split(r"\end{longtable}", 1)[0]
     assert r"\boxed{" in table and r"\texttt{\textbackslash" not in table
     assert r"\gamma_2" in table and "g_2" not in table  # γ₂, never the code name g2
 
 
 def test_certificate_kinds_and_tags_are_explained(fake):
-    tex, md = report.to_latex(fake[2]), report.to_markdown(fake[2])
+    tex, md = report_latex.to_latex(fake[2]), report_markdown.to_markdown(fake[2])
     for kind in ("identity", "ideal", "sign", "nonzero", "none"):
         assert f"__{kind}__" in md and f"\\item[{kind}]" in tex
     assert "Tags." in md and "tag" in tex
@@ -536,5 +540,5 @@ def _overfull(tex: str, tmp: Path) -> list[float]:
 
 @needs_tex
 def test_no_overfull_box_wider_than_5pt(full, tmp_path):
-    widths = _overfull(report.to_latex(full[2]), tmp_path)
+    widths = _overfull(report_latex.to_latex(full[2]), tmp_path)
     assert max(widths, default=0) <= 5, sorted(widths)[-5:]

@@ -8,7 +8,7 @@ from symtop import registry
 from symtop.claims import run
 from symtop.cli.check import add_claims_option, pool
 from symtop.cli.io import UsageError, doing, raise_limit, write_atomic
-from symtop.render import report
+from symtop.render import report, report_latex
 
 
 def register(sub) -> None:
@@ -133,7 +133,7 @@ def cmd_verify(args) -> int:
         "seconds": round(sum(r.seconds for r in results), 3),
     }
     if args.latex:
-        write_atomic(args.latex, report.to_latex(report.build(claims, results)))
+        write_atomic(args.latex, report_latex.to_latex(report.build(claims, results)))
     if args.json:
         print(json.dumps({"claims": [r.to_dict() for r in results], "summary": summary}, indent=1))
     else:

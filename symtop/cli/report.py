@@ -95,7 +95,9 @@ def cmd_report(args) -> int:
     from symtop.claims import run
     from symtop.cli.io import Outputs, UsageError, check_outputs, doing, raise_limit
     from symtop.render.coverage import SeedNotFound, coverage
-    from symtop.render.report import build, coverage_markdown, to_json, to_latex, to_markdown
+    from symtop.render.report import build, to_json
+    from symtop.render.report_latex import to_latex
+    from symtop.render.report_markdown import coverage_markdown, to_markdown
 
     if args.coverage:
         if args.ids or args.latex or args.markdown or args.json or args.pdf:
