@@ -6,12 +6,15 @@ import pytest
 import sympy as sp
 
 from symtop.algebra.rings import phase_ring
-from symtop.bodies import tops
+from symtop.bodies import top, tops
 from symtop.bodies.spaces import space
+from symtop.bodies.top import Top
 
 
 def test_doctests():
     assert doctest.testmod(tops).failed == 0
+    result = doctest.testmod(top)
+    assert result.attempted > 0 and result.failed == 0
 
 
 def _commutes(top, name):
@@ -31,9 +34,7 @@ def test_every_integral_commutes_and_a_perturbation_does_not(name):
         # the perturbed integral must fail: add a phase variable that is not an integral
         x = top.phase[0]
         assert top.dot(x) != 0
-        bad = tops.Top(
-            top.name, top.space, top.H, {k: top.integrals[k] + x}, levels=dict(top.levels)
-        )
+        bad = Top(top.name, top.space, top.H, {k: top.integrals[k] + x}, levels=dict(top.levels))
         assert not _commutes(bad, k), (name, k)
 
 
@@ -126,7 +127,7 @@ def test_clebsch_needs_its_condition():
     top = tops.clebsch()
     eps = top.param("eps")
     g1 = top.phase[3]
-    bad = tops.Top("x", top.space, top.H + eps * g1**2, dict(top.integrals))
+    bad = Top("x", top.space, top.H + eps * g1**2, dict(top.integrals))
     assert bad.dot(bad.integrals["F"]) != 0
 
 

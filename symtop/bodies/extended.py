@@ -24,7 +24,7 @@ from symtop.bodies.flows import (
     simd_batch,
     system,
 )
-from symtop.bodies.tops import Top
+from symtop.bodies.top import Top
 
 __all__ = [
     "Attitude",

@@ -1,7 +1,7 @@
 """Fast double-precision Euler–Poisson flows for the paper's computer experiments (issue 12).
 
 The right-hand side is never retyped: it is the bracket's own vector field
-``LiePoisson(ring).vector_field(H)`` (Def2, ẋ = {x, H}) of a :class:`symtop.bodies.tops.Top`,
+``LiePoisson(ring).vector_field(H)`` (Def2, ẋ = {x, H}) of a :class:`symtop.bodies.top.Top`,
 with the parameters given exact rational values, turned into a table of monomials
 ``{exponents: coefficient}`` over (M1, M2, M3, γ1, γ2, γ3).  From that table two back ends
 are compiled:
@@ -42,7 +42,7 @@ from symtop.bodies.sections import (
     section_event,
     section_side,
 )
-from symtop.bodies.tops import Top
+from symtop.bodies.top import Top
 
 PHASE_NAMES = ("M1", "M2", "M3", "g1", "g2", "g3")
 
