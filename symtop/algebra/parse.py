@@ -123,7 +123,7 @@ STRUCTURE = (
     "Matrix",
 )  # fmt: skip
 RESERVED = ("oo", "zoo", "nan", "EmptySet")
-CONSTRUCTIONS = ("bracket", "jacobi", "dt", "diff", "numer", "denom", "subs")
+CONSTRUCTIONS = ("bracket", "jacobi", "dt", "diff", "numer", "denom", "subs", "rem", "coeff")
 """The operations of a certificate's construction, read (not evaluated) by read_formula."""
 ALIASES = {
     "gamma1": "g1",
