@@ -78,11 +78,12 @@ def m_flint_full(q):
 
 def m_flint_state(q):
     """The state route, warm Vieta."""
+    from symtop.theory import kovalevskaya_routes as kr
     from symtop.theory import kovalevskaya_variables as kv
 
-    kv.kovalevskaya_vieta(kv.KOVALEVSKAYA)
+    kr.kovalevskaya_vieta(kv.KOVALEVSKAYA)
     t0 = time.perf_counter()
-    pr = kv.kovalevskaya_proof(kv.KOVALEVSKAYA)
+    pr = kr.kovalevskaya_proof(kv.KOVALEVSKAYA)
     q.put(
         (
             "symtop state route, flint (reduction by |γ|² = 1)",

@@ -13,6 +13,8 @@ from symtop.paper import sec2_1_kovalevskaya_variables as kv
 from symtop.paper import sec3_1_chaplygin_variables as gc
 from symtop.theory import chaplygin_variables as cv
 from symtop.theory import kovalevskaya_ansatz as ka
+from symtop.theory import kovalevskaya_routes as tkr
+from symtop.theory import kovalevskaya_symbols as tks
 from symtop.theory import kovalevskaya_variables as tkv
 
 s, z1, z2, h, c, k2 = kv.s, kv.z1, kv.z2, kv.h, kv.c, kv.k2
@@ -69,13 +71,13 @@ def test_g2p4f2_corrected_certificate_rechecks():
 
 def test_g2p4f2_state_route_agrees():
     """The independent route in state variables (h, c, k² → H, F1, F3, modulo |γ|² = 1)."""
-    assert tkv.decide_kovalevskaya_state(CORR).holds is True
-    assert tkv.decide_kovalevskaya_state(PRINTED).holds is False
+    assert tkr.decide_kovalevskaya_state(CORR).holds is True
+    assert tkr.decide_kovalevskaya_state(PRINTED).holds is False
 
 
 def test_g2p4f2_direct_route_agrees():
     """The direct route in Q(state)[W]/(W² − D), no symmetric functions."""
-    assert tkv.decide_kovalevskaya_direct(CORR).holds is True
+    assert tkr.decide_kovalevskaya_direct(CORR).holds is True
 
 
 @pytest.mark.parametrize(
@@ -214,7 +216,7 @@ def test_g2p5f2_time_factor_is_four():
             "P1: u^6 coefficient",
             cv.CHAPLYGIN.replace(P1=sp.expand(gc.P1_PRINTED) + cv.u**6),
         ),
-        ("P2: sign of f", cv.CHAPLYGIN.replace(P2=gc.P2_PRINTED.subs(tkv.f, -tkv.f))),
+        ("P2: sign of f", cv.CHAPLYGIN.replace(P2=gc.P2_PRINTED.subs(tks.f, -tks.f))),
         ("first equation sign", cv.CHAPLYGIN.replace(b1=1)),
         ("time factor 2", cv.CHAPLYGIN.replace(c2=2)),
     ],
@@ -258,9 +260,9 @@ def test_chaplygin_api():
         uu, vv = cv.chaplygin_uv(y)
         assert abs(4 * uu * vv - (y[0] ** 2 + y[1] ** 2)) < mp.mpf(10) ** -35
         assert abs(uu - vv - y[2]) < mp.mpf(10) ** -35
-    u, v, f = cv.u, cv.v, tkv.f
-    assert sp.expand(cv.chaplygin_P1(u, h, f) - gc.P1_PRINTED.subs(tkv.x, 1)) == 0
-    assert sp.expand(cv.chaplygin_P2(v, h, f, 2) - gc.P2_PRINTED.subs(tkv.x, 2)) == 0
+    u, v, f = cv.u, cv.v, tks.f
+    assert sp.expand(cv.chaplygin_P1(u, h, f) - gc.P1_PRINTED.subs(tks.x, 1)) == 0
+    assert sp.expand(cv.chaplygin_P2(v, h, f, 2) - gc.P2_PRINTED.subs(tks.x, 2)) == 0
     assert cv.chaplygin_time_factor() == 4
 
 
