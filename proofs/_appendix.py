@@ -21,7 +21,7 @@ except ImportError:  # running from a clone without installation
 
 from symtop import registry
 from symtop.claims import run
-from symtop.render import latex as L
+from symtop.render import latex_notes as LN
 from symtop.render import notation as N
 from symtop.render import report, report_latex
 from symtop.render.coverage import headings, seed_text
@@ -106,14 +106,14 @@ def _main(prefix: str, argv: list[str] | None) -> int:
             print("    Printed (seed LaTeX):")
             print(_wrap(c.printed_latex, "      "))
         else:
-            print("    Printed (seed): " + L.latex_unicode(c.printed_latex))
+            print("    Printed (seed): " + LN.latex_unicode(c.printed_latex))
         print("    Transcription:")
         print(_block(N.formula_unicode(c.printed, c.id)))
         if c.corrected is not None:
             print("    Corrected:")
             print(_block(N.formula_unicode(c.corrected, c.id)))
             if c.correction_note:
-                note = c.correction_note if args.latex else L.latex_unicode(c.correction_note)
+                note = c.correction_note if args.latex else LN.latex_unicode(c.correction_note)
                 print(_wrap("Change: " + note, "      "))
         for k in ("conventions", "hypotheses"):
             if getattr(c, k):

@@ -7,7 +7,7 @@ import sympy as sp
 
 from symtop import registry
 from symtop.claims import Formula
-from symtop.render import latex as L
+from symtop.render import latex_notes as LN
 from symtop.render import notation as N
 
 M1, M2, g1, g2, x, k2, phid = sp.symbols("M1 M2 g1 g2 x k2 phid")
@@ -87,10 +87,10 @@ def test_difference_of_every_misprint_is_complete():
 
 
 def test_notes_are_prose_with_formulas():
-    out = L.note(r"\dot\vfi\sin\vfi \to \dot\vfi^2\sin\vfi (a dropped square)")
+    out = LN.note(r"\dot\vfi\sin\vfi \to \dot\vfi^2\sin\vfi (a dropped square)")
     assert out.startswith(r"$\dot\vfi\sin\vfi \to \dot\vfi^2\sin\vfi$") and "dropped square" in out
     assert r"\texttt" not in out
-    md = L.note_markdown(r"g2p4f7: M_1^2 \to \frac12 M_1^2 (a lost factor)")
+    md = LN.note_markdown(r"g2p4f7: M_1^2 \to \frac12 M_1^2 (a lost factor)")
     assert md.startswith("g2p4f7: $M_1^2 \\to \\frac12 M_1^2$")
 
 

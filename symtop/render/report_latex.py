@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 from symtop.render import latex as L
+from symtop.render import latex_notes as LN
 from symtop.render import notation as N
 from symtop.render.report import (
     BEYOND,
@@ -80,7 +81,7 @@ def _tex_claim(e: dict) -> list[str]:
             out += _tex_rows(d["corrected"], "corrected")
         if e["correction_note"]:
             out += [
-                r"\noindent\textbf{Change} (the claim's note): " + L.note(e["correction_note"]),
+                r"\noindent\textbf{Change} (the claim's note): " + LN.note(e["correction_note"]),
                 "",
             ]
     out.append(r"\begin{description}")
@@ -137,7 +138,7 @@ def _tex_misprints(rows: list[dict]) -> list[str]:
                 f"{_breakable_name(m['label'] or m.get('display') or '--')}\\newline "
                 f"{{\\footnotesize\\texttt{{{_breakable_name(m['claim'])}}}}} & {pr} & {co} \\\\*"
             )
-            note = L.note(m["note"]) if m["note"] else ""
+            note = LN.note(m["note"]) if m["note"] else ""
             if m.get("kind_detail"):
                 note += (" " if note else "") + r"\emph{" + L.text(m["kind_detail"]) + "}"
             if note:

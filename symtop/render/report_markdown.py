@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from symtop.render import latex as L
+from symtop.render import latex_notes as LN
 from symtop.render.report import (
     BEYOND,
     CERTIFICATE_KINDS,
@@ -94,7 +94,7 @@ def _md_claim(e: dict) -> list[str]:
         out.append(f"- __{head}:__ {_md_math(e.get('corrected_rows') or [])}")
         out += _md_difference(e)
         if e["correction_note"]:
-            out.append(f"- __Change__ (the claim's note): {L.note_markdown(e['correction_note'])}")
+            out.append(f"- __Change__ (the claim's note): {LN.note_markdown(e['correction_note'])}")
     for k in ("conventions", "hypotheses"):
         if e[k]:
             out.append(f"- __{k.capitalize()}:__ " + "; ".join(_md_inline(v) for v in e[k]))
@@ -247,7 +247,7 @@ def _md_misprints(rows: list[dict]) -> list[str]:
         for m in group:
             pr = " ".join(_md_math([r]) for d in m["difference"] for r in d["printed"])
             co = " ".join(_md_math([r]) for d in m["difference"] for r in d["corrected"])
-            note = L.note_markdown(m["note"]) if m["note"] else ""
+            note = LN.note_markdown(m["note"]) if m["note"] else ""
             if m.get("kind_detail"):
                 note = (note + " " if note else "") + "_" + _md_inline(m["kind_detail"]) + "_"
             out.append(
