@@ -43,6 +43,14 @@ def all_claims() -> tuple[Claim, ...]:
     return tuple(out)
 
 
+def paper_claims() -> tuple[Claim, ...]:
+    """The claims of the paper itself (those of :mod:`symtop.paper`), without the results beyond it."""
+    from symtop import paper
+
+    ids = {c.id for mod in paper.MODULES for c in getattr(mod, "CLAIMS", ())}
+    return tuple(c for c in all_claims() if c.id in ids)
+
+
 def claim_ids() -> list[str]:
     return [c.id for c in all_claims()]
 

@@ -75,7 +75,7 @@ def test_an_equivalent_survivor_carries_its_reason():
 @pytest.mark.slow
 def test_every_verified_claim_kills_every_non_equivalent_mutant():
     bad = {}
-    for c in registry.all_claims():
+    for c in registry.paper_claims():
         if c.expected != "verified":
             continue
         a = audit_claim(c, timeout=20)

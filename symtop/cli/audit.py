@@ -19,7 +19,10 @@ def register(sub) -> None:
     """Add ``audit`` to the ``symtop`` sub-commands."""
     p = sub.add_parser("audit", help="mutation audit: does each decider read the whole statement?")
     p.add_argument(
-        "ids", nargs="*", metavar="ID", help="claims or labels (all verified by default)"
+        "ids",
+        nargs="*",
+        metavar="ID",
+        help="claims or labels (by default every verified claim of the paper)",
     )
     p.add_argument(
         "--per-mutant", default="20", metavar="S", help="seconds per mutant (default 20)"
@@ -40,7 +43,9 @@ def _timeout(text: str) -> float:
 
 def cmd_audit(args) -> int:
     timeout = _timeout(args.per_mutant)
-    claims = [c for c in registry.select(args.ids) if c.expected == "verified"]
+    # by default the paper's claims; the results beyond it (search.*, lax.*) when named
+    pool = registry.all_claims() if args.ids else registry.paper_claims()
+    claims = [c for c in registry.select(args.ids, pool) if c.expected == "verified"]
     if not claims:
         raise UsageError("no verified claim selected (the audit mutates verified claims)")
     audits = [audit_claim(c, timeout=timeout) for c in claims]

@@ -136,6 +136,8 @@ def decide_search(f: Formula) -> Check:
     """Run the search on the stated family; holds iff the values of a with a new integral are
     exactly the stated ones, the stated generic integral count matches, every stated integral
     lies in the span found, and every certificate (integrals, ranks, drops) re-checks."""
+    if f["on_area"] not in (0, 1) or f["space"] not in (0, 1, 2):  # encodings, read exactly
+        return Check(False, Certificate("none", "on_area must be 0 or 1 and space 0, 1 or 2"))
     fam = _family(f)
     lev = _level(f)
     res = S.search(fam, int(f["degree"]), lev)
