@@ -377,7 +377,7 @@ def _witness_level(f: Formula) -> Witness:
     worst = mp.mpf(0)
     with mp.workdps(numeric.DIGITS):
         hv = mp.mpf(3) / 2
-        for _ in range(2):
+        for _ in range(numeric.MIN_POINTS):
             a = mp.mpf(rng.randint(200, 600)) / 1000
             b = mp.mpf(rng.randint(200, 600)) / 1000
 
@@ -412,7 +412,7 @@ def _witness_level(f: Formula) -> Witness:
         mp.nstr(worst, 5),
         mp.nstr(tol, 3),
         bool(worst <= tol),
-        "residuals at 2 points of H = 3/2, F3 = 1, c = 0, |γ| = 1 (x = 1), time derivatives along Def1",
+        f"residuals at {numeric.MIN_POINTS} points of H = 3/2, F3 = 1, c = 0, |γ| = 1 (x = 1), time derivatives along Def1",
     )
 
 

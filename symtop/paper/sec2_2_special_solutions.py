@@ -969,7 +969,7 @@ def _witness_row(f: Formula) -> Witness:
     rng = random.Random(5)
     with mp.workdps(numeric.DIGITS):
         worst = mp.mpf(0)
-        for _ in range(4):
+        for _ in range(numeric.MIN_POINTS):
             tv = sp.Rational(rng.randint(1, 2000), 1000)
             worst = max(worst, abs(mp.mpf(sp.N(ode.subs(t, tv), numeric.DIGITS))))
         tol = mp.mpf(10) ** (-(numeric.DIGITS - 8))
@@ -979,7 +979,7 @@ def _witness_row(f: Formula) -> Witness:
         mp.nstr(worst, 5),
         mp.nstr(tol, 3),
         bool(worst <= tol),
-        f"2ζ̇² − (1 − ζ²)(x − k + (x + k)ζ²) at 4 random t, x = 1, k = {kv}, sn/cn/dn by mpmath",
+        f"2ζ̇² − (1 − ζ²)(x − k + (x + k)ζ²) at {numeric.MIN_POINTS} random t, x = 1, k = {kv}, sn/cn/dn by mpmath",
     )
 
 
@@ -995,7 +995,7 @@ def _witness_f6(f: Formula) -> Witness:
             def M1(tv, yf=yf, sc=sc):
                 return mp.sqrt(2) * yf(mp.cosh(sc * tv))
 
-            for _ in range(3):
+            for _ in range(numeric.MIN_POINTS):
                 tv = mp.mpf(rng.randint(50, 900)) / 1000
                 m = M1(tv)
                 md = mp.diff(M1, tv)
@@ -1007,7 +1007,7 @@ def _witness_f6(f: Formula) -> Witness:
         mp.nstr(worst, 5),
         mp.nstr(tol, 3),
         bool(worst <= tol),
-        "Ṁ1² − (h − M1²)(−c M1 − M1²) at x = 1, h = 2, c = √2, both signs, 3 random t each",
+        f"Ṁ1² − (h − M1²)(−c M1 − M1²) at x = 1, h = 2, c = √2, both signs, {numeric.MIN_POINTS} random t each",
     )
 
 

@@ -55,12 +55,12 @@ def _witness(chart_key: str):
         rng = random.Random(12)
         worst = mp.mpf(0)
         with mp.workdps(DPS):
-            for _ in range(5):
+            for _ in range(8):  # ≥ 8 points (numeric.MIN_POINTS)
                 pt = chart_point(chart_key, rng)
                 worst = max(worst, pushforward_residual(fs, [pt[n] for n in names], pt["c"]))
             tol = mp.mpf(10) ** (10 - DPS)
             return Witness(
-                "pushforward of the canonical tensor (mp.diff) at 5 random chart points",
+                "pushforward of the canonical tensor (mp.diff) at 8 random chart points",
                 DPS,
                 mp.nstr(worst, 5),
                 mp.nstr(tol, 3),

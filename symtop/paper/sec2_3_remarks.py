@@ -262,7 +262,7 @@ def _witness_K(f: Formula) -> Witness:
     rng = random.Random(4)
     worst = mp.mpf(0)
     with mp.workdps(numeric.DIGITS):
-        for _ in range(3):
+        for _ in range(numeric.MIN_POINTS):
             Mv = [mp.mpf(rng.randint(-900, 900)) / 1000 for _ in range(3)]
 
             def grad(F, Mv=Mv):
@@ -287,7 +287,7 @@ def _witness_K(f: Formula) -> Witness:
         mp.nstr(worst, 5),
         mp.nstr(tol, 3),
         bool(worst <= tol),
-        "{K_i, K_j} + ε K_k with numeric gradients at 3 random M",
+        f"{{K_i, K_j}} + ε K_k with numeric gradients at {numeric.MIN_POINTS} random M",
     )
 
 
